@@ -1,0 +1,661 @@
+r"""Isolated infinite cascade of flat plates in subsonic compressible flow.
+
+This is the unsteady aerodynamics behind Whitehead's LINSUB, written from the
+theory: linearised potential (acoustic plus convected vorticity) disturbances of
+a uniform subsonic stream through an infinite cascade of flat plates at zero
+incidence.
+
+Conventions (stated once, here; every other module refers to this list)
+------------------------------------------------------------------------
+* Time factor :math:`e^{i\omega t}`; reduced frequency is **chord based**,
+  :math:`\lambda = \omega c / V`, V the relative inlet speed.
+* Axes in the frame of the row: x axial and downstream, y tangential. The
+  relative stream has Mach number M at stagger ξ: axial component
+  :math:`M\cos\xi`, tangential component :math:`+M\sin\xi` along +y. The chord of
+  every blade lies along the stream.
+* Blade n has its leading edge at :math:`(0, n s)` and carries phase
+  :math:`n\beta` (IBPA β). Disturbances are :math:`\exp i(\omega t + kx + my)`;
+  the mode r has :math:`\beta_r = \hat\beta + 2\pi r`, :math:`m_r = \beta_r/s`,
+  where :math:`\hat\beta` is β reduced to (−180°, 180°].
+* Chordwise coordinate :math:`z = X/c` from the leading edge (0) to the trailing
+  edge (1); the blade normal **n** points to +Y, with
+  :math:`X = x\cos\xi + y\sin\xi`, :math:`Y = -x\sin\xi + y\cos\xi`.
+* Normalisation: lengths by c, velocities by V, pressures and forces by
+  :math:`\rho V^2` (force per unit span by :math:`\rho V^2 c`, moment by
+  :math:`\rho V^2 c^2`). The blade loading :math:`f(z)` is the normal force per
+  unit chord on the blade, positive along +n (i.e. the pressure below minus the
+  pressure above). Lift :math:`\int_0^1 f\,dz`, moment
+  :math:`\int_0^1 (z - z_a) f\,dz` about the axis :math:`z_a`, positive in the
+  sense that turns +X towards +n.
+* Motions: plunge (bending) is per unit blade velocity along +n over V (normal
+  velocity 1 along the chord); pitch is per unit angle about :math:`z_a`, the
+  blade displaced by :math:`\alpha (z - z_a)` along +n, so the fluid at the blade
+  must move with normal velocity :math:`1 + i\lambda(z - z_a)`.
+* Incident vortical gust: its own velocity normal to the chord is
+  :math:`e^{-i\lambda z}` (over V) on the reference blade, phase nβ on blade n.
+* Incident acoustic wave of mode r: pressure :math:`e^{i(kx + m_r y)}` over
+  :math:`\rho V^2`, phase zero at the reference blade's leading edge, k the
+  upstream-running (``"up"``) or downstream-running (``"down"``) root.
+* Outgoing acoustic waves: pressure amplitude over :math:`\rho V^2` of
+  :math:`e^{i(kx + m_r y)}` referred to the reference leading edge, scattered
+  part only. Outgoing vorticity ("wake"): the strength over V of the shed vortex
+  sheet referred to the leading-edge phase, :math:`i\lambda\int_0^1 f e^{i\lambda z}dz`.
+
+Method
+------
+The blades act on the fluid with a force sheet :math:`-f(z)` along n. Fourier
+analysis in y (a Bloch sum over blades, one term per mode r) and the residue
+theorem in k give the normal velocity induced on the reference chord as
+
+.. math::
+    w(z) = -\int_0^1 f(z_0)\,\mathcal K(z - z_0)\,dz_0,\qquad
+    \mathcal K(\Delta) = \frac1s\sum_r
+    \begin{cases} A^+_r e^{iK^+_r\Delta} + \nu\, e^{-i\lambda\Delta} & \Delta>0\\
+                  A^-_r e^{iK^-_r\Delta} & \Delta<0\end{cases}
+
+with :math:`K, L` the wavenumber components along and normal to the chord of the
+downstream (+) or upstream (−) acoustic root, :math:`\Omega = \lambda + K`,
+:math:`A = L^2/(2R_s\Omega)` (:math:`R_s` from :mod:`rowcouple.modes`), and
+:math:`\nu = \frac{\lambda}{2}\sinh(\lambda s\cos\xi)/
+[\cosh(\lambda s\cos\xi) - \cos(\lambda s\sin\xi + \beta)]` the exactly summed
+vortical (wake) residues. Each mode's term is exact; the modes with
+:math:`|r| > R` are replaced by their large-|m| expansion to
+:math:`O(1/m^2)` (computed as a power series), summed in closed form with
+:math:`\sum z^n = z/(1-z)`, :math:`-\log(1-z)` and the dilogarithm, so the sum
+converges to :math:`O(R^{-3})` and carries the Cauchy and logarithmic
+singularities exactly.
+
+The loading is :math:`f = \cot(\theta/2)\sum_{n<N} c_n\cos n\theta`,
+:math:`z = (1-\cos\theta)/2` (square-root edge singularity, Kutta condition at
+the trailing edge built in). Equations are collocated at the Chebyshev points
+:math:`\theta_i = (2i-1)\pi/2N`. The Cauchy part :math:`P/\Delta` is integrated
+exactly (Glauert's integral); the rest, which holds the logarithmic singularity
+and the jump at :math:`\Delta = 0`, with Gauss-Legendre rules graded towards
+the collocation point on each side. Outgoing waves follow from the Fourier
+transform of the loading, exact in Bessel functions. This is a spectral method
+of equal or better accuracy than LINSUB's discrete vortices; see
+``tests/test_cascade_convergence.py`` for the digits gained as N doubles.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+import scipy.linalg
+import scipy.special
+
+from . import _checks
+from .modes import branch_root, resonant_ibpa_rad
+
+__all__ = [
+    "FlatPlateCascade",
+    "CascadeResponse",
+    "OutgoingWave",
+    "default_points",
+    "reduce_ibpa",
+]
+
+_RESONANCE_TOL_DEG = 1e-7
+_TAIL_ORDER = 6  # terms up to O(m^-6) of each mode are summed in closed form
+
+
+def _polylogs_exp(mu, P):
+    """Li_p(exp(mu)) for p = 0..P, vectorised; Re(mu) < 0.
+
+    Direct series where |exp(mu)| < 1/2, otherwise the expansion in powers of mu
+    about mu = 0 (Im(mu) reduced to (-pi, pi]), which converges for |mu| < 2 pi.
+    """
+    mu = np.asarray(mu, dtype=complex)
+    out = np.empty((P + 1,) + mu.shape, complex)
+    one_minus_z = -np.expm1(mu)
+    out[0] = np.exp(mu) / one_minus_z
+    out[1] = -np.log(one_minus_z)
+    if P < 2:
+        return out
+    z = np.exp(mu)
+    far = np.abs(z) < 0.5
+    if np.any(far):
+        zf = z[far]
+        n = np.arange(1, 56)
+        zn = zf[:, None] ** n
+        for p in range(2, P + 1):
+            out[p][far] = zn @ (1.0 / n**p)
+    near = ~far
+    if np.any(near):
+        m = mu[near]
+        m = m - 2j * np.pi * np.round(m.imag / (2 * np.pi))
+        logm = np.log(-m)
+        kmax = 48
+        mk = m[None, :] ** np.arange(kmax + 1)[:, None] / scipy.special.factorial(np.arange(kmax + 1))[:, None]
+        for p in range(2, P + 1):
+            zeta = _zeta_table(p, kmax)
+            acc = zeta @ mk
+            acc = acc + mk[p - 1] * (_harmonic(p - 1) - logm)
+            out[p][near] = acc
+    return out
+
+
+@lru_cache(maxsize=None)
+def _zeta_table(p, kmax):
+    """zeta(p - k) for k = 0..kmax, with the k = p - 1 entry set to 0."""
+    B = scipy.special.bernoulli(kmax + 2)
+    z = np.zeros(kmax + 1)
+    for k in range(kmax + 1):
+        a = p - k
+        if a == 1:
+            z[k] = 0.0
+        elif a >= 2:
+            z[k] = scipy.special.zeta(a)
+        elif a == 0:
+            z[k] = -0.5
+        else:
+            nn = -a
+            z[k] = -B[nn + 1] / (nn + 1)
+    return z
+
+
+def _harmonic(n):
+    return float(sum(1.0 / k for k in range(1, n + 1)))
+
+
+def reduce_ibpa(beta_rad):
+    """Reduce an IBPA [rad] to the interval (-pi, pi]."""
+    b = np.mod(beta_rad + np.pi, 2 * np.pi) - np.pi
+    return np.where(b <= -np.pi, b + 2 * np.pi, b) if np.ndim(b) else (b + 2 * np.pi if b <= -np.pi else float(b))
+
+
+def default_points(mach: float, reduced_frequency: float) -> int:
+    """Collocation points that give at least six significant digits.
+
+    The loading oscillates on the scale of the upstream acoustic wavelength,
+    :math:`\\lambda/(1-M)`; the count grows linearly with it (see the
+    convergence study in the tests and notebook 03).
+    """
+    scale = reduced_frequency / (1.0 - mach)
+    return int(min(240, max(24, 8 * int(np.ceil((16 + 1.6 * scale) / 8)))))
+
+
+# --------------------------------------------------------------------------
+# Truncated power series (coefficients of u^0, u^1, ...), used for the
+# large-|m| expansion of each modal term.
+# --------------------------------------------------------------------------
+
+def _smul(a, b):
+    n = len(a)
+    return np.array([sum(a[i] * b[k - i] for i in range(k + 1)) for k in range(n)], dtype=complex)
+
+
+def _sinv(a):
+    n = len(a)
+    out = np.zeros(n, dtype=complex)
+    out[0] = 1.0 / a[0]
+    for k in range(1, n):
+        out[k] = -sum(a[i] * out[k - i] for i in range(1, k + 1)) / a[0]
+    return out
+
+
+def _ssqrt(a):
+    n = len(a)
+    out = np.zeros(n, dtype=complex)
+    out[0] = np.sqrt(a[0])
+    for k in range(1, n):
+        out[k] = (a[k] - sum(out[i] * out[k - i] for i in range(1, k))) / (2 * out[0])
+    return out
+
+
+@dataclass(frozen=True)
+class OutgoingWave:
+    """One outgoing wave of a cascade response.
+
+    Attributes
+    ----------
+    kind : str
+        ``"up"`` (upstream-running acoustic), ``"down"`` (downstream-running
+        acoustic) or ``"vorticity"``.
+    r : int
+        Mode index (``m_r = (beta_hat + 2 pi r)/s``).
+    m : float
+        Tangential wavenumber, [1/c].
+    k : complex
+        Axial wavenumber, [1/c].
+    cut_on : bool
+        Whether the wave propagates without decay.
+    amplitude : complex
+        Pressure over rho V^2 (acoustic) or sheet strength over V
+        (vorticity, r = 0 only), referred to the reference leading edge.
+    """
+
+    kind: str
+    r: int
+    m: float
+    k: complex
+    cut_on: bool
+    amplitude: complex
+
+
+@dataclass(frozen=True)
+class CascadeResponse:
+    """Response of the cascade to one excitation (see module conventions).
+
+    ``coefficients`` are the :math:`c_n` of the loading
+    :math:`f = \\cot(\\theta/2)\\sum c_n \\cos n\\theta`.
+    """
+
+    cascade: "FlatPlateCascade"
+    excitation: str
+    coefficients: np.ndarray = field(repr=False)
+
+    @property
+    def lift(self) -> complex:
+        """Normal force on the blade over rho V^2 c, positive along +n."""
+        c = self.coefficients
+        return complex(0.5 * np.pi * (c[0] + 0.5 * c[1]))
+
+    def moment(self, axis: float = 0.0) -> complex:
+        """Moment over rho V^2 c^2 about ``axis`` (fraction of chord from the LE)."""
+        axis = _checks.finite("axis", axis)
+        c = self.coefficients
+        m_le = np.pi / 8 * c[0] - np.pi / 16 * c[2]
+        return complex(m_le - axis * self.lift)
+
+    def pressure_jump(self, z) -> np.ndarray:
+        """Loading f(z) over rho V^2 (pressure below minus above) at chord fractions z."""
+        z = _checks.finite_array("z", z)
+        if np.any((z <= 0) | (z > 1)):
+            raise ValueError("z must lie in (0, 1]: the loading is singular at the leading edge")
+        theta = np.arccos(1.0 - 2.0 * z)
+        n = np.arange(len(self.coefficients))
+        h = np.cos(np.multiply.outer(theta, n)) @ self.coefficients
+        return h * np.sqrt((1.0 - z) / z)
+
+    def loading_transform(self, K) -> np.ndarray:
+        """:math:`\\tilde f(K) = \\int_0^1 f(z) e^{-iKz} dz` (exact for the expansion)."""
+        return self.cascade._transform(np.asarray(K, dtype=complex)) @ self.coefficients
+
+    @property
+    def wake(self) -> complex:
+        """Shed vortex-sheet strength over V, leading-edge phase (LINSUB's wake row)."""
+        lam = self.cascade.reduced_frequency
+        return complex(1j * lam * self.loading_transform(-lam))
+
+    def acoustic(self, direction: str, r: int = 0) -> complex:
+        """Scattered acoustic pressure amplitude of mode r, ``direction`` 'up' or 'down'."""
+        cas = self.cascade
+        mode = cas.mode(r)
+        side = _side(direction)
+        K, L, rs = mode[side]["K"], mode[side]["L"], mode["rs"]
+        if mode["m"] == 0.0 and rs == 0:
+            return 0j
+        return complex(L * self.loading_transform(K) / (2.0 * rs * cas.space_chord))
+
+    def outgoing_waves(self, r_range=range(-2, 3)) -> list[OutgoingWave]:
+        """Every outgoing wave for the modes in ``r_range`` plus the wake (r = 0)."""
+        out = []
+        cas = self.cascade
+        for r in r_range:
+            mode = cas.mode(r)
+            for d in ("up", "down"):
+                out.append(
+                    OutgoingWave(d, int(r), mode["m"], complex(mode[d]["k"]), bool(mode["cut_on"]),
+                                 self.acoustic(d, r))
+                )
+        m0 = cas.mode(0)["m"]
+        lam, xi = cas.reduced_frequency, cas.stagger
+        k_v = -(lam + m0 * np.sin(xi)) / np.cos(xi)
+        out.append(OutgoingWave("vorticity", 0, m0, complex(k_v), True, self.wake))
+        return out
+
+
+def _side(direction: str) -> str:
+    if direction not in ("up", "down"):
+        raise ValueError(f"direction must be 'up' or 'down', got {direction!r}")
+    return direction
+
+
+class FlatPlateCascade:
+    """Linearised unsteady flow through an infinite cascade of flat plates.
+
+    Parameters
+    ----------
+    space_chord : float
+        Blade spacing over chord s/c, > 0, [-].
+    stagger_deg : float
+        Stagger angle ξ, in (-90, 90), [deg]; the stream has tangential
+        component +M sin ξ.
+    mach : float
+        Relative inlet Mach number, 0 <= M < 1, [-].
+    reduced_frequency : float
+        Chord-based reduced frequency λ = ωc/V >= 0, [-]; 0 is the steady case.
+    ibpa_deg : float
+        Interblade phase angle β, [deg]; blade n carries phase nβ.
+    n_points : int, optional
+        Number of collocation points N (default from :func:`default_points`).
+    n_modes : int, optional
+        Modes |r| <= R summed exactly before the asymptotic tail (default
+        grows with λ M s).
+
+    Notes
+    -----
+    The influence matrix is built and LU-factorised once; every excitation is
+    one back-substitution. See the module docstring for every convention.
+
+    Examples
+    --------
+    >>> cas = FlatPlateCascade(1.0, 0.0, 0.0, 0.0, 0.0)
+    >>> round(cas.response("plunge").lift.real, 4)
+    -2.8473
+    """
+
+    def __init__(self, space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
+                 n_points=None, n_modes=None):
+        self.space_chord = _checks.positive("space_chord", space_chord)
+        self.stagger_deg = _checks.in_open_interval("stagger_deg", stagger_deg, -90.0, 90.0)
+        self.mach = _checks.mach("mach", mach)
+        self.reduced_frequency = _checks.nonnegative("reduced_frequency", reduced_frequency)
+        self.ibpa_deg = _checks.finite("ibpa_deg", ibpa_deg)
+        self.stagger = np.radians(self.stagger_deg)
+        self.beta = float(reduce_ibpa(np.radians(self.ibpa_deg)))
+        if n_points is None:
+            n_points = default_points(self.mach, self.reduced_frequency)
+        if int(n_points) != n_points or n_points < 4:
+            raise ValueError(f"n_points must be an integer >= 4, got {n_points!r}")
+        self.n_points = int(n_points)
+        if n_modes is None:
+            s, lam, M = self.space_chord, self.reduced_frequency, self.mach
+            n_modes = 8 + int(np.ceil(3.0 * lam * s * (1 + M) / (2 * np.pi * (1 - M * M))))
+        self.n_modes = int(n_modes)
+        self._check_resonance()
+        self._setup_modes()
+        self._build()
+
+    # ------------------------------------------------------------------
+    def _check_resonance(self):
+        b1, b2 = resonant_ibpa_rad(self.space_chord, self.stagger, self.mach, self.reduced_frequency)
+        if self.reduced_frequency == 0.0 or self.mach == 0.0:
+            return  # the window is empty; only the degenerate m = 0 mode sits on it
+        for edge in (b1, b2):
+            r = np.round((edge - self.beta) / (2 * np.pi))
+            dist = np.degrees(abs(self.beta + 2 * np.pi * r - edge))
+            if dist < _RESONANCE_TOL_DEG:
+                raise ValueError(
+                    f"ibpa_deg = {self.ibpa_deg!r} lies on the acoustic resonance of mode r = {int(r)} "
+                    f"(cut-on boundary at beta = {np.degrees(edge - 2 * np.pi * r):.9g} deg, "
+                    f"{dist:.2g} deg away); the linear theory is singular there: move ibpa_deg by "
+                    f"more than {_RESONANCE_TOL_DEG:g} deg"
+                )
+
+    def _mode_arrays(self, m):
+        """Exact per-mode quantities for tangential wavenumbers m [1/c]."""
+        m = np.asarray(m, dtype=float)
+        lam, M, xi = self.reduced_frequency, self.mach, self.stagger
+        cs, sn = np.cos(xi), np.sin(xi)
+        mx, my = M * cs, M * sn
+        rs, cut_on = branch_root(lam * M, m, mx, my)
+        w = lam * M + my * m
+        den = 1.0 - mx * mx
+        out = {"m": m, "rs": rs, "cut_on": cut_on}
+        zero = m == 0.0
+        for side, sgn in (("down", -1.0), ("up", 1.0)):
+            k = (mx * w + sgn * rs) / den
+            K = cs * k + sn * m
+            L = -sn * k + cs * m
+            om = lam + K
+            with np.errstate(divide="ignore", invalid="ignore"):
+                A = L * L / (2.0 * rs * om)
+            if np.any(zero):
+                # m = 0: exact limit, valid for every lambda >= 0 and M >= 0.
+                k0 = (lam * M / (1.0 + mx)) * (-1.0) if side == "down" else lam * M / (1.0 - mx)
+                A0 = sn * sn * M / (2.0 * (1.0 + mx)) if side == "down" else sn * sn * M / (2.0 * (1.0 - mx))
+                k = np.where(zero, k0, k)
+                K = np.where(zero, cs * k0, K)
+                L = np.where(zero, -sn * k0, L)
+                A = np.where(zero, A0, A)
+            out[side] = {"k": k, "K": K, "L": L, "A": A}
+        return out
+
+    def mode(self, r: int) -> dict:
+        """Wavenumbers and branch of mode r (see module conventions)."""
+        m = (self.beta + 2 * np.pi * r) / self.space_chord
+        d = self._mode_arrays(np.array([m]))
+        return {
+            "m": float(m),
+            "rs": complex(d["rs"][0]),
+            "cut_on": bool(d["cut_on"][0]),
+            "down": {k: complex(v[0]) for k, v in d["down"].items()},
+            "up": {k: complex(v[0]) for k, v in d["up"].items()},
+        }
+
+    def _asymptotic(self, side, sigma):
+        """Series in u = 1/m of A(u) and kappa(u) = K/m for m -> sigma*inf."""
+        lam, M, xi = self.reduced_frequency, self.mach, self.stagger
+        cs, sn = np.cos(xi), np.sin(xi)
+        mx, my = M * cs, M * sn
+        n = _TAIL_ORDER + 2
+        u = np.zeros(n, complex)
+        u[1] = 1.0
+        one = np.zeros(n, complex)
+        one[0] = 1.0
+        # Q^2 = (1 - M^2) - 2 lam M my u - lam^2 M^2 u^2
+        q2 = np.zeros(n, complex)
+        q2[0], q2[1], q2[2] = 1 - M * M, -2 * lam * M * my, -(lam * M) ** 2
+        Q = _ssqrt(q2)
+        sgn = 1.0 if side == "down" else -1.0
+        kq = (mx * (my * one + lam * M * u) + sgn * 1j * sigma * Q) / (1 - mx * mx)  # k/m
+        kappa = cs * kq + sn * one
+        ell = -sn * kq + cs * one
+        om = lam * u + kappa
+        rs = -1j * sigma * Q
+        A = _smul(_smul(ell, ell), _sinv(2.0 * _smul(rs, om)))
+        return A, kappa
+
+    def _setup_modes(self):
+        s, beta = self.space_chord, self.beta
+        R = self.n_modes
+        r = np.arange(-R, R + 1)
+        self._r = r
+        self._modes = self._mode_arrays((beta + 2 * np.pi * r) / s)
+        lam, xi = self.reduced_frequency, self.stagger
+        a = lam * s * np.cos(xi)
+        b = lam * s * np.sin(xi) + beta
+        den = 2.0 * np.sinh(0.5 * a) ** 2 + 2.0 * np.sin(0.5 * b) ** 2
+        if den == 0.0:
+            self._nu = np.cos(xi) / s  # steady, beta = 0: limit lambda -> 0
+        else:
+            self._nu = 0.5 * lam * np.sinh(a) / den
+        self._tails = {}
+        for side in ("down", "up"):
+            for sigma in (1.0, -1.0):
+                self._tails[side, sigma] = self._asymptotic(side, sigma)
+        # Cauchy coefficient P from the leading terms (both sides agree)
+        P = {}
+        for side in ("down", "up"):
+            Ap, kp = self._tails[side, 1.0]
+            Am, km = self._tails[side, -1.0]
+            P[side] = (Am[0] / km[0] - Ap[0] / kp[0]) / (2j * np.pi)
+        self._P = P["down"]
+        self._P_up = P["up"]
+
+    def kernel(self, delta) -> np.ndarray:
+        """Induced normal velocity at distance ``delta`` (chords, downstream > 0)
+        from a unit force sheet element on the fluid, all blades included."""
+        delta = np.asarray(delta, dtype=float)
+        out = np.empty(delta.shape, complex)
+        pos = delta > 0
+        out[pos] = self._kernel_side(delta[pos], "down")
+        out[~pos] = self._kernel_side(delta[~pos], "up")
+        return out
+
+    def _side_tables(self, side):
+        """Exponentials of one side of the kernel.
+
+        The kernel on one side is ``sum_j (sum_q c_jq d^q) exp(i K_j d)`` over the
+        exact modes |r| <= R minus their asymptotic forms, plus the closed-form
+        sums (polylogarithms) of the asymptotic forms over all r != 0.
+        """
+        cache = self.__dict__.setdefault("_tables", {})
+        if side in cache:
+            return cache[side]
+        s, beta, R, P = self.space_chord, self.beta, self.n_modes, _TAIL_ORDER
+        md = self._modes[side]
+        n = np.arange(1, R + 1)
+        Ks = [md["K"]]
+        coef = np.zeros((P + 1, len(md["K"])), complex)
+        coef[0] = md["A"]
+        coefs = [coef]
+        closed = []
+        for sigma in (1.0, -1.0):
+            C, kap = self._tail_series(side, sigma)
+            Ks.append(kap[0] * (beta + sigma * 2 * np.pi * n) / s + kap[1])
+            # a_q[n] = sum_p C[p, q] n^-p, subtracted for n <= R
+            npow = n[None, :] ** (-np.arange(P + 1)[:, None].astype(float))
+            coefs.append(-(C.T @ npow))
+            closed.append((sigma, C, kap))
+        tab = (np.concatenate(Ks), np.concatenate(coefs, axis=1), closed)
+        cache[side] = tab
+        return tab
+
+    def _tail_series(self, side, sigma):
+        """Coefficients C[p, q] of the term ~ exp(i(kappa0 m + kappa1) d) sum C[p,q] d^q n^-p."""
+        P = _TAIL_ORDER
+        A, kap = self._asymptotic(side, sigma)
+        # E(u; d) = exp(i d S(u)), S(u) = sum_{k>=1} kap[k+1] u^k; table E[k, q] (u^k d^q)
+        S = np.zeros(P + 1, complex)
+        S[1:] = kap[2:P + 2]
+        E = np.zeros((P + 1, P + 1), complex)
+        Sj = np.zeros(P + 1, complex)
+        Sj[0] = 1.0
+        fact = 1.0
+        for q in range(P + 1):
+            if q > 0:
+                Sj = _smul(Sj, S)
+                fact *= q
+            E[:, q] = (1j**q / fact) * Sj
+        AE = np.array([[sum(A[l] * E[k - l, q] for l in range(k + 1)) for q in range(P + 1)]
+                       for k in range(P + 1)])
+        h = sigma * self.space_chord / (2 * np.pi)
+        b = sigma * self.beta / (2 * np.pi)
+        C = np.zeros((P + 1, P + 1), complex)
+        C[0] = AE[0]
+        for p in range(1, P + 1):
+            for k in range(1, p + 1):
+                j = p - k
+                C[p] += AE[k] * h**k * (-1) ** j * scipy.special.comb(k + j - 1, j) * b**j
+        return C, kap
+
+    def _kernel_side(self, d, side):
+        s, beta = self.space_chord, self.beta
+        K, coef, closed = self._side_tables(side)
+        E = np.exp(1j * np.multiply.outer(d, K))
+        P = coef.shape[0] - 1
+        dq = d[None, :] ** np.arange(P + 1)[:, None]
+        val = np.einsum("qn,nj,jq->n", dq, E, coef.T) if False else np.sum(dq * (coef @ E.T), axis=0)
+        for sigma, C, kap in closed:
+            mu = sigma * 2j * np.pi * kap[0] * d / s
+            Li = _polylogs_exp(mu, P)
+            pre = np.exp(1j * (kap[0] * beta / s + kap[1]) * d)
+            val = val + pre * np.sum((C @ dq) * Li, axis=0)
+        val = val / s
+        if side == "down":
+            val = val + self._nu * np.exp(-1j * self.reduced_frequency * d)
+        return val
+
+    # ------------------------------------------------------------------
+    def _build(self):
+        N = self.n_points
+        theta, t, wq, side_down = _quadrature(N)
+        z_i = 0.5 * (1 - np.cos(theta))
+        # z_i - z0 = (cos t - cos theta)/2, formed without cancellation
+        delta = np.sin(0.5 * (theta[:, None] + t)) * np.sin(0.5 * (theta[:, None] - t))
+        kr = np.empty(delta.shape, complex)
+        kr[side_down] = self._kernel_side(delta[side_down], "down") - self._P / delta[side_down]
+        up = ~side_down
+        kr[up] = self._kernel_side(delta[up], "up") - self._P / delta[up]
+        n = np.arange(N)
+        basis = np.cos(t[:, :, None] * n) * (0.5 * (1 + np.cos(t)))[:, :, None]
+        mat = np.einsum("iq,iqn->in", wq * kr, basis)
+        # exact Cauchy part: P * int (1+cos t) cos(nt) / (cos t - cos theta) dt
+        th = theta[:, None]
+        cau = np.sin(n * th) + 0.5 * np.sin((n + 1) * th) + 0.5 * np.sin(np.abs(n - 1) * th)
+        mat = mat + self._P * np.pi * cau / np.sin(th)
+        self._z = z_i
+        self._lu = scipy.linalg.lu_factor(mat)
+
+    def _transform(self, K):
+        """Matrix T with (T c)(K) = int_0^1 f e^{-iKz} dz for each K."""
+        K = np.atleast_1d(K)
+        N = self.n_points
+        zarg = 0.5 * K
+        p = np.arange(N + 1)
+        J = scipy.special.jv(p[None, :], zarg[:, None]) * (1j ** p)[None, :]
+        n = np.arange(N)
+        T = J[:, n] + 0.5 * J[:, n + 1] + 0.5 * J[:, np.abs(n - 1)]
+        T = 0.5 * np.pi * np.exp(-0.5j * K)[:, None] * T
+        return T[0] if T.shape[0] == 1 and np.ndim(K) == 1 and len(K) == 1 else T
+
+    # ------------------------------------------------------------------
+    def solve_upwash(self, upwash) -> np.ndarray:
+        """Loading coefficients for a required induced normal velocity w(z).
+
+        ``upwash`` is a callable of z (chord fraction) or an array of its values at
+        :attr:`collocation_points`, possibly with trailing columns.
+        """
+        w = upwash(self._z) if callable(upwash) else np.asarray(upwash, dtype=complex)
+        return scipy.linalg.lu_solve(self._lu, -np.asarray(w, dtype=complex))
+
+    @property
+    def collocation_points(self) -> np.ndarray:
+        return self._z.copy()
+
+    def upwash(self, excitation: str, axis: float = 0.0, r: int = 0) -> np.ndarray:
+        """Required induced normal velocity at the collocation points (see conventions)."""
+        z = self._z
+        lam = self.reduced_frequency
+        if excitation == "plunge":
+            return np.ones_like(z, dtype=complex)
+        if excitation == "pitch":
+            axis = _checks.finite("axis", axis)
+            return 1.0 + 1j * lam * (z - axis)
+        if excitation == "gust":
+            return -np.exp(-1j * lam * z)
+        if excitation in ("acoustic_up", "acoustic_down"):
+            side = excitation.split("_")[1]
+            mode = self.mode(int(r))[side]
+            om = lam + mode["K"]
+            if om == 0:
+                return np.zeros_like(z, dtype=complex)
+            return mode["L"] * np.exp(1j * mode["K"] * z) / om
+        raise ValueError(
+            "excitation must be one of 'plunge', 'pitch', 'gust', 'acoustic_up', 'acoustic_down', "
+            f"got {excitation!r}"
+        )
+
+    def response(self, excitation: str, axis: float = 0.0, r: int = 0) -> CascadeResponse:
+        """Solve for one excitation: 'plunge', 'pitch' (about ``axis``), 'gust',
+        'acoustic_up' or 'acoustic_down' (incident mode ``r``)."""
+        coeffs = self.solve_upwash(self.upwash(excitation, axis=axis, r=r))
+        return CascadeResponse(self, excitation, coeffs)
+
+
+@lru_cache(maxsize=32)
+def _quadrature(N):
+    """Collocation angles and graded Gauss-Legendre nodes on both sides of each."""
+    theta = (2 * np.arange(1, N + 1) - 1) * np.pi / (2 * N)
+    Q = N // 2 + 16
+    v, wv = np.polynomial.legendre.leggauss(Q)
+    v = 0.5 * (v + 1)
+    wv = 0.5 * wv
+    tau = v**3
+    dtau = 3 * v**2 * wv
+    th = theta[:, None]
+    t_lo = th * (1 - tau)          # [0, theta], nodes graded towards theta
+    w_lo = th * dtau
+    t_hi = th + (np.pi - th) * tau  # [theta, pi]
+    w_hi = (np.pi - th) * dtau
+    t = np.concatenate([t_lo, t_hi], axis=1)
+    w = np.concatenate([w_lo, w_hi], axis=1)
+    side_down = np.concatenate([np.ones_like(t_lo, bool), np.zeros_like(t_hi, bool)], axis=1)
+    for a in (theta, t, w, side_down):
+        a.setflags(write=False)
+    return theta, t, w, side_down

@@ -1,0 +1,217 @@
+"""Command line interface: ``rowcouple demo`` and ``rowcouple figures``.
+
+``python -m rowcouple`` runs the same :func:`main`.
+
+* ``rowcouple demo`` prints the LINSUB-style 5 x 5 coefficient table of the
+  isolated rotor of Buffum's configuration I (s/c = 1/1.4, stagger 60 deg,
+  M = 0.8, reduced frequency 1, inter-blade phase angle 90 deg) and the
+  inter-blade phase angles at which an acoustic mode is resonant.
+* ``rowcouple figures --out DIR`` writes the paper's figures into ``DIR``.
+
+Physics modules are imported inside the commands, so ``rowcouple --help`` works
+without importing numpy, scipy or matplotlib.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+PROG = "rowcouple"
+
+# Configuration I, isolated rotor (Buffum 1995).
+CONFIG_I_ROTOR = {
+    "space_chord": 1.0 / 1.4,
+    "stagger_deg": 60.0,
+    "mach": 0.8,
+    "reduced_frequency": 1.0,
+    "ibpa_deg": 90.0,
+}
+
+# Rows of the table are the responses, columns the excitations.
+ROW_LABELS = ("force", "moment", "wake", "up wave", "down wave")
+COLUMN_LABELS = ("bending", "torsion", "wake", "wave up", "wave down")
+
+
+class CommandError(Exception):
+    """A failure to report as one line, with a given exit code."""
+
+    def __init__(self, message: str, code: int = 1):
+        super().__init__(message)
+        self.code = code
+
+
+def _format_number(z) -> str:
+    """Format a real or complex number with 5 significant digits."""
+    z = complex(z)
+    if z.imag == 0.0:
+        return f"{z.real:.5g}"
+    return f"{z.real:.5g}{z.imag:+.5g}j"
+
+
+def format_table(table) -> str:
+    """Lay out a 5 x 5 coefficient table with the LINSUB row and column labels.
+
+    Parameters
+    ----------
+    table : array_like, shape (5, 5)
+        Coefficients; rows are responses (force, moment, wake, up wave, down
+        wave), columns are excitations (bending, torsion, wake, wave up, wave
+        down). Real or complex.
+
+    Returns
+    -------
+    str
+        The table, one line per row, every entry with 5 significant digits.
+    """
+    rows = [list(row) for row in table]
+    if len(rows) != len(ROW_LABELS) or any(len(r) != len(COLUMN_LABELS) for r in rows):
+        raise ValueError(
+            f"expected a {len(ROW_LABELS)}x{len(COLUMN_LABELS)} table, "
+            f"got {len(rows)} rows of lengths {[len(r) for r in rows]}"
+        )
+    cells = [[_format_number(z) for z in row] for row in rows]
+    width = max(len(c) for c in (*COLUMN_LABELS, *(c for row in cells for c in row)))
+    label_width = max(len(label) for label in ROW_LABELS)
+    lines = [" " * label_width + "".join(f"  {c:>{width}}" for c in COLUMN_LABELS)]
+    for label, row in zip(ROW_LABELS, cells):
+        lines.append(f"{label:<{label_width}}" + "".join(f"  {c:>{width}}" for c in row))
+    return "\n".join(lines)
+
+
+def run_demo(
+    space_chord: float,
+    stagger_deg: float,
+    mach: float,
+    reduced_frequency: float,
+    ibpa_deg: float,
+) -> int:
+    """Print the isolated-cascade table and the resonant inter-blade phase angles."""
+    try:
+        from rowcouple import linsub_table, resonant_ibpa_deg
+    except ImportError as exc:
+        raise CommandError(
+            f"the LINSUB cascade functions are not available in this version ({exc})"
+        ) from None
+
+    table = linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg)
+    resonant = resonant_ibpa_deg(space_chord, stagger_deg, mach, reduced_frequency)
+
+    print(
+        "Isolated flat-plate cascade (LINSUB): "
+        f"s/c = {space_chord:.5g}, stagger = {stagger_deg:.5g} deg, "
+        f"M = {mach:.5g}, lambda = {reduced_frequency:.5g}, "
+        f"IBPA = {ibpa_deg:.5g} deg"
+    )
+    print(format_table(table))
+    angles = ", ".join(f"{a:.5g}" for a in _as_list(resonant))
+    print(f"Resonant IBPAs [deg]: {angles if angles else 'none'}")
+    return 0
+
+
+def _as_list(values) -> list:
+    try:
+        return [float(v) for v in values]
+    except TypeError:  # a single number
+        return [float(values)]
+
+
+def run_figures(out_dir: str) -> int:
+    """Write the paper's figures into ``out_dir``."""
+    try:
+        figures = importlib.import_module("rowcouple.figures")
+    except ModuleNotFoundError as exc:
+        if exc.name != "rowcouple.figures":
+            raise  # rowcouple.figures exists but one of its imports is missing
+        # Temporary fallback until rowcouple.figures is written.
+        print(
+            f"{PROG}: rowcouple.figures is not written yet, so no figures were "
+            f"written to {out_dir!r}; running 'rowcouple demo' instead.",
+            file=sys.stderr,
+        )
+        return run_demo(**CONFIG_I_ROTOR)
+    written = figures.write_all(out_dir)
+    if written is not None:
+        for path in written:
+            print(path)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description=(
+            "Blade row interaction effects on flutter and forced response "
+            "(Buffum 1995)."
+        ),
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    demo = sub.add_parser(
+        "demo",
+        help="print the isolated rotor's LINSUB table (configuration I)",
+        description=(
+            "Print the LINSUB-style 5x5 coefficient table of an isolated flat-plate "
+            "cascade and its resonant inter-blade phase angles. The defaults are the "
+            "rotor of configuration I."
+        ),
+    )
+    c = CONFIG_I_ROTOR
+    demo.add_argument("--space-chord", type=float, default=c["space_chord"],
+                      help="space/chord ratio s/c [-] (default: 1/1.4)")
+    demo.add_argument("--stagger", dest="stagger_deg", type=float,
+                      default=c["stagger_deg"], help="stagger angle [deg] (default: 60)")
+    demo.add_argument("--mach", type=float, default=c["mach"],
+                      help="relative inlet Mach number [-] (default: 0.8)")
+    demo.add_argument("--reduced-frequency", type=float, default=c["reduced_frequency"],
+                      help="reduced frequency lambda, based on chord [-] (default: 1)")
+    demo.add_argument("--ibpa", dest="ibpa_deg", type=float, default=c["ibpa_deg"],
+                      help="inter-blade phase angle [deg] (default: 90)")
+
+    fig = sub.add_parser(
+        "figures",
+        help="write the paper's figures",
+        description="Write the paper's figures into a directory.",
+    )
+    fig.add_argument("--out", default="figures", metavar="DIR",
+                     help="output directory (default: figures)")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``rowcouple`` command; return its exit code.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Arguments without the program name; ``sys.argv[1:]`` when omitted.
+
+    Returns
+    -------
+    int
+        0 on success, 2 for invalid input (reported as one ``rowcouple: error:``
+        line), 1 when a command cannot run.
+    """
+    args = build_parser().parse_args(argv)
+    try:
+        if args.command == "demo":
+            return run_demo(args.space_chord, args.stagger_deg, args.mach,
+                            args.reduced_frequency, args.ibpa_deg)
+        return run_figures(args.out)
+    except ValueError as exc:
+        _error(exc)
+        return 2
+    except CommandError as exc:
+        _error(exc)
+        return exc.code
+
+
+def _error(exc: Exception) -> None:
+    message = " ".join(str(exc).split())  # always a single line
+    print(f"{PROG}: error: {message}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
