@@ -116,25 +116,34 @@ def _polylogs_exp(mu, P):
         return out
     z = np.exp(mu)
     far = np.abs(z) < 0.5
+    orders = np.arange(2, P + 1)[:, None]
     if np.any(far):
         zf = z[far]
-        n = np.arange(1, 56)
-        zn = zf[:, None] ** n
-        for p in range(2, P + 1):
-            out[p][far] = zn @ (1.0 / n**p)
+        acc = np.zeros((P - 1, zf.size), complex)
+        for n in range(55, 0, -1):  # Horner in z; |z| < 1/2 so 2^-55 ~ 3e-17
+            acc = (acc + float(n) ** -orders) * zf
+        out[2:, far] = acc
     near = ~far
     if np.any(near):
         m = mu[near]
         m = m - 2j * np.pi * np.round(m.imag / (2 * np.pi))
+        kmax = 44  # |mu| <= ~3.3 < 2 pi: terms fall like (|mu|/2 pi)^k
+        c = _series_coefficients(P, kmax)
+        acc = np.repeat(c[:, kmax:kmax + 1], m.size, axis=1).astype(complex)
+        for k in range(kmax - 1, -1, -1):  # Horner in mu
+            acc = acc * m + c[:, k:k + 1]
         logm = np.log(-m)
-        kmax = 48
-        mk = m[None, :] ** np.arange(kmax + 1)[:, None] / scipy.special.factorial(np.arange(kmax + 1))[:, None]
-        for p in range(2, P + 1):
-            zeta = _zeta_table(p, kmax)
-            acc = zeta @ mk
-            acc = acc + mk[p - 1] * (_harmonic(p - 1) - logm)
-            out[p][near] = acc
+        fk = scipy.special.factorial(orders[:, 0] - 1)
+        harm = np.array([_harmonic(p - 1) for p in range(2, P + 1)])[:, None]
+        out[2:, near] = acc + m ** (orders - 1) / fk[:, None] * (harm - logm)
     return out
+
+
+@lru_cache(maxsize=None)
+def _series_coefficients(P, kmax):
+    """zeta(p - k)/k! for p = 2..P (rows), k = 0..kmax (columns)."""
+    fk = scipy.special.factorial(np.arange(kmax + 1))
+    return np.array([_zeta_table(p, kmax) / fk for p in range(2, P + 1)])
 
 
 @lru_cache(maxsize=None)
@@ -170,11 +179,12 @@ def default_points(mach: float, reduced_frequency: float) -> int:
     """Collocation points that give at least six significant digits.
 
     The loading oscillates on the scale of the upstream acoustic wavelength,
-    :math:`\\lambda/(1-M)`; the count grows linearly with it (see the
-    convergence study in the tests and notebook 03).
+    :math:`\lambda/(1-M)`; the count grows linearly with it. Measured (see
+    ``tests/test_cascade_convergence.py``): with this choice every table entry
+    agrees with N = 160 to better than 1e-6 of the largest entry.
     """
     scale = reduced_frequency / (1.0 - mach)
-    return int(min(240, max(24, 8 * int(np.ceil((16 + 1.6 * scale) / 8)))))
+    return int(min(320, max(16, 8 * int(np.ceil((16 + 1.1 * scale) / 8)))))
 
 
 # --------------------------------------------------------------------------
@@ -183,8 +193,7 @@ def default_points(mach: float, reduced_frequency: float) -> int:
 # --------------------------------------------------------------------------
 
 def _smul(a, b):
-    n = len(a)
-    return np.array([sum(a[i] * b[k - i] for i in range(k + 1)) for k in range(n)], dtype=complex)
+    return np.convolve(a, b)[: len(a)]
 
 
 def _sinv(a):
@@ -364,7 +373,7 @@ class FlatPlateCascade:
         self.n_points = int(n_points)
         if n_modes is None:
             s, lam, M = self.space_chord, self.reduced_frequency, self.mach
-            n_modes = 8 + int(np.ceil(3.0 * lam * s * (1 + M) / (2 * np.pi * (1 - M * M))))
+            n_modes = 8 + int(np.ceil(4.0 * lam * s * (1 + M) / (2 * np.pi * (1 - M * M))))
         self.n_modes = int(n_modes)
         self._check_resonance()
         self._setup_modes()
@@ -532,8 +541,7 @@ class FlatPlateCascade:
                 Sj = _smul(Sj, S)
                 fact *= q
             E[:, q] = (1j**q / fact) * Sj
-        AE = np.array([[sum(A[l] * E[k - l, q] for l in range(k + 1)) for q in range(P + 1)]
-                       for k in range(P + 1)])
+        AE = np.column_stack([np.convolve(A[:P + 1], E[:, q])[:P + 1] for q in range(P + 1)])
         h = sigma * self.space_chord / (2 * np.pi)
         b = sigma * self.beta / (2 * np.pi)
         C = np.zeros((P + 1, P + 1), complex)
@@ -642,7 +650,7 @@ class FlatPlateCascade:
 def _quadrature(N):
     """Collocation angles and graded Gauss-Legendre nodes on both sides of each."""
     theta = (2 * np.arange(1, N + 1) - 1) * np.pi / (2 * N)
-    Q = N // 2 + 16
+    Q = max(40, N // 2 + 24)  # measured: < 1e-8 change against Q = 120 (tests)
     v, wv = np.polynomial.legendre.leggauss(Q)
     v = 0.5 * (v + 1)
     wv = 0.5 * wv
