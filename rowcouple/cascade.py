@@ -176,7 +176,7 @@ def reduce_ibpa(beta_rad):
 
 
 def default_points(mach: float, reduced_frequency: float) -> int:
-    """Collocation points that give at least six significant digits.
+    r"""Collocation points that give at least six significant digits.
 
     The loading oscillates on the scale of the upstream acoustic wavelength,
     :math:`\lambda/(1-M)`; the count grows linearly with it. Measured (see
@@ -553,21 +553,36 @@ class FlatPlateCascade:
         return C, kap
 
     def _kernel_side(self, d, side):
+        return self._kernel_sides({side: np.asarray(d, dtype=float)})[side]
+
+    def _kernel_sides(self, parts):
+        """Kernel on each side; ``parts`` maps 'down'/'up' to arrays of d.
+
+        The polylogarithms of all sides and both signs of m are evaluated in one
+        vectorised call.
+        """
         s, beta = self.space_chord, self.beta
-        K, coef, closed = self._side_tables(side)
-        E = np.exp(1j * np.multiply.outer(d, K))
-        P = coef.shape[0] - 1
-        dq = d[None, :] ** np.arange(P + 1)[:, None]
-        val = np.einsum("qn,nj,jq->n", dq, E, coef.T) if False else np.sum(dq * (coef @ E.T), axis=0)
-        for sigma, C, kap in closed:
-            mu = sigma * 2j * np.pi * kap[0] * d / s
-            Li = _polylogs_exp(mu, P)
-            pre = np.exp(1j * (kap[0] * beta / s + kap[1]) * d)
-            val = val + pre * np.sum((C @ dq) * Li, axis=0)
-        val = val / s
-        if side == "down":
-            val = val + self._nu * np.exp(-1j * self.reduced_frequency * d)
-        return val
+        vals, mus, pres, weights = {}, [], [], []
+        for side, d in parts.items():
+            K, coef, closed = self._side_tables(side)
+            E = np.exp(1j * np.multiply.outer(d, K))
+            P = coef.shape[0] - 1
+            dq = d[None, :] ** np.arange(P + 1)[:, None]
+            vals[side] = np.sum(dq * (coef @ E.T), axis=0)
+            for sigma, C, kap in closed:
+                mus.append(sigma * 2j * np.pi * kap[0] * d / s)
+                pres.append((side, np.exp(1j * (kap[0] * beta / s + kap[1]) * d), C @ dq))
+        Li = _polylogs_exp(np.concatenate(mus), _TAIL_ORDER)
+        start = 0
+        for side, pre, w in pres:
+            n = pre.size
+            vals[side] = vals[side] + pre * np.sum(w * Li[:, start:start + n], axis=0)
+            start += n
+        for side, d in parts.items():
+            vals[side] = vals[side] / s
+            if side == "down":
+                vals[side] = vals[side] + self._nu * np.exp(-1j * self.reduced_frequency * d)
+        return vals
 
     # ------------------------------------------------------------------
     def _build(self):
@@ -577,9 +592,10 @@ class FlatPlateCascade:
         # z_i - z0 = (cos t - cos theta)/2, formed without cancellation
         delta = np.sin(0.5 * (theta[:, None] + t)) * np.sin(0.5 * (theta[:, None] - t))
         kr = np.empty(delta.shape, complex)
-        kr[side_down] = self._kernel_side(delta[side_down], "down") - self._P / delta[side_down]
         up = ~side_down
-        kr[up] = self._kernel_side(delta[up], "up") - self._P / delta[up]
+        k = self._kernel_sides({"down": delta[side_down], "up": delta[up]})
+        kr[side_down] = k["down"] - self._P / delta[side_down]
+        kr[up] = k["up"] - self._P / delta[up]
         n = np.arange(N)
         basis = np.cos(t[:, :, None] * n) * (0.5 * (1 + np.cos(t)))[:, :, None]
         mat = np.einsum("iq,iqn->in", wq * kr, basis)
