@@ -53,6 +53,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
+import scipy.linalg
 
 from . import _checks
 from .cascade import FlatPlateCascade, reduce_ibpa
@@ -255,7 +256,12 @@ def _solve(rows, kin) -> CoupledSystem:
             T[3 * (l - 1) + 1, 3 * l:3 * l + 3] = rs.scatter[1]
             src[3 * (l - 1) + 1, l] = rs.motion[1]
             src[3 * (l - 1) + 1, n + l] = rs.gust[1]
-    x = np.linalg.solve(np.eye(3 * n) - T, src)
+    if not np.any(T[1::3]):
+        # no acoustic waves kept: waves only run downstream and I - T is unit lower
+        # triangular; forward substitution keeps the upstream rows exactly unaffected
+        x = scipy.linalg.solve_triangular(np.eye(3 * n) - T, src, lower=True, unit_diagonal=True)
+    else:
+        x = np.linalg.solve(np.eye(3 * n) - T, src)
     inc = x.reshape(n, 3, 2 * n)
     moments = np.array([rs.moment_in @ inc[l] for l, rs in enumerate(rows)])
     iso_C = np.array([rs.moment_motion for rs in rows])
