@@ -49,9 +49,9 @@ theorem in k give the normal velocity induced on the reference chord as
 
 .. math::
     w(z) = -\int_0^1 f(z_0)\,\mathcal K(z - z_0)\,dz_0,\qquad
-    \mathcal K(\Delta) = \frac1s\sum_r
-    \begin{cases} A^+_r e^{iK^+_r\Delta} + \nu\, e^{-i\lambda\Delta} & \Delta>0\\
-                  A^-_r e^{iK^-_r\Delta} & \Delta<0\end{cases}
+    \mathcal K(\Delta) =
+    \begin{cases} \frac1s\sum_r A^+_r e^{iK^+_r\Delta} + \nu\, e^{-i\lambda\Delta} & \Delta>0\\
+                  \frac1s\sum_r A^-_r e^{iK^-_r\Delta} & \Delta<0\end{cases}
 
 with :math:`K, L` the wavenumber components along and normal to the chord of the
 downstream (+) or upstream (−) acoustic root, :math:`\Omega = \lambda + K`,
@@ -60,10 +60,10 @@ downstream (+) or upstream (−) acoustic root, :math:`\Omega = \lambda + K`,
 [\cosh(\lambda s\cos\xi) - \cos(\lambda s\sin\xi + \beta)]` the exactly summed
 vortical (wake) residues. Each mode's term is exact; the modes with
 :math:`|r| > R` are replaced by their large-|m| expansion to
-:math:`O(1/m^2)` (computed as a power series), summed in closed form with
-:math:`\sum z^n = z/(1-z)`, :math:`-\log(1-z)` and the dilogarithm, so the sum
-converges to :math:`O(R^{-3})` and carries the Cauchy and logarithmic
-singularities exactly.
+:math:`O(m^{-6})` (computed as a power series), summed in closed form with
+:math:`\sum z^n = z/(1-z)`, :math:`-\log(1-z)` and the polylogarithms
+:math:`\mathrm{Li}_p(z)`, :math:`p \le 6`, so the truncation error falls like
+:math:`R^{-7}` and the Cauchy and logarithmic singularities are carried exactly.
 
 The loading is :math:`f = \cot(\theta/2)\sum_{n<N} c_n\cos n\theta`,
 :math:`z = (1-\cos\theta)/2` (square-root edge singularity, Kutta condition at
@@ -178,8 +178,9 @@ def reduce_ibpa(beta_rad):
 def default_points(mach: float, reduced_frequency: float) -> int:
     r"""Collocation points that give at least six significant digits.
 
-    The loading oscillates on the scale of the upstream acoustic wavelength,
-    :math:`\lambda/(1-M)`; the count grows linearly with it. Measured (see
+    The loading oscillates along the chord with the wavenumbers of the
+    convected wake (λ) and of the upstream-running acoustic wave (about
+    λM/(1-M)); the count grows linearly with their sum λ/(1-M). Measured (see
     ``tests/test_cascade_convergence.py``): with this choice every table entry
     agrees with N = 160 to better than 1e-6 of the largest entry.
     """
@@ -317,6 +318,14 @@ class CascadeResponse:
         return out
 
 
+def _whole(name, value, lowest):
+    """An integer parameter >= ``lowest`` (NaN, inf and fractions rejected)."""
+    x = _checks.finite(name, value)
+    if x != int(x) or x < lowest:
+        raise ValueError(f"{name} must be an integer >= {lowest}, got {value!r}")
+    return int(x)
+
+
 def _side(direction: str) -> str:
     if direction not in ("up", "down"):
         raise ValueError(f"direction must be 'up' or 'down', got {direction!r}")
@@ -336,7 +345,11 @@ class FlatPlateCascade:
     mach : float
         Relative inlet Mach number, 0 <= M < 1, [-].
     reduced_frequency : float
-        Chord-based reduced frequency λ = ωc/V >= 0, [-]; 0 is the steady case.
+        Chord-based reduced frequency λ = ωc/V >= 0, [-]. λ = 0 is the limit
+        λ → 0+ of the unsteady theory (the steady flow reached from rest): at
+        β = 0 with stagger and M > 0 it keeps the uniform disturbance carried
+        upstream by the m = 0 acoustic wave, so it differs from a steady
+        cascade computed with the inlet flow held fixed.
     ibpa_deg : float
         Interblade phase angle β, [deg]; blade n carries phase nβ.
     n_points : int, optional
@@ -353,8 +366,8 @@ class FlatPlateCascade:
     Examples
     --------
     >>> cas = FlatPlateCascade(1.0, 0.0, 0.0, 0.0, 0.0)
-    >>> round(cas.response("plunge").lift.real, 4)
-    -2.8473
+    >>> round(cas.response("plunge").lift.real, 4)  # Weinig: -0.9568
+    -0.9568
     """
 
     def __init__(self, space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
@@ -368,13 +381,11 @@ class FlatPlateCascade:
         self.beta = float(reduce_ibpa(np.radians(self.ibpa_deg)))
         if n_points is None:
             n_points = default_points(self.mach, self.reduced_frequency)
-        if int(n_points) != n_points or n_points < 4:
-            raise ValueError(f"n_points must be an integer >= 4, got {n_points!r}")
-        self.n_points = int(n_points)
+        self.n_points = _whole("n_points", n_points, 4)
         if n_modes is None:
             s, lam, M = self.space_chord, self.reduced_frequency, self.mach
             n_modes = 8 + int(np.ceil(4.0 * lam * s * (1 + M) / (2 * np.pi * (1 - M * M))))
-        self.n_modes = int(n_modes)
+        self.n_modes = _whole("n_modes", n_modes, 0)
         self._check_resonance()
         self._setup_modes()
         self._build()
@@ -468,11 +479,13 @@ class FlatPlateCascade:
         lam, xi = self.reduced_frequency, self.stagger
         a = lam * s * np.cos(xi)
         b = lam * s * np.sin(xi) + beta
-        den = 2.0 * np.sinh(0.5 * a) ** 2 + 2.0 * np.sin(0.5 * b) ** 2
+        # nu = (lam/2) sinh a / (cosh a - cos b), written without overflow
+        e = np.exp(-a)
+        den = np.expm1(-a) ** 2 + 4.0 * e * np.sin(0.5 * b) ** 2
         if den == 0.0:
             self._nu = np.cos(xi) / s  # steady, beta = 0: limit lambda -> 0
         else:
-            self._nu = 0.5 * lam * np.sinh(a) / den
+            self._nu = -0.5 * lam * np.expm1(-2.0 * a) / den
         self._tails = {}
         for side in ("down", "up"):
             for sigma in (1.0, -1.0):

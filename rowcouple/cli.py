@@ -119,19 +119,8 @@ def _as_list(values) -> list:
 
 
 def run_figures(out_dir: str) -> int:
-    """Write the paper's figures into ``out_dir``."""
-    try:
-        figures = importlib.import_module("rowcouple.figures")
-    except ModuleNotFoundError as exc:
-        if exc.name != "rowcouple.figures":
-            raise  # rowcouple.figures exists but one of its imports is missing
-        # Temporary fallback until rowcouple.figures is written.
-        print(
-            f"{PROG}: rowcouple.figures is not written yet, so no figures were "
-            f"written to {out_dir!r}; running 'rowcouple demo' instead.",
-            file=sys.stderr,
-        )
-        return run_demo(**CONFIG_I_ROTOR)
+    """Write the paper's figures, their data and the claims table into ``out_dir``."""
+    figures = importlib.import_module("rowcouple.figures")
     written = figures.write_all(out_dir)
     if written is not None:
         for path in written:

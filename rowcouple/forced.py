@@ -1,0 +1,340 @@
+r"""Forced response of the configuration-II stator to the wakes of rotor 1, Eq. (7).
+
+The excitation
+--------------
+Rotor 1's wakes are steady in its own frame and repeat every blade spacing
+:math:`s_r`, so their harmonics have :math:`m = 2\pi n/s_r` at zero frequency in
+that frame. The first harmonic, :math:`m_g = 2\pi/s_r`, reaches the stator
+(frame speed 0) at, by Eq. (10),
+
+.. math:: \omega_s = 0 + m_g (U_s - U_r) = m_g |U_r|,\qquad
+          \bar\omega_s = \frac{\omega_s c_s}{V_s} = \frac{2\pi\sigma_r |U_r|}{M_s}
+          = \frac{2\pi \cdot 1.5 \cdot 0.6928}{0.4} = 16.32 .
+
+From blade to blade of the stator the gust phase is :math:`m_g s_s =
+2\pi\sigma_r/\sigma_s = 415.4^\circ`, i.e. the stator IBPA is
+:math:`\beta_s = 55.4^\circ` with mode index r = 1 (Eq. (15)). In the stator frame
+the stream is axial (:math:`M_y = 0`), so a wave of tangential wavenumber m is
+cut on (Eq. (14)) when :math:`|m| < \omega_s/\sqrt{1 - M_x^2} = 7.12`: the gust's own
+wavenumber :math:`m_g = 9.42` is cut off. The stator's response radiates in all
+its modes :math:`m_g + 2\pi r'/s_s`; the r = 0 mode of :math:`\beta_s`,
+
+.. math:: m' = m_g - \frac{2\pi}{s_s} = 2\pi(\sigma_r - \sigma_s) = 1.257,\qquad
+          m' s_s = 55.4^\circ ,
+
+is cut on, and it is the wave that couples the rows (:func:`wake_excitation`).
+Rotor 1 and rotor 3 see it at :math:`\omega_r = \omega_s + m'(U_r - 0) =
+2\pi\sigma_s|U_r|`, the stator-passing frequency (reduced frequency 7.07), with
+IBPA :math:`m' s_r = 48^\circ`.
+
+Two waves are left out, as in the paper. The mode :math:`m' - 2\pi/s_s = -6.91`
+(stator IBPA :math:`55.4^\circ - 360^\circ`) is cut on as well, but the paper's
+model follows one tangential wavenumber. And the incident harmonic itself,
+convected through the stator, reaches rotor 3 at frequency
+:math:`\omega_s + m_g(U_r - 0) = 0` in rotor 3's frame (the rotors co-rotate): a
+frozen pattern that exerts no unsteady force.
+
+The equations
+-------------
+With the gust of upwash :math:`w/V` acting on the stator (row 2 of the paper,
+index 1 here) and :math:`(CG)_{l2}` from
+:func:`rowcouple.coupling.couple` at :math:`m'`:
+
+* isolated (NC): :math:`(S_2 + \hat C_2)\alpha_2 = -(w/V)\,\widehat{CG}_2`;
+* AC: :math:`(S_2 + C_{22})\alpha_2 = -(w/V)\,(CG)_{22}` (neighbours rigid);
+* DC: :math:`A x = B`, :math:`B_l = -(w/V)\,(CG)_{l2}` (Eqs. (6)-(8)).
+
+The excitation frequency is fixed and real; the natural frequency is swept
+through :math:`\omega_2/\omega_{u2}` (all rows' natural frequencies in the
+tables' ratios). Fig. 9 plots :math:`|\alpha_2|/|\alpha_{2,\mathrm{isolated}}|`
+at each ratio. The *peak ratio* of Fig. 10 is defined here as
+
+.. math:: \frac{\max_{\omega_2/\omega_{u2}} |\alpha_2|}
+               {\max_{\omega_2/\omega_{u2}} |\alpha_{2,\mathrm{isolated}}|},
+
+the natural reading of "peak stator forced response" (each maximum at its own
+resonance). For NC and AC the maximum over real :math:`\gamma = (\omega_u/\omega)^2`
+is in closed form (:func:`single_row_peak`); for DC it is found numerically.
+
+Examples
+--------
+>>> from rowcouple.configurations import configuration_II
+>>> exc = wake_excitation(configuration_II())
+>>> round(exc.reduced_frequency, 2), round(exc.stator_ibpa_deg, 1)
+(16.32, 55.4)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.optimize
+
+from . import _checks
+from . import aeroelastic as ae
+from .coupling import CoupledSystem, couple
+from .rows import RowSystem
+from .stability import row_structure, signed_hysteresis
+
+__all__ = [
+    "WakeExcitation",
+    "ForcedResponse",
+    "wake_excitation",
+    "single_row_peak",
+    "forced_response",
+    "peak_ratio",
+    "peak_ratio_vs_gap",
+]
+
+#: Row indices in configuration II: rotor 1, stator, rotor 3.
+ROTOR, STATOR = 0, 1
+
+
+@dataclass(frozen=True)
+class WakeExcitation:
+    r"""The wake harmonic of rotor 1 and the wave that couples the rows.
+
+    Attributes
+    ----------
+    harmonic_wavenumber : float
+        :math:`m_g = 2\pi n/s_r`, [1/c_ref].
+    frequency : float
+        Stator-frame frequency :math:`\omega_s = m_g (U_s - U_r)`, [a/c_ref].
+    reduced_frequency : float
+        :math:`\bar\omega_s = \omega_s c_s / V_s`, [-] (16.32 for Table 2).
+    coupling_wavenumber : float
+        :math:`m' = m_g - 2\pi/s_s`, [1/c_ref]: the stator's r = 0 mode.
+    stator_ibpa_deg : float
+        :math:`m' s_s`, the stator IBPA, [deg] (55.4).
+    harmonic_cut_on, coupling_cut_on : bool
+        Eq. (14) for :math:`m_g` and :math:`m'`.
+    harmonic_frequency_rotor3 : float
+        Frequency of the :math:`m_g` harmonic in rotor 3's frame, [a/c_ref]
+        (zero when the rotors co-rotate: no unsteady force).
+    coupled : CoupledSystem
+        ``couple(system, stator, reduced_frequency, m=coupling_wavenumber)``.
+    """
+
+    harmonic_wavenumber: float
+    frequency: float
+    reduced_frequency: float
+    coupling_wavenumber: float
+    stator_ibpa_deg: float
+    harmonic_cut_on: bool
+    coupling_cut_on: bool
+    harmonic_frequency_rotor3: float
+    coupled: CoupledSystem
+
+
+def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = ROTOR,
+                    stator: int = STATOR, **couple_options) -> WakeExcitation:
+    r"""Wake harmonic ``harmonic`` of row ``source`` forcing row ``stator``.
+
+    Parameters
+    ----------
+    system : RowSystem
+        Configuration II (or any system with a wake source upstream of the row forced).
+    harmonic : int, optional
+        Wake harmonic n (1 = blade-passing), [-].
+    source, stator : int, optional
+        Indices of the wake-shedding row and of the row whose response is wanted.
+    **couple_options
+        Passed to :func:`rowcouple.coupling.couple`.
+
+    Returns
+    -------
+    WakeExcitation
+    """
+    if not isinstance(system, RowSystem):
+        system = RowSystem(tuple(system))
+    if isinstance(harmonic, bool) or int(harmonic) != harmonic or harmonic < 1:
+        raise ValueError(f"harmonic must be a positive integer, got {harmonic!r}")
+    src, st = system[source], system[stator]
+    m_g = 2.0 * np.pi * harmonic / src.spacing
+    omega = m_g * (st.blade_mach - src.blade_mach)                      # Eq. (10), source frame at 0
+    if omega <= 0.0:
+        raise ValueError(f"the wake harmonic reaches {st.label(stator)} at frequency {omega!r} <= 0; "
+                         "the forced row must move relative to the wake source")
+    lam = omega * st.chord / st.relative_speed
+    m_c = m_g - 2.0 * np.pi / st.spacing * np.round(m_g * st.spacing / (2.0 * np.pi))
+    cs = couple(system, stator, lam, m=m_c, **couple_options)
+    from .kinematics import wave_kinematics
+    cut_g = bool(np.ravel(wave_kinematics(system, stator, lam, m=m_g).cut_on[stator])[0])
+    cut_c = bool(np.ravel(cs.kinematics.cut_on[stator])[0])
+    last = system[len(system) - 1]
+    omega_3 = omega + m_g * (last.blade_mach - st.blade_mach)
+    return WakeExcitation(float(m_g), float(omega), float(lam), float(m_c),
+                          float(np.degrees(m_c * st.spacing)), cut_g, cut_c, float(omega_3), cs)
+
+
+def single_row_peak(coefficient, forcing, reduced_frequency, radius_of_gyration, mass_ratio, damping):
+    r"""Maximum over the natural frequency of :math:`|\alpha| = |B/(S + C)|`.
+
+    With :math:`a = P + C` and :math:`b = P(1 + 2ig)`, :math:`S + C = a - \gamma b` is a
+    straight line in the complex plane as the real :math:`\gamma = (\omega_u/\omega)^2`
+    varies; its point nearest the origin is at :math:`\gamma^* = \mathrm{Re}(a\bar b)/|b|^2`,
+    where :math:`|S + C| = |\mathrm{Im}(a\bar b)|/|b|`.
+
+    Returns
+    -------
+    peak : float
+        :math:`\max|\alpha|`, [rad per unit forcing].
+    frequency_ratio : float
+        :math:`\omega/\omega_u = 1/\sqrt{\gamma^*}` at the peak, [-].
+    """
+    p = float(ae.inertia_parameter(reduced_frequency, radius_of_gyration, mass_ratio))
+    a = p + complex(coefficient)
+    b = p * (1.0 + 2j * damping)
+    gam = (a * np.conj(b)).real / abs(b) ** 2
+    if gam <= 0.0:
+        raise ValueError("no resonance at positive natural frequency (gamma* <= 0)")
+    dist = abs((a * np.conj(b)).imag) / abs(b)
+    return abs(complex(forcing)) / dist, 1.0 / np.sqrt(gam)
+
+
+@dataclass(frozen=True)
+class ForcedResponse:
+    r"""Forced response of the stator over a sweep of :math:`\omega_2/\omega_{u2}`.
+
+    Attributes
+    ----------
+    frequency_ratio : ndarray, (K,)
+        :math:`\omega_2/\omega_{u2}`, [-].
+    isolated, ac : ndarray of complex, (K,)
+        :math:`\alpha_2` of the isolated stator and with rigid neighbours, [rad per unit w/V].
+    dc : ndarray of complex, (K, n)
+        :math:`\alpha_l` of every row with all rows flexible, [rad per unit w/V].
+    ratio_ac, ratio_dc : ndarray, (K,)
+        :math:`|\alpha_2|/|\alpha_{2,\mathrm{isolated}}|`, [-] (Fig. 9).
+    excitation : WakeExcitation
+    """
+
+    frequency_ratio: np.ndarray
+    isolated: np.ndarray
+    ac: np.ndarray
+    dc: np.ndarray
+    ratio_ac: np.ndarray
+    ratio_dc: np.ndarray
+    excitation: WakeExcitation
+
+
+def _dc_problem(system, exc, upwash, stator):
+    """(C', B', lam, d, r, mu, g, nu) for the DC solve, rows at negative frequency signed."""
+    cs = exc.coupled
+    kin = cs.kinematics
+    n = len(system)
+    omega = np.ravel(kin.omega).reshape(n)
+    lam = np.ravel(kin.reduced_frequency).reshape(n)
+    d = omega / omega[stator] - 1.0
+    d[stator] = 0.0
+    r, mu, g, nu = row_structure(system)
+    w = np.zeros(n, complex)
+    w[stator] = upwash
+    b = ae.gust_forcing(cs.CG, w)                                       # Eq. (8c)
+    c, scale = signed_hysteresis(cs.C, lam, r, mu, g)
+    return c, b * scale, lam, d, r, mu, g, nu
+
+
+def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitation=None,
+                    stator: int = STATOR, **couple_options) -> ForcedResponse:
+    r"""Isolated, AC and DC response of the stator over :math:`\omega_2/\omega_{u2}`.
+
+    Parameters
+    ----------
+    system : RowSystem
+        Configuration II.
+    frequency_ratio : array_like
+        :math:`\omega_2/\omega_{u2} > 0`, [-].
+    upwash : complex, optional
+        Gust upwash :math:`w/V` on the stator, [-] (ratios do not depend on it).
+    excitation : WakeExcitation, optional
+        Precomputed :func:`wake_excitation` of ``system``.
+    stator : int, optional
+        Index of the forced row.
+
+    Returns
+    -------
+    ForcedResponse
+    """
+    if not isinstance(system, RowSystem):
+        system = RowSystem(tuple(system))
+    x = np.atleast_1d(_checks.finite_array("frequency_ratio", frequency_ratio))
+    exc = wake_excitation(system, stator=stator, **couple_options) if excitation is None else excitation
+    cs = exc.coupled
+    row = system[stator]
+    args = (exc.reduced_frequency, row.radius_gyration, row.mass_ratio, row.damping)
+    iso = ae.isolated_response(x, cs.C_isolated[stator], cs.CG_isolated[stator], upwash, *args)
+    ac = ae.aerodynamic_coupling_response(x, cs.C[stator, stator], -upwash * cs.CG[stator, stator],
+                                          *args)
+    c, b, lam, d, r, mu, g, nu = _dc_problem(system, exc, upwash, stator)
+    dc = ae.dynamic_coupling_response(x, c, b, lam, r, mu, g, reference_row=stator,
+                                      frequency_shift=d, natural_frequency=nu)
+    return ForcedResponse(x, iso, ac, dc, np.abs(ac) / np.abs(iso), np.abs(dc[:, stator]) / np.abs(iso),
+                          exc)
+
+
+def _dc_peak(system, exc, stator, guess, upwash=1.0):
+    """Maximum of |alpha_stator| (DC) near ``guess``: grid, then bounded refinement."""
+    c, b, lam, d, r, mu, g, nu = _dc_problem(system, exc, upwash, stator)
+
+    def amp(x):
+        x = np.atleast_1d(x)
+        a = ae.dynamic_coupling_response(x, c, b, lam, r, mu, g, reference_row=stator,
+                                         frequency_shift=d, natural_frequency=nu)
+        return np.abs(a[:, stator])
+
+    width = 20.0 * max(system[stator].damping, 1e-3)
+    xs = guess * (1.0 + np.linspace(-width, width, 801))
+    ys = amp(xs)
+    k = int(np.argmax(ys))
+    lo, hi = xs[max(k - 1, 0)], xs[min(k + 1, len(xs) - 1)]
+    res = scipy.optimize.minimize_scalar(lambda x: -amp(x)[0], bounds=(lo, hi), method="bounded",
+                                         options={"xatol": 1e-12 * guess})
+    return max(float(-res.fun), float(ys[k])), float(res.x)
+
+
+def peak_ratio(system: RowSystem, *, stator: int = STATOR, excitation=None, **couple_options):
+    r"""Peak stator response over the natural-frequency sweep, coupled over isolated.
+
+    Returns
+    -------
+    dict
+        ``{"AC": ratio, "DC": ratio, "NC_peak": (amplitude, ratio at peak),
+        "AC_peak": ..., "DC_peak": ...}``; ratios as defined in the module docstring.
+    """
+    if not isinstance(system, RowSystem):
+        system = RowSystem(tuple(system))
+    exc = wake_excitation(system, stator=stator, **couple_options) if excitation is None else excitation
+    cs = exc.coupled
+    row = system[stator]
+    args = (exc.reduced_frequency, row.radius_gyration, row.mass_ratio, row.damping)
+    nc = single_row_peak(cs.C_isolated[stator], cs.CG_isolated[stator], *args)
+    ac = single_row_peak(cs.C[stator, stator], cs.CG[stator, stator], *args)
+    dc = _dc_peak(system, exc, stator, ac[1])
+    return {"AC": ac[0] / nc[0], "DC": dc[0] / nc[0], "NC_peak": nc, "AC_peak": ac, "DC_peak": dc}
+
+
+def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, **couple_options):
+    r"""Fig. 10: peak ratio (AC and DC) against the rotor-1/stator gap of configuration II.
+
+    Parameters
+    ----------
+    gaps : array_like
+        Upstream gap, [chord], 0..1 (rotors fixed; :func:`configuration_II`).
+    rotor_solidity : float, optional
+        Solidity of both rotors, [-].
+
+    Returns
+    -------
+    dict of ndarray
+        ``{"gap": gaps, "AC": ratios, "DC": ratios}``.
+    """
+    from .configurations import configuration_II
+
+    gaps = np.atleast_1d(_checks.finite_array("gaps", gaps))
+    ac, dc = np.empty(len(gaps)), np.empty(len(gaps))
+    for k, gap in enumerate(gaps):
+        res = peak_ratio(configuration_II(float(gap), rotor_solidity), **couple_options)
+        ac[k], dc[k] = res["AC"], res["DC"]
+    return {"gap": gaps, "AC": ac, "DC": dc}

@@ -1,0 +1,630 @@
+r"""Flutter of one blade row in a row system, swept over interblade phase angle.
+
+These are the system-level drivers of the paper's three stability solutions for
+row *j* of a :class:`~rowcouple.rows.RowSystem`, at a chosen real reduced
+frequency :math:`\lambda_j = \mathrm{Re}(\bar\omega_j)` and an array of IBPAs
+:math:`\beta_j`:
+
+* **NC** (:func:`nc_roots`), the isolated row, Eq. (24):
+  :math:`S_j + \hat C_j = 0` with ``CoupledSystem.C_isolated[j]``;
+* **AC** (:func:`ac_roots`), aerodynamic coupling with rigid neighbours,
+  Eq. (23): :math:`S_j + C_{jj} = 0` with ``CoupledSystem.C[j, j]``;
+* **DC** (:func:`dc_roots`), dynamic coupling, Eq. (9): :math:`\det A = 0`,
+  :math:`A = \mathrm{diag}(S_l) + C`, all n roots with their mode shapes.
+
+For every :math:`\beta_j` one wave is followed through the system,
+:math:`m = \beta_j/s_j` (Eq. (15), r = 0 for row j), and
+:func:`rowcouple.coupling.couple` gives the influence coefficients (isolated-row
+coefficients are cached there, so gap sweeps are cheap). Each row *l* then
+vibrates at its own frame frequency, Eq. (10),
+:math:`\omega_l = \omega_j + m(U_l - U_j)`, with the reduced frequency of
+Eq. (11); the aeroelastic solver receives :math:`\lambda_l` and the real shift
+:math:`d_l = \omega_l/\omega_j - 1`. Structural data come from each
+:class:`~rowcouple.rows.BladeRow`: ``radius_gyration`` :math:`r_l`,
+``mass_ratio`` :math:`\mu_l`, ``damping`` :math:`g_l` and ``frequency_ratio``
+:math:`\omega_{ul}/\omega_{u,\mathrm{ref}}`.
+
+Roots are reported as Eq. (13), :math:`i\omega_j/\omega_{uj}`: the row flutters
+when the real part is positive, and the imaginary part is the ratio of the
+oscillation frequency to the natural frequency of row *j*.
+
+Subresonant :math:`\beta_j` in the DC solution
+----------------------------------------------
+Below resonance the paper's model drops the (decaying) acoustic waves, so no
+wave runs upstream. The vorticity wave still convects downstream: :math:`C_{kl}`
+is nonzero only for k >= l, the matrix *A* is lower triangular and
+:math:`\det A = \prod_l (S_l + C_{ll})` with :math:`C_{ll} = \hat C_l` (nothing
+returns to a row). The n DC roots are then exactly each row's own isolated (NC)
+root at its own frame frequency, expressed in row *j*'s frequency
+(:func:`reference_frame_root`). The mode shape of row l's root is not pure: the
+rows downstream of l are driven by its wake (one-way forced response), the rows
+upstream of l do not move. ``DCRoots.coupling`` records which case applies.
+
+Rows at negative or zero frame frequency
+----------------------------------------
+Eq. (10) can make :math:`\omega_l` negative or zero for a row other than *j*
+(configuration II: the rotors for stator IBPAs above 25.4 deg at
+:math:`\lambda = 1`).
+
+* **Negative**: the aerodynamic coefficients are correct (the coupling module
+  solves at :math:`(-\lambda, -\beta)` and conjugates, the flow equations being
+  real) and the aeroelastic module accepts :math:`\lambda_l < 0` with the sign
+  of :math:`1 + d_l`. The hysteretic damping term of Eq. (1), however, is
+  :math:`(1 + 2ig\,\mathrm{sgn}\,\omega)` for a real motion: a motion
+  :math:`\alpha e^{i\omega t}` with :math:`\omega < 0` is the conjugate of one at
+  :math:`|\omega|`, and the formal :math:`(1 + 2ig)` would feed energy *in* at
+  the rate the structure should dissipate it (an uncoupled row at
+  :math:`-\omega_u` would flutter with :math:`\mathrm{Re}\,(i\omega/\omega_u) = +g`).
+  With ``hysteresis="signed"`` (the default) such a row's equation is solved
+  with :math:`1 - 2ig_l`: since :mod:`rowcouple.aeroelastic` takes
+  :math:`g \ge 0` only, row l of *A* is multiplied by
+  :math:`\kappa_l = (1+2ig_l)/(1-2ig_l)`, i.e. the solver is given
+  :math:`C'_{lk} = \kappa_l C_{lk}` and :math:`C'_{ll} = \kappa_l C_{ll} +
+  (\kappa_l - 1)P_l` (:math:`P_l = (\pi/16)\lambda_l^2 r_l^2\mu_l`). That row
+  scaling changes neither the roots nor the mode shapes of the intended
+  equations. ``hysteresis="formal"`` uses :math:`(1 + 2ig)` everywhere, as the
+  paper's equations read literally.
+* **Zero** (to :data:`ZERO_FREQUENCY`): the row sees a frozen pattern; its
+  structural term stays finite (a static deflection) but the frequency-ratio
+  iteration and Eq. (12) are singular there. That IBPA is skipped for DC and the
+  reason recorded in ``DCRoots.reason``; NC and AC (row j only) are unaffected.
+
+Examples
+--------
+>>> from rowcouple.configurations import configuration_I
+>>> nc = nc_roots(configuration_I(), 1, 1.0, [0.0, 90.0])
+>>> bool(nc.stable.all())
+True
+"""
+
+from __future__ import annotations
+
+import operator
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import _checks
+from . import aeroelastic as ae
+from .coupling import couple
+from .rows import RowSystem
+
+__all__ = [
+    "ZERO_FREQUENCY",
+    "SingleRowRoots",
+    "DCRoots",
+    "coupled_sweep",
+    "nc_roots",
+    "ac_roots",
+    "dc_roots",
+    "stability_sweep",
+    "reference_frame_root",
+    "row_structure",
+    "signed_hysteresis",
+]
+
+#: A row whose frame frequency satisfies :math:`|\omega_l| \le` this times
+#: :math:`|\omega_j|` counts as being at zero frequency (DC skipped), [-].
+ZERO_FREQUENCY = 1e-9
+
+_HYSTERESIS = ("signed", "formal")
+
+
+def _freeze(a):
+    a = np.array(a)
+    a.flags.writeable = False
+    return a
+
+
+def _row_index(system, j):
+    try:
+        j = operator.index(j)
+    except TypeError:
+        raise ValueError(f"j must be an integer row index, got {j!r}") from None
+    if not 0 <= j < len(system):
+        raise ValueError(f"j must satisfy 0 <= j <= {len(system) - 1}, got {j}")
+    return j
+
+
+def _betas(betas):
+    b = np.atleast_1d(_checks.finite_array("betas", betas))
+    if b.ndim != 1:
+        raise ValueError(f"betas must be a 1-d array of IBPAs in degrees, got shape {b.shape}")
+    return b
+
+
+def _check_hysteresis(hysteresis):
+    if hysteresis not in _HYSTERESIS:
+        raise ValueError(f"hysteresis must be one of {_HYSTERESIS}, got {hysteresis!r}")
+    return hysteresis
+
+
+def row_structure(system: RowSystem):
+    """Per-row structural arrays ``(r, mu, g, nu)`` of a system, shape (n,) each.
+
+    ``r`` radius of gyration, ``mu`` mass ratio, ``g`` damping and ``nu`` the natural
+    frequency over that of the reference row of the tables
+    (``BladeRow.frequency_ratio``).
+    """
+    r = np.array([row.radius_gyration for row in system])
+    mu = np.array([row.mass_ratio for row in system])
+    g = np.array([row.damping for row in system])
+    nu = np.array([row.frequency_ratio for row in system])
+    return r, mu, g, nu
+
+
+def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_options):
+    r"""One :class:`~rowcouple.coupling.CoupledSystem` per IBPA of row j.
+
+    Parameters
+    ----------
+    system : RowSystem
+    j : int
+        Row whose IBPA is swept (0 = most upstream).
+    reduced_frequency : float
+        :math:`\lambda_j = \mathrm{Re}(\bar\omega_j) > 0`, [-].
+    betas : array_like
+        IBPAs :math:`\beta_j` of row j, [deg].
+    **couple_options
+        Passed to :func:`rowcouple.coupling.couple` (``include_decaying``,
+        ``n_points``, ...).
+
+    Returns
+    -------
+    tuple of CoupledSystem
+    """
+    if not isinstance(system, RowSystem):
+        system = RowSystem(tuple(system))
+    j = _row_index(system, j)
+    lam = _checks.positive("reduced_frequency", reduced_frequency)
+    return tuple(couple(system, j, lam, ibpa_deg=float(b), **couple_options) for b in _betas(betas))
+
+
+@dataclass(frozen=True)
+class SingleRowRoots:
+    r"""NC (Eq. (24)) or AC (Eq. (23)) roots of row j over an IBPA sweep.
+
+    Attributes
+    ----------
+    solution : str
+        ``"NC"`` or ``"AC"``.
+    row : int
+        Index j of the row studied.
+    reduced_frequency : float
+        :math:`\lambda_j`, [-].
+    beta_deg : ndarray, (K,)
+        IBPA of row j, [deg].
+    cut_on : ndarray of bool, (K,)
+        Acoustic mode propagates (Eq. (14)); where False, AC equals NC exactly.
+    coefficient : ndarray of complex, (K,)
+        :math:`\hat C_j` (NC) or :math:`C_{jj}` (AC), per :math:`\rho V_j^2 c_j^2`, [-].
+    gamma : ndarray of complex, (K,)
+        :math:`\gamma_j = \omega_{uj}^2/\omega_j^2`, [-].
+    root : ndarray of complex, (K,)
+        :math:`i\omega_j/\omega_{uj}`, Eq. (13), [-]; ``root.real > 0`` is flutter.
+    stable : ndarray of bool, (K,)
+        ``root.real <= 0``.
+    frequency_ratio : ndarray, (K,)
+        ``root.imag`` = :math:`\mathrm{Re}(\omega_j)/\omega_{uj}`, [-].
+    """
+
+    solution: str
+    row: int
+    reduced_frequency: float
+    beta_deg: np.ndarray
+    cut_on: np.ndarray
+    coefficient: np.ndarray
+    gamma: np.ndarray
+    root: np.ndarray
+    stable: np.ndarray
+    frequency_ratio: np.ndarray
+
+    def least_stable(self):
+        """``(root, beta_deg)`` of the root with the largest real part."""
+        k = int(np.argmax(self.root.real))
+        return complex(self.root[k]), float(self.beta_deg[k])
+
+
+def _single_row(solution, system, j, reduced_frequency, betas, couplings, couple_options):
+    if not isinstance(system, RowSystem):
+        system = RowSystem(tuple(system))
+    j = _row_index(system, j)
+    lam = _checks.positive("reduced_frequency", reduced_frequency)
+    b = _betas(betas)
+    if couplings is None:
+        couplings = coupled_sweep(system, j, lam, b, **couple_options)
+    elif len(couplings) != len(b):
+        raise ValueError(f"couplings must hold one CoupledSystem per beta ({len(b)}), got {len(couplings)}")
+    if solution == "NC":
+        coef = np.array([cs.C_isolated[j] for cs in couplings])
+    else:
+        coef = np.array([cs.C[j, j] for cs in couplings])
+    row = system[j]
+    res = ae.RowRoots.from_gamma(ae.single_row_gamma(coef, lam, row.radius_gyration, row.mass_ratio,
+                                                     row.damping))
+    cut = np.array([bool(np.ravel(cs.kinematics.cut_on[j])[0]) for cs in couplings])
+    return SingleRowRoots(solution, j, lam, _freeze(b), _freeze(cut), _freeze(coef), res.gamma,
+                          res.root, res.stable, res.frequency_ratio)
+
+
+def nc_roots(system, j, reduced_frequency, betas, *, couplings=None, **couple_options):
+    r"""Isolated-row (NC) roots of row j, Eq. (24): :math:`S_j + \hat C_j = 0`.
+
+    .. math:: \gamma_j = \frac{1 + \hat C_j/P_j}{1 + 2ig_j},\qquad
+              \frac{i\omega_j}{\omega_{uj}} = \frac{i}{\sqrt{\gamma_j}}
+
+    Parameters
+    ----------
+    system : RowSystem
+    j : int
+        Row studied.
+    reduced_frequency : float
+        :math:`\lambda_j > 0`, [-].
+    betas : array_like
+        IBPAs of row j, [deg].
+    couplings : sequence of CoupledSystem, optional
+        Precomputed ``coupled_sweep(system, j, reduced_frequency, betas)``.
+    **couple_options
+        Passed to :func:`rowcouple.coupling.couple`.
+
+    Returns
+    -------
+    SingleRowRoots
+    """
+    return _single_row("NC", system, j, reduced_frequency, betas, couplings, couple_options)
+
+
+def ac_roots(system, j, reduced_frequency, betas, *, couplings=None, **couple_options):
+    r"""Aerodynamic-coupling (AC) roots of row j, Eq. (23): :math:`S_j + C_{jj} = 0`.
+
+    The neighbours are rigid; every reflection they cause is in :math:`C_{jj}`.
+    Same parameters and closed form as :func:`nc_roots`, with :math:`C_{jj}`
+    in place of :math:`\hat C_j`.
+
+    Returns
+    -------
+    SingleRowRoots
+    """
+    return _single_row("AC", system, j, reduced_frequency, betas, couplings, couple_options)
+
+
+@dataclass(frozen=True)
+class DCRoots:
+    r"""Dynamic-coupling (DC) roots, Eq. (9), of a row system over row j's IBPAs.
+
+    Axis K runs over the IBPAs, axis n over roots (sorted least stable first) or
+    rows. Entries of skipped IBPAs are NaN (``dominant_row`` -1).
+
+    Attributes
+    ----------
+    row : int
+        Reference row j (roots are in its frequency).
+    reduced_frequency : float
+        :math:`\lambda_j`, [-].
+    beta_deg : ndarray, (K,)
+        IBPA of row j, [deg].
+    cut_on : ndarray of bool, (K,)
+        Acoustic mode propagates (Eq. (14)).
+    coupling : tuple of str, (K,)
+        ``"acoustic+vorticity"`` (cut on: two-way coupling) or
+        ``"vorticity (one-way, downstream)"`` (subresonant: A lower triangular,
+        roots = the rows' own isolated roots; see the module docstring).
+    solved : ndarray of bool, (K,)
+        False where the IBPA was skipped; ``reason`` says why.
+    reason : tuple of str, (K,)
+        Empty where solved.
+    row_reduced_frequency : ndarray, (K, n)
+        :math:`\lambda_l` of every row, Eq. (11), [-] (negative: the row vibrates
+        at negative frequency in its frame).
+    frequency_shift : ndarray, (K, n)
+        :math:`d_l = \omega_l/\omega_j - 1`, Eq. (10), [-].
+    hysteresis : str
+        ``"signed"`` or ``"formal"`` damping for negative-frequency rows.
+    gamma, root : ndarray of complex, (K, n)
+        :math:`\gamma_j` and :math:`i\omega_j/\omega_{uj}` (Eq. (13)) of each root.
+    stable : ndarray of bool, (K, n)
+        ``root.real <= 0`` (False where not solved).
+    frequency_ratio : ndarray, (K, n)
+        ``root.imag``, [-].
+    eigenvector : ndarray of complex, (K, n, n)
+        Mode shape of each root (largest component exactly 1).
+    dominant_row : ndarray of int, (K, n)
+        Row with the largest mode-shape component of each root.
+    row_gammas : ndarray of complex, (K, n, n)
+        :math:`\gamma_l` of every row at each root (Eq. (12)).
+    iterations : ndarray of int, (K, n)
+        Frequency-ratio updates of the DC iteration.
+    """
+
+    row: int
+    reduced_frequency: float
+    beta_deg: np.ndarray
+    cut_on: np.ndarray
+    coupling: tuple
+    solved: np.ndarray
+    reason: tuple
+    row_reduced_frequency: np.ndarray
+    frequency_shift: np.ndarray
+    hysteresis: str
+    gamma: np.ndarray
+    root: np.ndarray
+    stable: np.ndarray
+    frequency_ratio: np.ndarray
+    eigenvector: np.ndarray
+    dominant_row: np.ndarray
+    row_gammas: np.ndarray
+    iterations: np.ndarray
+
+    @property
+    def n_rows(self) -> int:
+        return self.root.shape[-1]
+
+    def group(self, row: int) -> np.ndarray:
+        """Mask (K, n) of the roots whose mode shape is dominated by ``row``."""
+        return self.dominant_row == row
+
+    def least_stable(self, row=None):
+        """Least stable root per IBPA, optionally among roots dominated by ``row``.
+
+        Returns
+        -------
+        root : ndarray of complex, (K,)
+            NaN where the IBPA was skipped or no root is dominated by ``row``.
+        index : ndarray of int, (K,)
+            Root index on axis n (-1 where none).
+        """
+        ok = self.solved[:, None] & np.isfinite(self.root)
+        if row is not None:
+            ok &= self.group(row)
+        re = np.where(ok, self.root.real, -np.inf)
+        idx = np.argmax(re, axis=1)
+        has = ok.any(axis=1)
+        root = np.where(has, self.root[np.arange(len(idx)), idx], np.nan + 0j)
+        return root, np.where(has, idx, -1)
+
+    def off_dominant_fraction(self):
+        """Largest non-dominant mode-shape component of each root, (K, n), [-].
+
+        The mode shapes are scaled so the dominant component is 1; a small value
+        means that root belongs to one row (the rows are effectively decoupled).
+        """
+        mag = np.abs(self.eigenvector)
+        dom = self.dominant_row
+        mask = np.ones(mag.shape, bool)
+        k, r = np.nonzero(dom >= 0)
+        mask[k, r, dom[k, r]] = False
+        out = np.where(mask, mag, 0.0).max(axis=-1)
+        return np.where(dom >= 0, out, np.nan)
+
+
+def reference_frame_root(row_gamma, frequency_shift, natural_frequency_ratio=1.0):
+    r"""A row's own root expressed in the reference row's frequency.
+
+    Row l oscillates with :math:`\gamma_l = \omega_{ul}^2/\omega_l^2`; its real
+    frame frequency is :math:`(1 + d_l)\,\mathrm{Re}(\omega_j)` and its imaginary
+    part equals that of :math:`\omega_j` (Eq. (10)). With
+    :math:`t = \mathrm{Im}\,\omega/\mathrm{Re}\,\omega_j = (1 + d_l)\,
+    \mathrm{Im}(1/\sqrt{\gamma_l})/\mathrm{Re}(1/\sqrt{\gamma_l})` and
+    :math:`q = 1 + it`, Eq. (12) inverts to
+    :math:`\gamma_j = \gamma_l\,(\omega_{uj}/\omega_{ul})^2\,((q + d_l)/q)^2`,
+    reported as Eq. (13), :math:`i/\sqrt{\gamma_j}`.
+
+    Parameters
+    ----------
+    row_gamma : complex or array
+        :math:`\gamma_l` of row l, [-].
+    frequency_shift : float or array
+        :math:`d_l`, [-], not -1.
+    natural_frequency_ratio : float or array, optional
+        :math:`\omega_{ul}/\omega_{uj}`, [-].
+
+    Returns
+    -------
+    ndarray of complex
+        :math:`i\omega_j/\omega_{uj}`, [-].
+
+    Examples
+    --------
+    An undamped row at rest relative to the reference row keeps its root:
+
+    >>> complex(reference_frame_root(1.0, 0.0))
+    1j
+    """
+    gl = np.asarray(row_gamma, dtype=complex)
+    d = np.asarray(frequency_shift, dtype=float)
+    nu = np.asarray(natural_frequency_ratio, dtype=float)
+    s = 1.0 / np.sqrt(gl)
+    t = (1.0 + d) * s.imag / s.real
+    q = 1.0 + 1j * t
+    gam_j = gl / nu**2 * ((q + d) / q) ** 2
+    return ae.eigen_root(gam_j)
+
+
+def signed_hysteresis(coefficients, reduced_frequency, radius_of_gyration, mass_ratio, damping):
+    r"""Row-scaled coefficients giving rows at negative frequency the damping :math:`1 - 2ig`.
+
+    :mod:`rowcouple.aeroelastic` builds :math:`S_l = P_l[1 - (1 + 2ig_l)\gamma_l]` for
+    every row. For a row with :math:`\lambda_l < 0` the physical hysteretic term is
+    :math:`1 - 2ig_l` (module docstring). Multiplying row l of *A* by
+    :math:`\kappa_l = (1 + 2ig_l)/(1 - 2ig_l)` turns the intended row into one the
+    solver can build: :math:`C'_{lk} = \kappa_l C_{lk}`,
+    :math:`C'_{ll} = \kappa_l C_{ll} + (\kappa_l - 1)P_l`. Roots and mode shapes are
+    unchanged; a right-hand side :math:`B_l` must be scaled by the same factor.
+
+    Parameters
+    ----------
+    coefficients : array, (n, n)
+        :math:`C_{lk}`, [-].
+    reduced_frequency : array, (n,)
+        :math:`\lambda_l` (sign = sign of the frame frequency), [-].
+    radius_of_gyration, mass_ratio, damping : array, (n,)
+        Per-row structure, [-].
+
+    Returns
+    -------
+    coefficients : ndarray of complex, (n, n)
+        :math:`C'`.
+    row_scale : ndarray of complex, (n,)
+        :math:`\kappa_l` (1 for rows at positive frequency).
+
+    Examples
+    --------
+    >>> c, k = signed_hysteresis(np.zeros((2, 2)), [1.0, -1.0], 0.4, 200.0, 0.0)
+    >>> float(np.abs(c).max()), k.tolist()
+    (0.0, [(1+0j), (1+0j)])
+    """
+    c = np.array(coefficients, dtype=complex)
+    n = c.shape[-1]
+    lam = np.broadcast_to(np.asarray(reduced_frequency, dtype=float), (n,))
+    r = np.broadcast_to(np.asarray(radius_of_gyration, dtype=float), (n,))
+    mu = np.broadcast_to(np.asarray(mass_ratio, dtype=float), (n,))
+    g = np.broadcast_to(np.asarray(damping, dtype=float), (n,))
+    scale = np.ones(n, complex)
+    neg = lam < 0.0
+    if not np.any(neg):
+        return c, scale
+    p = ae.inertia_parameter(lam[neg], r[neg], mu[neg])
+    scale[neg] = (1.0 + 2j * g[neg]) / (1.0 - 2j * g[neg])
+    for l, pl in zip(np.nonzero(neg)[0], p):
+        c[l, :] *= scale[l]
+        c[l, l] += (scale[l] - 1.0) * pl
+    return c, scale
+
+
+def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis="signed",
+             tol=1e-10, max_iter=100, **couple_options) -> DCRoots:
+    r"""Dynamic-coupling (DC) roots of the whole system, Eq. (9), over row j's IBPAs.
+
+    .. math:: \det\left[\mathrm{diag}(S_l) + C\right] = 0,\qquad
+              S_l = P_l\left[1 - (1 + 2ig_l)\gamma_l\right],\quad
+              \gamma_l = \frac{\omega_{ul}^2}{\omega_{uj}^2}\gamma_j
+                         \frac{\omega_j^2}{\omega_l^2}\ \text{(Eq. (12))}
+
+    solved by :func:`rowcouple.aeroelastic.dynamic_coupling_roots_batch` (all IBPAs
+    at once; one case at a time if the batch fails to converge, recording the
+    failure).
+
+    Parameters
+    ----------
+    system : RowSystem
+    j : int
+        Reference row: its IBPA is swept and the roots are in its frequency.
+    reduced_frequency : float
+        :math:`\lambda_j > 0`, [-].
+    betas : array_like
+        IBPAs of row j, [deg].
+    couplings : sequence of CoupledSystem, optional
+        Precomputed ``coupled_sweep(system, j, reduced_frequency, betas)``.
+    hysteresis : {"signed", "formal"}
+        Damping of rows at negative frame frequency: ``"signed"``
+        :math:`1 + 2ig\,\mathrm{sgn}\,\omega_l` (physical; default) or
+        ``"formal"`` :math:`1 + 2ig` (the equations read literally).
+    tol, max_iter
+        Passed to the DC iteration.
+    **couple_options
+        Passed to :func:`rowcouple.coupling.couple`.
+
+    Returns
+    -------
+    DCRoots
+
+    Notes
+    -----
+    IBPAs at which some row's frame frequency is zero are skipped with a
+    reason; see the module docstring for that case, for negative frame
+    frequencies and for the (one-way) subresonant coupling.
+    """
+    if not isinstance(system, RowSystem):
+        system = RowSystem(tuple(system))
+    j = _row_index(system, j)
+    lam_j = _checks.positive("reduced_frequency", reduced_frequency)
+    hysteresis = _check_hysteresis(hysteresis)
+    b = _betas(betas)
+    if couplings is None:
+        couplings = coupled_sweep(system, j, lam_j, b, **couple_options)
+    elif len(couplings) != len(b):
+        raise ValueError(f"couplings must hold one CoupledSystem per beta ({len(b)}), got {len(couplings)}")
+    n, K = len(system), len(b)
+    r, mu, g, nu = row_structure(system)
+
+    lam = np.empty((K, n))
+    shift = np.empty((K, n))
+    cut = np.empty(K, bool)
+    reasons = [""] * K
+    coeffs = np.empty((K, n, n), complex)
+    for k, cs in enumerate(couplings):
+        kin = cs.kinematics
+        omega = np.ravel(kin.omega).reshape(n)
+        lam[k] = np.ravel(kin.reduced_frequency).reshape(n)
+        shift[k] = omega / omega[j] - 1.0
+        shift[k, j] = 0.0
+        cut[k] = bool(np.ravel(kin.cut_on[j])[0])
+        zero = [l for l in range(n) if abs(omega[l]) <= ZERO_FREQUENCY * abs(omega[j])]
+        if zero:
+            reasons[k] = "; ".join(
+                f"{system[l].label(l)} is at zero frame frequency (omega_l = {omega[l]:.3g}, "
+                f"Eq. (10)): Eq. (12) is singular"
+                for l in zero)
+        c = np.asarray(cs.C, dtype=complex)
+        coeffs[k] = signed_hysteresis(c, lam[k], r, mu, g)[0] if hysteresis == "signed" else c
+
+    solved = np.array([not s for s in reasons])
+    gamma = np.full((K, n), np.nan + 0j)
+    vec = np.full((K, n, n), np.nan + 0j)
+    dom = np.full((K, n), -1, int)
+    rg = np.full((K, n, n), np.nan + 0j)
+    iters = np.zeros((K, n), int)
+    idx = np.nonzero(solved)[0]
+    opts = dict(reference_row=j, natural_frequency=nu, tol=tol, max_iter=max_iter)
+
+    def store(ks, res):
+        gamma[ks] = res.gamma
+        vec[ks] = res.eigenvector
+        dom[ks] = res.dominant_row
+        rg[ks] = res.row_gammas
+        iters[ks] = res.iterations
+
+    if idx.size:
+        try:
+            store(idx, ae.dynamic_coupling_roots_batch(
+                coeffs[idx], lam[idx], r, mu, g, frequency_shift=shift[idx], **opts))
+        except ae.ConvergenceError:
+            for k in idx:
+                try:
+                    store([k], ae.dynamic_coupling_roots_batch(
+                        coeffs[k:k + 1], lam[k:k + 1], r, mu, g, frequency_shift=shift[k:k + 1],
+                        **opts))
+                except ae.ConvergenceError as exc:
+                    solved[k] = False
+                    reasons[k] = f"DC iteration did not converge: {exc}"
+
+    root = np.where(solved[:, None], ae.eigen_root(np.where(solved[:, None], gamma, 1.0)), np.nan + 0j)
+    coupling = tuple("acoustic+vorticity" if c else "vorticity (one-way, downstream)" for c in cut)
+    return DCRoots(
+        row=j, reduced_frequency=lam_j, beta_deg=_freeze(b), cut_on=_freeze(cut), coupling=coupling,
+        solved=_freeze(solved), reason=tuple(reasons), row_reduced_frequency=_freeze(lam),
+        frequency_shift=_freeze(shift), hysteresis=hysteresis, gamma=_freeze(gamma),
+        root=_freeze(root), stable=_freeze(solved[:, None] & (root.real <= 0.0)),
+        frequency_ratio=_freeze(root.imag), eigenvector=_freeze(vec), dominant_row=_freeze(dom),
+        row_gammas=_freeze(rg), iterations=_freeze(iters))
+
+
+def stability_sweep(system, j, reduced_frequency, betas, *, hysteresis="signed", dc=True,
+                    **couple_options):
+    """NC, AC and (optionally) DC roots from one :func:`coupled_sweep`.
+
+    Returns
+    -------
+    dict
+        ``{"NC": SingleRowRoots, "AC": SingleRowRoots, "DC": DCRoots or None,
+        "couplings": tuple of CoupledSystem}``.
+    """
+    cs = coupled_sweep(system, j, reduced_frequency, betas, **couple_options)
+    out = {
+        "NC": nc_roots(system, j, reduced_frequency, betas, couplings=cs),
+        "AC": ac_roots(system, j, reduced_frequency, betas, couplings=cs),
+        "DC": dc_roots(system, j, reduced_frequency, betas, couplings=cs, hysteresis=hysteresis)
+        if dc else None,
+        "couplings": cs,
+    }
+    return out
