@@ -18,6 +18,7 @@ computed in separate processes (``jobs=2``), Fig. 2 in a third task.
 from __future__ import annotations
 
 import csv
+import hashlib
 import multiprocessing
 import os
 import time
@@ -29,7 +30,7 @@ from matplotlib.figure import Figure
 
 from . import paper, plotting
 
-__all__ = ["write_all", "write_csv", "format_table", "FIG2_OPTIONS", "TITLES"]
+__all__ = ["write_all", "write_csv", "format_table", "file_sha256", "DATA_TAG", "FIG2_OPTIONS", "TITLES"]
 
 #: Options passed to :func:`rowcouple.noise.fig2_data` by :func:`write_all`: a Mach
 #: step of 0.05 (instead of that function's default 0.01) keeps the run short.
@@ -47,6 +48,16 @@ TITLES = {
     "fig10": "Fig. 10 Peak stator forced response vs gap and rotor solidity",
 }
 _ROW_NAMES = {"fig4": ("stator 1", "rotor", "stator 2"), "fig8": ("rotor 1", "stator", "rotor 3")}
+
+
+#: Prefix of the PNG text chunk that records the SHA-256 of the figure's CSV data.
+DATA_TAG = "rowcouple data sha256"
+
+
+def file_sha256(path):
+    """SHA-256 hex digest of a file's bytes."""
+    with open(path, "rb") as fh:
+        return hashlib.sha256(fh.read()).hexdigest()
 
 
 def _fmt(value):
@@ -155,10 +166,12 @@ def write_all(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True
     t_data = time.perf_counter() - t0
     written = []
     for name in sorted((k for k in data if k in paper.COLUMNS), key=lambda s: int(s[3:])):
-        written.append(write_csv(os.path.join(out_dir, f"{name}.csv"), paper.COLUMNS[name], data[name]))
+        csv_path = write_csv(os.path.join(out_dir, f"{name}.csv"), paper.COLUMNS[name], data[name])
+        written.append(csv_path)
         fig = _draw(name, data[name])
         path = os.path.join(out_dir, f"{name}.png")
-        fig.savefig(path, dpi=130)
+        # the PNG names the data it was drawn from, so a stale image can be detected
+        fig.savefig(path, dpi=130, metadata={"Description": f"{DATA_TAG} {file_sha256(csv_path)}"})
         written.append(path)
     table = paper.claims(data, timings)
     written.append(write_csv(os.path.join(out_dir, "claims.csv"), paper.CLAIM_COLUMNS, table))
