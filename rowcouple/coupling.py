@@ -168,7 +168,10 @@ class CoupledSystem:
         torsion of row j about its elastic axis, Eq. (3).
     CG : (n, n) complex
         :math:`(CG)_{kj}`, moment on row k per unit gust upwash :math:`w_j/V_j`
-        (normal to row j's chord, LINSUB normalisation) imposed on row j.
+        (normal to row j's chord, LINSUB normalisation) imposed on row j. The
+        source is what row j scatters from the gust; the imposed gust itself is
+        not passed on to the rows behind j (in the paper's uses it has another
+        tangential wavenumber than the coupling wave: a rotor wake harmonic).
     C_isolated, CG_isolated : (n,) complex
         Each row's isolated coefficients (:math:`\hat C` of Eq. (24)).
     incoming : (n, 3, 2n) complex

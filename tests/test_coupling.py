@@ -322,11 +322,10 @@ def test_subresonant_rotor_is_isolated_but_its_wake_reaches_stator_2(ibpa):
     # upstream, receives nothing (C_01 = 0).
     cs = couple(configuration_I(), 1, LAM, ibpa_deg=ibpa)
     assert not np.any(cs.kinematics.cut_on)
-    # Equal to rounding, not bit for bit: the rotor's incoming waves are exactly zero, but
-    # LAPACK's LU pivots on |Re| + |Im|, row-swaps this triangular system and returns
-    # ~5e-16 for them (1 ulp in C_11).
-    assert abs(cs.C[1, 1] - cs.C_isolated[1]) <= 4 * np.finfo(float).eps * abs(cs.C_isolated[1])
-    assert abs(cs.C[0, 1]) < 1e-15
+    # Bit for bit: with only downstream-running waves the system is solved by forward
+    # substitution, so the rotor's incoming waves are exactly zero.
+    assert cs.C[1, 1] == cs.C_isolated[1]
+    assert cs.C[0, 1] == 0
     assert abs(cs.C[2, 1]) > 0.1
 
 

@@ -25,10 +25,9 @@ NAME_RE = re.compile(r"^\d{2}_[A-Za-z0-9][A-Za-z0-9_]*\.ipynb$")
 CITATION_RE = re.compile(r"Eqs?\.\s*\((\d+)(?![\d.])")
 LIST_ITEM_RE = re.compile(r"^(\d+)(?:\s*[–-]\s*(\d+))?$")
 
-#: Equations derived in notebooks 01 (1-9, 12, 13, 23, 24) and 02 (10, 11, 14, 15).
-EQUATIONS_COVERED = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 23, 24]
-#: TODO(lead): extend as the other notebooks land (the wave system, Eqs. 16-22),
-#: until EQUATIONS_COVERED + EQUATIONS_TODO is every equation 1-24 of the paper.
+#: Equations derived in notebooks 01 (1-9, 12, 13, 23, 24), 02 (10, 11, 14, 15)
+#: and 04 (16-22): every equation of the paper.
+EQUATIONS_COVERED = list(range(1, 25))
 EQUATIONS_TODO: list[int] = []
 ALL_EQUATIONS = list(range(1, 25))
 
@@ -103,8 +102,6 @@ def test_covered_equations_are_cited():
     assert not missing, f'equations never cited as "Eq. (N)" in the notebooks: {missing}'
 
 
-@pytest.mark.xfail(reason="notebooks for the remaining equations are still being written "
-                          "(see EQUATIONS_TODO)", strict=False)
 def test_every_equation_of_the_paper_is_cited():
     missing = sorted(set(ALL_EQUATIONS) - cited_equations())
     assert not missing, f"not yet cited: {missing}"

@@ -1,0 +1,14 @@
+"""Test-session settings shared by the unit tests and the notebooks run by nbval.
+
+* The notebooks' kernels inherit this environment, so deprecation warnings are
+  errors inside the notebooks too (pytest's ``filterwarnings`` reaches only the
+  pytest process itself).
+* BLAS threads only add overhead on the package's small matrices; one thread per
+  process keeps the run fast on a 2-core machine (kernels inherit it as well).
+"""
+
+import os
+
+os.environ.setdefault("PYTHONWARNINGS", "error::DeprecationWarning,error::PendingDeprecationWarning")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
