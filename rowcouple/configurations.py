@@ -47,7 +47,7 @@ def configuration_I(delta: float = 0.1) -> RowSystem:
     delta : float, optional
         Axial gap between the stator-1 trailing edge and the rotor leading edge
         (the abscissa of Fig. 6), [chord], 0 <= delta <= 1. Stator 1 spans
-        [-1, 0] and stator 2 starts at 1.5, so the downstream gap is 0.9 - delta
+        [-1, 0] and stator 2 starts at 1.5, so the downstream gap is 1 - delta
         (zero at delta = 1). The default 0.1 is the baseline: leading edges at
         -1.0, 0.1, 1.5.
 
