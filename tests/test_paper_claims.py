@@ -256,8 +256,8 @@ def test_fig9_response_ratio_disagrees(fig9):
     bring back ~2 % of the moment. At resonance the structural damping 2 g P = 16.7
     outweighs the aerodynamic damping Im C = 2.6 (P = (pi/16) 16.32^2 r^2 mu = 1674),
     so the coupling cannot change the peak by 45 % unless it more than cancels the
-    aerodynamic damping. The cascade coefficients are converged at the default 64
-    collocation points (unchanged to 6 digits at 240). Not resolved; pinned."""
+    aerodynamic damping. The cascade coefficients are converged at the default collocation
+    count (48 for the stator at 16.32; unchanged to 6 digits at 240). Not resolved; pinned."""
     x = np.unique(fig9["frequency_ratio"])
     ac = fig9["response_ratio"][pick(fig9, solution="AC")]
     assert ac[np.argmin(np.abs(x - 1.0))] == pytest.approx(1.014, abs=0.003)
