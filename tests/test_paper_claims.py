@@ -216,8 +216,9 @@ def test_fig7_nc_and_ac_stable_ac_less_stable_somewhere(fig7):
 
 def test_fig8_unstable_at_15_deg(fig8):
     """Paper: DC unstable at beta = 15 deg (and 10 deg). Ours at 15: a stator root at
-    Re = +0.0023 and a rotor-3 root at +0.027 (that rotor at its own low reduced
-    frequency, 0.2)."""
+    Re = +0.0023 and a rotor-3 root at +0.027: a coupling effect (rotor 3 at its
+    low frame reduced frequency, 0.2, is stable on its own, Re = -0.027); the two
+    identical rotors' roots split through the stator."""
     m = pick(fig8, beta_deg=15.0)
     re, row = fig8["re"][m], fig8["row"][m]
     assert re[row == 1][0] == pytest.approx(0.0023, abs=0.0015)
@@ -254,7 +255,7 @@ def test_fig9_response_ratio_disagrees(fig9):
     zero-stagger stator barely radiates into it or reflects it (|T| = 0.94, |R| = 0.06;
     its gust-generated acoustic waves are 0.01 of rho a^2) and the rotors' reflections
     bring back ~2 % of the moment. At resonance the structural damping 2 g P = 16.7
-    outweighs the aerodynamic damping Im C = 2.6 (P = (pi/16) 16.32^2 r^2 mu = 1674),
+    outweighs the aerodynamic damping, Im C_hat = -2.55 (P = (pi/16) 16.32^2 r^2 mu = 1674),
     so the coupling cannot change the peak by 45 % unless it more than cancels the
     aerodynamic damping. The cascade coefficients are converged at the default collocation
     count (48 for the stator at 16.32; unchanged to 6 digits at 240). Not resolved; pinned."""
@@ -276,8 +277,9 @@ def test_fig10_peak_ratio_ranges_disagree(fig10):
     """Paper: solidity 1.55 gives +60 % .. -15 % over the gap; 1.45 stays near +13 %.
     Ours: 1.55 gives +2.5 % .. -0.7 %, 1.45 -2.0 % .. +1.6 % (mean 0), 1.5 -2.1 % ..
     +2.2 %. Same cause as Fig. 9: the coupling through the nearly axial m' wave is weak.
-    The gap does modulate the response (interference), with the period of the
-    acoustic round trip. Pinned."""
+    The gap does modulate the response (interference), with the three periods of
+    the differences of the three axial wavenumbers (0.41, 0.23, 0.53 chord; a fit
+    with these explains > 99.99 % of each curve). Pinned."""
     def pr(sol, name="AC"):
         return fig10["peak_response_ratio"][pick(fig10, rotor_solidity=sol, solution=name)]
     a155, a145, a150 = pr(1.55), pr(1.45), pr(1.5)
