@@ -12,3 +12,8 @@ import os
 os.environ.setdefault("PYTHONWARNINGS", "error::DeprecationWarning,error::PendingDeprecationWarning")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Run the browser end-to-end test last, after the unit and notebook tests."""
+    items.sort(key=lambda item: item.get_closest_marker("browser") is not None)
