@@ -36,6 +36,7 @@ REPO_ROOT = Path(__file__).resolve().parents[2]
 #: stays as the smallest case with both kinds of control and two interacts.
 WIDGET_NOTEBOOKS = [
     "tests/browser/fixtures/widget_smoke.ipynb",
+    "notebooks/10_Explore_Roots_And_Responses.ipynb",
 ]
 
 
