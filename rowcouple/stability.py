@@ -79,7 +79,6 @@ True
 
 from __future__ import annotations
 
-import operator
 from dataclasses import dataclass
 
 import numpy as np
@@ -87,6 +86,7 @@ import numpy as np
 from . import _checks
 from . import aeroelastic as ae
 from .coupling import couple
+from .kinematics import _row_index
 from .rows import RowSystem
 
 __all__ = [
@@ -114,16 +114,6 @@ def _freeze(a):
     a = np.array(a)
     a.flags.writeable = False
     return a
-
-
-def _row_index(system, j):
-    try:
-        j = operator.index(j)
-    except TypeError:
-        raise ValueError(f"j must be an integer row index, got {j!r}") from None
-    if not 0 <= j < len(system):
-        raise ValueError(f"j must satisfy 0 <= j <= {len(system) - 1}, got {j}")
-    return j
 
 
 def _betas(betas):
