@@ -79,6 +79,7 @@ of equal or better accuracy than LINSUB's discrete vortices; see
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -136,6 +137,38 @@ def _polylogs_exp(mu, P):
         fk = scipy.special.factorial(orders[:, 0] - 1)
         harm = np.array([_harmonic(p - 1) for p in range(2, P + 1)])[:, None]
         out[2:, near] = acc + m ** (orders - 1) / fk[:, None] * (harm - logm)
+    return out
+
+
+def _tail_sums(mu, R, P, log_weight=0.0):
+    """T_p = sum_{n > R} exp(n mu) n^-p for p = 0..P, vectorised; Re(mu) < 0.
+
+    Zero where the tail, times the weight exp(log_weight) it is multiplied by, is
+    below rounding (z = exp(mu)); a direct sum where |z| < 1/2; otherwise the
+    polylogarithms minus their first R terms.
+    """
+    mu = np.asarray(mu, dtype=complex)
+    out = np.zeros((P + 1,) + mu.shape, complex)
+    live = (R + 1) * mu.real + log_weight > -41.0  # weight |z|^(R+1) > 1.6e-18
+    z = np.exp(mu)
+    orders = np.arange(P + 1)[:, None]
+    far = live & (np.abs(z) < 0.5)
+    if np.any(far):
+        zf = z[far]
+        acc = np.zeros((P + 1, zf.size), complex)
+        # Horner: sum_j z^j (R+1+j)^-p over j < J with max|z|^J < 1e-17 (J <= 57)
+        J = int(np.ceil(-39.2 / np.log(np.abs(zf).max()))) + 1
+        for j in range(J - 1, -1, -1):
+            acc = acc * zf + float(R + 1 + j) ** -orders
+        out[:, far] = acc * np.exp((R + 1) * mu[far])
+    near = live & ~far
+    if np.any(near):
+        zn = z[near]
+        li = _polylogs_exp(mu[near], P)
+        part = np.zeros((P + 1, zn.size), complex)
+        for n in range(R, 0, -1):  # Horner: sum_{n=1}^R z^n n^-p
+            part = (part + float(n) ** -orders) * zn
+        out[:, near] = li - part
     return out
 
 
@@ -510,31 +543,18 @@ class FlatPlateCascade:
         return out
 
     def _side_tables(self, side):
-        """Exponentials of one side of the kernel.
+        """Exact modes |r| <= R of one side, and the tail series for r > R and r < -R.
 
-        The kernel on one side is ``sum_j (sum_q c_jq d^q) exp(i K_j d)`` over the
-        exact modes |r| <= R minus their asymptotic forms, plus the closed-form
-        sums (polylogarithms) of the asymptotic forms over all r != 0.
+        The kernel on one side is ``sum_r A_r exp(i K_r d)`` over |r| <= R plus, for
+        each sign of m, ``exp(i(kappa0 beta/s + kappa1) d) sum_p C_p(d) T_p(z)``
+        with ``T_p(z) = sum_{n>R} z^n n^-p`` (see :func:`_tail_sums`).
         """
         cache = self.__dict__.setdefault("_tables", {})
         if side in cache:
             return cache[side]
-        s, beta, R, P = self.space_chord, self.beta, self.n_modes, _TAIL_ORDER
         md = self._modes[side]
-        n = np.arange(1, R + 1)
-        Ks = [md["K"]]
-        coef = np.zeros((P + 1, len(md["K"])), complex)
-        coef[0] = md["A"]
-        coefs = [coef]
-        closed = []
-        for sigma in (1.0, -1.0):
-            C, kap = self._tail_series(side, sigma)
-            Ks.append(kap[0] * (beta + sigma * 2 * np.pi * n) / s + kap[1])
-            # a_q[n] = sum_p C[p, q] n^-p, subtracted for n <= R
-            npow = n[None, :] ** (-np.arange(P + 1)[:, None].astype(float))
-            coefs.append(-(C.T @ npow))
-            closed.append((sigma, C, kap))
-        tab = (np.concatenate(Ks), np.concatenate(coefs, axis=1), closed)
+        closed = [(sigma,) + self._tail_series(side, sigma) for sigma in (1.0, -1.0)]
+        tab = (md["K"], md["A"], closed)
         cache[side] = tab
         return tab
 
@@ -562,7 +582,7 @@ class FlatPlateCascade:
         for p in range(1, P + 1):
             for k in range(1, p + 1):
                 j = p - k
-                C[p] += AE[k] * h**k * (-1) ** j * scipy.special.comb(k + j - 1, j) * b**j
+                C[p] += AE[k] * h**k * (-1) ** j * math.comb(k + j - 1, j) * b**j
         return C, kap
 
     def _kernel_side(self, d, side):
@@ -571,25 +591,25 @@ class FlatPlateCascade:
     def _kernel_sides(self, parts):
         """Kernel on each side; ``parts`` maps 'down'/'up' to arrays of d.
 
-        The polylogarithms of all sides and both signs of m are evaluated in one
+        The tail sums of all sides and both signs of m are evaluated in one
         vectorised call.
         """
         s, beta = self.space_chord, self.beta
-        vals, mus, pres, weights = {}, [], [], []
+        vals, mus, pres, logs = {}, [], [], []
         for side, d in parts.items():
-            K, coef, closed = self._side_tables(side)
-            E = np.exp(1j * np.multiply.outer(d, K))
-            P = coef.shape[0] - 1
-            dq = d[None, :] ** np.arange(P + 1)[:, None]
-            vals[side] = np.sum(dq * (coef @ E.T), axis=0)
+            K, A, closed = self._side_tables(side)
+            vals[side] = np.exp(1j * np.multiply.outer(d, K)) @ A
+            dq = d[None, :] ** np.arange(_TAIL_ORDER + 1)[:, None]
             for sigma, C, kap in closed:
                 mus.append(sigma * 2j * np.pi * kap[0] * d / s)
-                pres.append((side, np.exp(1j * (kap[0] * beta / s + kap[1]) * d), C @ dq))
-        Li = _polylogs_exp(np.concatenate(mus), _TAIL_ORDER)
+                pre, w = np.exp(1j * (kap[0] * beta / s + kap[1]) * d), C @ dq
+                pres.append((side, pre, w))
+                logs.append(np.log(np.abs(pre) * np.abs(w).sum(axis=0) + 1e-300))
+        T = _tail_sums(np.concatenate(mus), self.n_modes, _TAIL_ORDER, np.concatenate(logs))
         start = 0
         for side, pre, w in pres:
             n = pre.size
-            vals[side] = vals[side] + pre * np.sum(w * Li[:, start:start + n], axis=0)
+            vals[side] = vals[side] + pre * np.sum(w * T[:, start:start + n], axis=0)
             start += n
         for side, d in parts.items():
             vals[side] = vals[side] / s
