@@ -64,6 +64,10 @@ vortical (wake) residues. Each mode's term is exact; the modes with
 :math:`\sum z^n = z/(1-z)`, :math:`-\log(1-z)` and the polylogarithms
 :math:`\mathrm{Li}_p(z)`, :math:`p \le 6`, so the truncation error falls like
 :math:`R^{-7}` and the Cauchy and logarithmic singularities are carried exactly.
+The tail :math:`\sum_{n>R} z^n n^{-p}` is summed directly where :math:`|z| < 1/2`
+(and skipped where it is below rounding), and as the polylogarithm minus its
+first R terms only near the singularity: subtracting large closed forms
+everywhere loses digits at high Mach number.
 
 The loading is :math:`f = \cot(\theta/2)\sum_{n<N} c_n\cos n\theta`,
 :math:`z = (1-\cos\theta)/2` (square-root edge singularity, Kutta condition at
