@@ -29,6 +29,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from . import paper, plotting
+from ._threads import single_threaded_blas
 
 __all__ = ["write_all", "write_csv", "format_table", "file_sha256", "DATA_TAG", "FIG2_OPTIONS", "TITLES"]
 
@@ -95,6 +96,12 @@ def _fig2_task(options):
     return ({} if data is None else {"fig2": data}), ({} if data is None else {"fig2": time.perf_counter() - t})
 
 
+def _single_threaded(fn, *args):
+    """Run ``fn(*args)`` with one BLAS thread (in a worker process or in the parent)."""
+    with single_threaded_blas():
+        return fn(*args)
+
+
 def _compute(jobs, fig2_options):
     tasks = [(paper.config_II_data, ()), (paper.config_I_data, ()), (_fig2_task, (fig2_options,))]
     data, timings = {}, {}
@@ -103,7 +110,7 @@ def _compute(jobs, fig2_options):
             ctx = multiprocessing.get_context("fork") if "fork" in multiprocessing.get_all_start_methods() \
                 else None
             with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
-                futures = [pool.submit(fn, *args) for fn, args in tasks]
+                futures = [pool.submit(_single_threaded, fn, *args) for fn, args in tasks]
                 for fut in futures:
                     d, t = fut.result()
                     data.update(d)
@@ -112,7 +119,7 @@ def _compute(jobs, fig2_options):
         except (OSError, PermissionError, NotImplementedError) as exc:  # no processes available
             print(f"note: running serially ({exc})")
     for fn, args in tasks:
-        d, t = fn(*args)
+        d, t = _single_threaded(fn, *args)
         data.update(d)
         timings.update(t)
     return data, timings

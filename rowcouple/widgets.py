@@ -99,6 +99,7 @@ from .kinematics import wave_kinematics
 from .modes import resonant_ibpa_rad
 from .rows import RowSystem
 from .stability import ac_roots, dc_roots, nc_roots
+from ._threads import single_threaded_blas
 
 __all__ = [
     "CONFIGURATIONS",
@@ -539,7 +540,8 @@ def _guarded(plot, **fixed):
 
         before = set(plt.get_fignums())
         try:
-            plot(**kw, **fixed)
+            with single_threaded_blas():
+                plot(**kw, **fixed)
         except Exception as exc:  # noqa: BLE001 - a widget must never show a traceback
             for num in set(plt.get_fignums()) - before:
                 plt.close(num)
