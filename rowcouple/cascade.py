@@ -511,7 +511,6 @@ class FlatPlateCascade:
         s, beta = self.space_chord, self.beta
         R = self.n_modes
         r = np.arange(-R, R + 1)
-        self._r = r
         self._modes = self._mode_arrays((beta + 2 * np.pi * r) / s)
         lam, xi = self.reduced_frequency, self.stagger
         a = lam * s * np.cos(xi)

@@ -387,7 +387,6 @@ def claims(data=None, timings=None):
         "agrees" if dev_out < 1e-12 else "differs")
     unstable = b3[ac_re > 0]
     shift = ac_re[inside] - nc_re[inside]
-    more = b3[inside][shift < 0]
     add("3", "AC flutter range", "75 <= beta <= 120 deg",
         f"beta {_fmt_betas(unstable)}; max AC Re = {ac_re.max():.4f}; AC more stable than NC at "
         f"beta {_ranges(b3[inside], shift < 0)} (shift {shift.min():+.4f}..{shift.max():+.4f})",
@@ -437,7 +436,7 @@ def claims(data=None, timings=None):
         order = np.argsort(f6["delta_over_c"][m])
         return f6["re"][m][order]
     nc6, ac6, dc6, dca6 = curve("NC"), curve("AC"), curve("DC"), curve("DC_all")
-    unst_ac, unst_dc = dl[ac6 > 0], dl[dc6 > 0]
+    unst_ac = dl[ac6 > 0]
     add("6", "rotor unstable for delta/c <", "0.31",
         (f"AC unstable for delta/c in {_ranges(dl, ac6 > 0)}; DC (rotor) in {_ranges(dl, dc6 > 0)}; "
          f"max AC Re = {ac6.max():.4f}"),

@@ -98,7 +98,7 @@ from .coupling import couple, isolated_row_coefficients
 from .kinematics import wave_kinematics
 from .modes import resonant_ibpa_rad
 from .rows import RowSystem
-from .stability import ac_roots, dc_roots, nc_roots
+from .stability import ac_roots, dc_roots
 from ._threads import single_threaded_blas
 
 __all__ = [

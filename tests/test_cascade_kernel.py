@@ -76,3 +76,13 @@ def test_tail_sums_match_a_brute_force_mode_sum(d):
         total += cas._nu * np.exp(-1j * cas.reduced_frequency * d)
     # the brute-force sum itself is converged to ~exp(-2 pi R |d| ...) here
     assert abs(cas.kernel(np.array([d]))[0] - total) < 1e-9 * max(1.0, abs(total))
+
+
+@pytest.mark.parametrize("case", [CASE, (1 / 1.4, 60.0, 0.8, 1.0, 90.0), (0.5, -45.0, 0.9, 17.0, -100.0),
+                                  (2.0, 0.0, 0.0, 0.0, 0.0)])
+def test_cauchy_coefficient_is_the_same_from_both_sides(case):
+    # A principal value needs the 1/Delta coefficients of the downstream and upstream
+    # expansions to agree; both equal the single-aerofoil value sqrt(1 - M^2)/(2 pi).
+    cas = FlatPlateCascade(*case, n_points=8)
+    assert cas._P == pytest.approx(cas._P_up, rel=1e-12)
+    assert cas._P == pytest.approx(np.sqrt(1 - case[2] ** 2) / (2 * np.pi), rel=1e-12)
