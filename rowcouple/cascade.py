@@ -297,15 +297,11 @@ class CascadeResponse:
     @property
     def lift(self) -> complex:
         """Normal force on the blade over rho V^2 c, positive along +n."""
-        c = self.coefficients
-        return complex(0.5 * np.pi * (c[0] + 0.5 * c[1]))
+        return complex(self.cascade.loads(self.coefficients)[0])
 
     def moment(self, axis: float = 0.0) -> complex:
         """Moment over rho V^2 c^2 about ``axis`` (fraction of chord from the LE)."""
-        axis = _checks.finite("axis", axis)
-        c = self.coefficients
-        m_le = np.pi / 8 * c[0] - np.pi / 16 * c[2]
-        return complex(m_le - axis * self.lift)
+        return complex(self.cascade.loads(self.coefficients, axis)[1])
 
     def pressure_jump(self, z) -> np.ndarray:
         """Loading f(z) over rho V^2 (pressure below minus above) at chord fractions z."""
@@ -324,18 +320,12 @@ class CascadeResponse:
     @property
     def wake(self) -> complex:
         """Shed vortex-sheet strength over V, leading-edge phase (LINSUB's wake row)."""
-        lam = self.cascade.reduced_frequency
-        return complex(1j * lam * self.loading_transform(-lam))
+        return complex(self.cascade.waves(self.coefficients)[0])
 
     def acoustic(self, direction: str, r: int = 0) -> complex:
         """Scattered acoustic pressure amplitude of mode r, ``direction`` 'up' or 'down'."""
-        cas = self.cascade
-        mode = cas.mode(r)
-        side = _side(direction)
-        K, L, rs = mode[side]["K"], mode[side]["L"], mode["rs"]
-        if mode["m"] == 0.0 and rs == 0:
-            return 0j
-        return complex(L * self.loading_transform(K) / (2.0 * rs * cas.space_chord))
+        wake, up, down = self.cascade.waves(self.coefficients, r)
+        return complex(up if _side(direction) == "up" else down)
 
     def outgoing_waves(self, r_range=range(-2, 3)) -> list[OutgoingWave]:
         """Every outgoing wave for the modes in ``r_range`` plus the wake (r = 0)."""
@@ -690,6 +680,27 @@ class FlatPlateCascade:
             "excitation must be one of 'plunge', 'pitch', 'gust', 'acoustic_up', 'acoustic_down', "
             f"got {excitation!r}"
         )
+
+    def loads(self, coefficients, axis: float = 0.0):
+        """Lift (per rho V^2 c) and moment about ``axis`` (per rho V^2 c^2) of loading
+        coefficients; ``coefficients`` may carry one column per excitation."""
+        axis = _checks.finite("axis", axis)
+        c = np.asarray(coefficients)
+        lift = 0.5 * np.pi * (c[0] + 0.5 * c[1])
+        return lift, np.pi / 8 * c[0] - np.pi / 16 * c[2] - axis * lift
+
+    def waves(self, coefficients, r: int = 0):
+        """Outgoing waves of loading coefficients: the shed wake (sheet strength over
+        V) and the scattered upstream and downstream pressures of mode r (over
+        rho V^2), all referred to the reference leading edge (see conventions)."""
+        c = np.asarray(coefficients)
+        mode = self.mode(r)
+        lam = self.reduced_frequency
+        T = self._transform(np.array([-lam, mode["up"]["K"], mode["down"]["K"]]))
+        # rs = 0 only for the degenerate m = 0 mode (steady or incompressible): no wave
+        scale = 0.0 if mode["rs"] == 0 else 1.0 / (2.0 * mode["rs"] * self.space_chord)
+        return (1j * lam * (T[0] @ c), mode["up"]["L"] * scale * (T[1] @ c),
+                mode["down"]["L"] * scale * (T[2] @ c))
 
     def response(self, excitation: str, axis: float = 0.0, r: int = 0) -> CascadeResponse:
         """Solve for one excitation: 'plunge', 'pitch' (about ``axis``), 'gust',

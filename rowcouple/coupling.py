@@ -93,16 +93,9 @@ def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency,
                            n_points=n_points)
     w = np.column_stack([cas.upwash(e, axis=elastic_axis, r=r) for e in _EXC])
     coeffs = cas.solve_upwash(w)
-    mode = cas.mode(r)
-    lam = reduced_frequency
-    T = cas._transform(np.array([-lam, mode["up"]["K"], mode["down"]["K"]]))
     out = np.empty((4, 4), complex)
-    lift = 0.5 * np.pi * (coeffs[0] + 0.5 * coeffs[1])
-    out[0] = np.pi / 8 * coeffs[0] - np.pi / 16 * coeffs[2] - elastic_axis * lift
-    scale = 1.0 / (2.0 * mode["rs"] * space_chord) if mode["rs"] != 0 else 0.0
-    out[1] = mode["up"]["L"] * scale * (T[1] @ coeffs)
-    out[2] = mode["down"]["L"] * scale * (T[2] @ coeffs)
-    out[3] = 1j * lam * (T[0] @ coeffs)
+    out[0] = cas.loads(coeffs, elastic_axis)[1]
+    out[3], out[1], out[2] = cas.waves(coeffs, r)
     out.setflags(write=False)
     return out
 

@@ -97,17 +97,10 @@ def table_from_cascade(cas: FlatPlateCascade) -> np.ndarray:
     ncol = 5 if cut_on else 3
     w = np.column_stack([cas.upwash(e) for e in _EXCITATIONS[:ncol]])
     coeffs = cas.solve_upwash(w)
-    lift = 0.5 * np.pi * (coeffs[0] + 0.5 * coeffs[1])
-    moment = np.pi / 8 * coeffs[0] - np.pi / 16 * coeffs[2]
-    lam = cas.reduced_frequency
-    T = cas._transform(np.array([-lam, cas.mode(0)["up"]["K"], cas.mode(0)["down"]["K"]]))
     table = np.full((5, 5), np.nan + 0j)
-    table[0, :ncol] = lift
-    table[1, :ncol] = moment
-    table[2, :ncol] = 1j * lam * (T[0] @ coeffs)
+    table[0, :ncol], table[1, :ncol] = cas.loads(coeffs)
+    wake, up, down = cas.waves(coeffs)
+    table[2, :ncol] = wake
     if cut_on:
-        mode = cas.mode(0)
-        scale = 1.0 / (2.0 * mode["rs"] * cas.space_chord)
-        table[3, :] = mode["up"]["L"] * scale * (T[1] @ coeffs)
-        table[4, :] = mode["down"]["L"] * scale * (T[2] @ coeffs)
+        table[3, :], table[4, :] = up, down
     return table
