@@ -44,6 +44,14 @@ _STYLE = {
 _ROW_COLOURS = ("tab:green", "tab:red", "tab:purple", "tab:brown", "tab:olive")
 
 
+
+def _finish(ax, title, legend_size=8):
+    """Legend and optional title, shared by every figure; returns ``ax``."""
+    ax.legend(loc="best", fontsize=legend_size)
+    if title:
+        ax.set_title(title, fontsize=10)
+    return ax
+
 def _axes(ax, **subplot_kw):
     if ax is None:
         import matplotlib.pyplot as plt
@@ -118,10 +126,7 @@ def root_locus(data, ax=None, solutions=None, label=True, title=None):
     _neutral_line(ax)
     ax.set_xlabel(ROOT_XLABEL)
     ax.set_ylabel(ROOT_YLABEL)
-    ax.legend(loc="best", fontsize=8)
-    if title:
-        ax.set_title(title, fontsize=10)
-    return ax
+    return _finish(ax, title, legend_size=8)
 
 
 def dc_root_locus(data, ax=None, row_names=None, label=True, title=None, coincide=None):
@@ -169,10 +174,7 @@ def dc_root_locus(data, ax=None, row_names=None, label=True, title=None, coincid
     _neutral_line(ax)
     ax.set_xlabel(ROOT_XLABEL)
     ax.set_ylabel(ROOT_YLABEL)
-    ax.legend(loc="best", fontsize=8)
-    if title:
-        ax.set_title(title, fontsize=10)
-    return ax
+    return _finish(ax, title, legend_size=8)
 
 
 def least_stable_vs_gap(data, ax=None, title=None):
@@ -201,10 +203,7 @@ def least_stable_vs_gap(data, ax=None, title=None):
     ax.axhline(0.0, color="k", lw=0.9)
     ax.set_xlabel(r"$\delta/c$")
     ax.set_ylabel(r"Re$(i\omega/\omega_u)$ of least stable root")
-    ax.legend(loc="best", fontsize=8)
-    if title:
-        ax.set_title(title, fontsize=10)
-    return ax
+    return _finish(ax, title, legend_size=8)
 
 
 def response_ratio(data, ax=None, title=None):
@@ -228,10 +227,7 @@ def response_ratio(data, ax=None, title=None):
     ax.axhline(1.0, color="0.5", lw=0.8)
     ax.set_xlabel(r"$\omega_2/\omega_{u2}$")
     ax.set_ylabel(r"$|\alpha_2| / |\alpha_{2,\mathrm{isolated}}|$")
-    ax.legend(loc="best", fontsize=8)
-    if title:
-        ax.set_title(title, fontsize=10)
-    return ax
+    return _finish(ax, title, legend_size=8)
 
 
 def peak_ratio_vs_gap(data, ax=None, title=None):
@@ -260,10 +256,7 @@ def peak_ratio_vs_gap(data, ax=None, title=None):
     ax.axhline(1.0, color="0.5", lw=0.8)
     ax.set_xlabel("upstream axial gap / c")
     ax.set_ylabel("peak response / peak isolated response")
-    ax.legend(loc="best", fontsize=7)
-    if title:
-        ax.set_title(title, fontsize=10)
-    return ax
+    return _finish(ax, title, legend_size=7)
 
 
 def noise_amplitude(data, ax=None, title=None):
