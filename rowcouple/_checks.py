@@ -2,21 +2,47 @@
 
 Each check raises :class:`ValueError` naming the parameter and its valid range,
 so that bad input never fails silently deep inside a linear solve.
+
+Type rule: a number is a real number object (``int``, ``float``, a numpy real
+scalar or 0-d array), never a string, bytes, ``None`` or a bool; an array is
+anything numpy turns into a real numeric array, again without strings. The wrong
+type raises :class:`~rowcouple.errors.InputTypeError` (both a TypeError and a
+ValueError) naming the parameter: ``mach='0.8'`` is refused, not parsed.
+
+Examples
+--------
+>>> finite("mach", 0.8)
+0.8
+>>> finite("mach", "0.8")
+Traceback (most recent call last):
+...
+rowcouple.errors.InputTypeError: mach must be a real number, got '0.8' (a str)
 """
 
 from __future__ import annotations
 
 import math
 
+import numbers
+
 import numpy as np
+
+from .errors import InputTypeError
+
+
+def _numeric_type(name: str, value):
+    """Raise InputTypeError unless ``value`` is a real number (see the type rule)."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise InputTypeError(f"{name} must be a real number, got {value!r} (a {type(value).__name__})",
+                             parameter=name)
 
 
 def finite(name: str, value) -> float:
     """Return ``value`` as a float, rejecting NaN, inf and non-numbers."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {value!r}") from None
+    _numeric_type(name, value)
+    x = float(value)
     if not math.isfinite(x):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return x
@@ -51,8 +77,33 @@ def mach(name: str, value) -> float:
     return x
 
 
+def numeric_array(name: str, value) -> np.ndarray:
+    """``value`` as a float array; strings, bytes, None and complex values are refused."""
+    try:
+        raw = np.asarray(value)
+    except ValueError:  # ragged nesting
+        raise InputTypeError(f"{name} must be a real number or array, got {value!r}",
+                             parameter=name) from None
+    if raw.dtype.kind == "O":
+        flat = raw.ravel().tolist()
+        for x in flat:
+            _numeric_type(name, x)
+    elif raw.dtype.kind not in "iuf":
+        raise InputTypeError(
+            f"{name} must be a real number or array, got {value!r} (dtype {raw.dtype})", parameter=name)
+    return np.asarray(raw, dtype=float)
+
+
 def finite_array(name: str, value) -> np.ndarray:
-    a = np.asarray(value, dtype=float)
+    """``value`` as a float array with no NaN or inf (see the type rule)."""
+    a = numeric_array(name, value)
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be finite everywhere (no NaN or inf)")
     return a
+
+
+def flag(name: str, value) -> bool:
+    """A True/False switch (bool or numpy bool only)."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise InputTypeError(f"{name} must be True or False, got {value!r}", parameter=name)
+    return bool(value)

@@ -92,7 +92,11 @@ import scipy.linalg
 import scipy.special
 
 from . import _checks
-from .modes import branch_root, resonant_ibpa_rad
+from . import domain
+from .errors import ResonanceError
+from .kinematics import RESONANCE_TOL_DEG as _RESONANCE_TOL_DEG
+from .kinematics import reduce_ibpa, reduce_ibpa_deg, resonance
+from .modes import branch_root
 
 __all__ = [
     "FlatPlateCascade",
@@ -102,7 +106,6 @@ __all__ = [
     "reduce_ibpa",
 ]
 
-_RESONANCE_TOL_DEG = 1e-7
 _TAIL_ORDER = 6  # terms up to O(m^-6) of each mode are summed in closed form
 
 
@@ -204,12 +207,6 @@ def _zeta_table(p, kmax):
 
 def _harmonic(n):
     return float(sum(1.0 / k for k in range(1, n + 1)))
-
-
-def reduce_ibpa(beta_rad):
-    """Reduce an IBPA [rad] to the interval (-pi, pi]."""
-    b = np.mod(beta_rad + np.pi, 2 * np.pi) - np.pi
-    return np.where(b <= -np.pi, b + 2 * np.pi, b) if np.ndim(b) else (b + 2 * np.pi if b <= -np.pi else float(b))
 
 
 def default_points(mach: float, reduced_frequency: float) -> int:
@@ -384,6 +381,17 @@ class FlatPlateCascade:
     n_modes : int, optional
         Modes |r| <= R summed exactly before the asymptotic tail (default
         grows with λ M s).
+    allow_large : bool, optional
+        Lift the work limits of :mod:`rowcouple.domain` (λ, N, R and the kernel
+        budget); by default a computation beyond them is refused with a
+        :class:`~rowcouple.errors.DomainError` before anything is allocated.
+
+    Raises
+    ------
+    ValueError
+        For input outside the supported domain (:mod:`rowcouple.domain`).
+    ResonanceError
+        For β on a cut-on boundary (within 1e-7 deg), where the theory is singular.
 
     Notes
     -----
@@ -398,14 +406,14 @@ class FlatPlateCascade:
     """
 
     def __init__(self, space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
-                 n_points=None, n_modes=None):
+                 n_points=None, n_modes=None, *, allow_large=False):
         self.space_chord = _checks.positive("space_chord", space_chord)
         self.stagger_deg = _checks.in_open_interval("stagger_deg", stagger_deg, -90.0, 90.0)
         self.mach = _checks.mach("mach", mach)
         self.reduced_frequency = _checks.nonnegative("reduced_frequency", reduced_frequency)
         self.ibpa_deg = _checks.finite("ibpa_deg", ibpa_deg)
         self.stagger = np.radians(self.stagger_deg)
-        self.beta = float(reduce_ibpa(np.radians(self.ibpa_deg)))
+        self.beta = float(np.radians(reduce_ibpa_deg(self.ibpa_deg)[0]))
         if n_points is None:
             n_points = default_points(self.mach, self.reduced_frequency)
         self.n_points = _whole("n_points", n_points, 4)
@@ -413,25 +421,23 @@ class FlatPlateCascade:
             s, lam, M = self.space_chord, self.reduced_frequency, self.mach
             n_modes = 8 + int(np.ceil(4.0 * lam * s * (1 + M) / (2 * np.pi * (1 - M * M))))
         self.n_modes = _whole("n_modes", n_modes, 0)
+        domain.check_cascade(self.space_chord, self.mach, self.reduced_frequency, self.n_points,
+                             self.n_modes, allow_large=_checks.flag("allow_large", allow_large))
         self._check_resonance()
         self._setup_modes()
         self._build()
 
     # ------------------------------------------------------------------
     def _check_resonance(self):
-        b1, b2 = resonant_ibpa_rad(self.space_chord, self.stagger, self.mach, self.reduced_frequency)
-        if self.reduced_frequency == 0.0 or self.mach == 0.0:
-            return  # the window is empty; only the degenerate m = 0 mode sits on it
-        for edge in (b1, b2):
-            r = np.round((edge - self.beta) / (2 * np.pi))
-            dist = np.degrees(abs(self.beta + 2 * np.pi * r - edge))
-            if dist < _RESONANCE_TOL_DEG:
-                raise ValueError(
-                    f"ibpa_deg = {self.ibpa_deg!r} lies on the acoustic resonance of mode r = {int(r)} "
-                    f"(cut-on boundary at beta = {np.degrees(edge - 2 * np.pi * r):.9g} deg, "
-                    f"{dist:.2g} deg away); the linear theory is singular there: move ibpa_deg by "
-                    f"more than {_RESONANCE_TOL_DEG:g} deg"
-                )
+        hit = resonance(self.space_chord, self.stagger, self.mach, self.reduced_frequency, self.beta)
+        if hit is not None and hit[2] < _RESONANCE_TOL_DEG:
+            r, edge, dist = hit
+            raise ResonanceError(
+                f"ibpa_deg = {self.ibpa_deg!r} lies on the acoustic resonance of mode r = {r} "
+                f"(cut-on boundary at beta = {np.degrees(edge):.9g} deg, "
+                f"{dist:.2g} deg away); the linear theory is singular there: move ibpa_deg by "
+                f"more than {_RESONANCE_TOL_DEG:g} deg",
+                ibpa_deg=self.ibpa_deg, r=r, boundary_deg=float(np.degrees(edge)), distance_deg=dist)
 
     def _mode_arrays(self, m):
         """Exact per-mode quantities for tangential wavenumbers m [1/c]."""

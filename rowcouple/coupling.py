@@ -56,8 +56,8 @@ import numpy as np
 import scipy.linalg
 
 from . import _checks
-from .cascade import FlatPlateCascade, reduce_ibpa
-from .kinematics import wave_kinematics
+from .cascade import FlatPlateCascade
+from .kinematics import check_wave, reduce_ibpa_deg, wave_kinematics
 from .rows import RowSystem
 
 __all__ = ["isolated_row_coefficients", "CoupledSystem", "couple"]
@@ -87,9 +87,9 @@ def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency,
     if reduced_frequency < 0:
         return np.conj(isolated_row_coefficients(space_chord, stagger_deg, mach, -reduced_frequency,
                                                  -m_times_s, elastic_axis, n_points))
-    beta_hat = float(reduce_ibpa(m_times_s))
-    r = int(np.round((m_times_s - beta_hat) / (2 * np.pi)))
-    cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, np.degrees(beta_hat),
+    beta_hat, r = reduce_ibpa_deg(np.degrees(m_times_s))
+    r = int(r)
+    cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, float(beta_hat),
                            n_points=n_points)
     w = np.column_stack([cas.upwash(e, axis=elastic_axis, r=r) for e in _EXC])
     coeffs = cas.solve_upwash(w)
@@ -217,10 +217,13 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
     n = len(system)
+    if (ibpa_deg is None) == (m is None):
+        raise ValueError("give exactly one of ibpa_deg and m")
     kin = wave_kinematics(system, j, reduced_frequency, ibpa_deg_j=ibpa_deg, m=m)
     if kin.m.ndim:
         if kin.m.size != 1:
             raise ValueError("couple() takes one wave at a time; loop over ibpa_deg")
+    check_wave(system, kin, ibpa_deg)  # names the row on a resonance or beyond the domain
     mm = float(kin.m.reshape(-1)[0])
     y0 = np.zeros(n) if tangential_offsets is None else _checks.finite_array(
         "tangential_offsets", tangential_offsets)

@@ -32,13 +32,16 @@ would be mirrored.
 
 from __future__ import annotations
 
+import math
 import operator
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import _checks
-from .modes import acoustic_discriminant, axial_wavenumbers
+from .domain import MAX_REDUCED_FREQUENCY
+from .errors import DomainError, ResonanceError
+from .modes import acoustic_discriminant, axial_wavenumbers, resonant_ibpa_rad
 from .rows import BladeRow, RowSystem
 
 #: Spread of the flow between rows below which the system counts as exactly
@@ -106,20 +109,44 @@ def row_reduced_frequency(reduced_frequency_j, m, speed_j, chord_j, U_j, speed_l
     return lam_j * (speed_j / speed_l) * (chord_l / chord_j) + np.asarray(m) * chord_l * (U_l - U_j) / speed_l
 
 
+#: Distance in IBPA from a cut-on boundary below which a mode counts as exactly
+#: resonant (the linear theory is singular there), [deg].
+RESONANCE_TOL_DEG = 1e-7
+
+
+def _reduce_phase(x, half_period):
+    r"""The one reducer: ``x = reduced + 2 half_period r`` with reduced in (-half, half].
+
+    Values already in the interval come back unchanged (bit for bit); a tiny
+    allowance keeps ``half_period`` itself (after a rad/deg round trip) in r = 0.
+    """
+    r = np.ceil((x - half_period) / (2.0 * half_period) - 1e-12).astype(int)
+    return np.where(r == 0, x, x - 2.0 * half_period * r), r
+
+
 def reduce_ibpa_deg(beta_deg):
     r"""Split :math:`\beta = m s` into the reduced IBPA and the mode index, Eq. (15).
+
+    This is the package's only IBPA reducer: every public function that takes an
+    interblade phase angle reduces it here first, so β and β + 360° give the same
+    answer everywhere.
 
     Parameters
     ----------
     beta_deg : float or array
-        Raw blade-to-blade phase :math:`m s`, [deg].
+        Raw blade-to-blade phase :math:`m s`, [deg]; finite.
 
     Returns
     -------
     reduced_deg : array
-        :math:`\beta_\mathrm{red}` in (-180, 180], [deg].
+        :math:`\beta_\mathrm{red}` in (-180, 180], [deg] (unchanged when already there).
     r : int array
         Mode index with :math:`m s = \beta_\mathrm{red} + 360 r` (in degrees).
+
+    Raises
+    ------
+    ValueError
+        For NaN, inf or a non-number.
 
     Examples
     --------
@@ -127,10 +154,55 @@ def reduce_ibpa_deg(beta_deg):
     >>> red.tolist(), r.tolist()
     ([55.0, 180.0, 180.0], [1, 0, -1])
     """
-    beta = np.asarray(beta_deg, dtype=float)
-    # A tiny allowance keeps 180 deg (after a rad/deg round trip) in the r = 0 mode.
-    r = np.ceil((beta - 180.0) / 360.0 - 1e-12).astype(int)
-    return beta - 360.0 * r, r
+    return _reduce_phase(_checks.finite_array("ibpa_deg", beta_deg), 180.0)
+
+
+def reduce_ibpa(beta_rad):
+    """:func:`reduce_ibpa_deg` in radians: the reduced IBPA in (-pi, pi], [rad].
+
+    A float for a scalar, else an array.
+
+    >>> reduce_ibpa(3 * np.pi) == np.pi
+    True
+    """
+    red, _ = _reduce_phase(_checks.finite_array("ibpa", beta_rad), np.pi)
+    return float(red) if red.ndim == 0 else red
+
+
+def cut_on_window_deg(row: BladeRow, reduced_frequency):
+    r"""The IBPAs [deg] bounding the r = 0 cut-on window of a row at reduced frequency λ.
+
+    The mode of reduced IBPA β is cut on (Eq. (14)) for β strictly between the two
+    values; they are the zeros of the acoustic discriminant,
+    :func:`rowcouple.modes.resonant_ibpa_rad` for the row's s/c, stagger and Mach number.
+
+    Examples
+    --------
+    >>> from rowcouple.configurations import configuration_I
+    >>> [round(b, 1) for b in cut_on_window_deg(configuration_I()[1], 1.0)]
+    [-20.3, 146.4]
+    """
+    lam = _checks.finite("reduced_frequency", reduced_frequency)
+    b1, b2 = resonant_ibpa_rad(row.spacing / row.chord, row.stagger, row.mach, lam)
+    return float(np.degrees(b1)), float(np.degrees(b2))
+
+
+def resonance(space_chord, stagger_rad, mach, reduced_frequency, beta_rad):
+    r"""``(r, boundary_rad, distance_deg)`` of the nearest cut-on boundary to β.
+
+    ``r`` is the mode index whose boundary :math:`\beta + 2\pi r` is nearest,
+    ``boundary_rad`` that boundary expressed in β's own range. No boundary
+    exists (``None``) when λ = 0 or M = 0 (the window is empty).
+    """
+    if reduced_frequency == 0.0 or mach == 0.0:
+        return None
+    best = None
+    for edge in resonant_ibpa_rad(space_chord, stagger_rad, mach, reduced_frequency):
+        r = int(np.round((edge - beta_rad) / (2 * np.pi)))
+        dist = float(np.degrees(abs(beta_rad + 2 * np.pi * r - edge)))
+        if best is None or dist < best[2]:
+            best = (r, float(edge - 2 * np.pi * r), dist)
+    return best
 
 
 def row_cut_on(row: BladeRow, omega_row, m):
@@ -238,7 +310,8 @@ def wave_kinematics(system: RowSystem, j: int, reduced_frequency_j, ibpa_deg_j=N
         broadcast against m.
     ibpa_deg_j : float or array, optional
         Interblade phase angle of row j, [deg]; sets :math:`m = \beta_j / s_j`
-        (the r = 0 mode of row j when :math:`\beta_j` is in (-180, 180]).
+        after reduction to (-180, 180] (:func:`reduce_ibpa_deg`), so the wave is
+        always the r = 0 mode of row j and β_j + 360° is the same wave.
     m : float or array, optional
         Tangential wavenumber, [1/c_ref]. Give exactly one of ``ibpa_deg_j`` and ``m``.
 
@@ -267,7 +340,9 @@ def wave_kinematics(system: RowSystem, j: int, reduced_frequency_j, ibpa_deg_j=N
         raise ValueError("give exactly one of ibpa_deg_j and m")
     ref = system[j]
     if m is None:
-        m = np.radians(_checks.finite_array("ibpa_deg_j", ibpa_deg_j)) / ref.spacing
+        # the one reducer (Eq. (15)): beta and beta + 360 deg are the same wave
+        beta_j, _ = _reduce_phase(_checks.finite_array("ibpa_deg_j", ibpa_deg_j), 180.0)
+        m = np.radians(beta_j) / ref.spacing
     else:
         m = _checks.finite_array("m", m)
     lam_j = _checks.finite_array("reduced_frequency_j", reduced_frequency_j)
@@ -314,3 +389,64 @@ def wave_kinematics(system: RowSystem, j: int, reduced_frequency_j, ibpa_deg_j=N
         k_vort=k_vort,
         frame_mismatch=mismatch,
     )
+
+
+def _row_label(system, l):
+    name = system[l].name
+    return f"row {l} ({name!r})" if name else f"row {l}"
+
+
+def check_wave(system: RowSystem, kin: WaveKinematics, ibpa_deg_j=None):
+    r"""Refuse a wave that no row's isolated cascade can take, naming the row.
+
+    Called by :func:`rowcouple.coupling.couple` before any cascade is built, for
+    one wave (scalar m):
+
+    * a row whose own reduced frequency (Eq. (11), which grows with |m|) exceeds
+      :data:`rowcouple.domain.MAX_REDUCED_FREQUENCY` raises
+      :class:`~rowcouple.errors.DomainError`;
+    * a row whose mode lies within :data:`RESONANCE_TOL_DEG` of its cut-on
+      boundary raises :class:`~rowcouple.errors.ResonanceError` with the row,
+      the mode r and the boundary. The reference row is checked first, so the
+      error is stated in the IBPA the caller gave (``ibpa_deg_j``).
+
+    Examples
+    --------
+    >>> from rowcouple.configurations import configuration_I
+    >>> system = configuration_I()
+    >>> b1, _ = cut_on_window_deg(system[1], 1.0)
+    >>> kin = wave_kinematics(system, 1, 1.0, ibpa_deg_j=b1)
+    >>> try:
+    ...     check_wave(system, kin, b1)
+    ... except ResonanceError as exc:
+    ...     print(exc.row, exc.r, round(exc.boundary_deg, 2))
+    rotor 0 -20.34
+    """
+    j = kin.reference_row
+    n = len(system)
+    lam = np.real(np.ravel(kin.reduced_frequency.reshape(n, -1)[:, 0]))
+    m = float(np.ravel(kin.m)[0])
+    for l in [j] + [l for l in range(n) if l != j]:
+        if abs(lam[l]) > MAX_REDUCED_FREQUENCY:
+            raise DomainError(
+                f"{_row_label(system, l)} would see reduced_frequency = {lam[l]:.6g} (Eq. (11) with "
+                f"m = {m:.6g}), beyond the supported maximum {MAX_REDUCED_FREQUENCY:g}: the cascade "
+                "work grows with it; lower the reduced frequency or |m| (the IBPA)",
+                parameter="m" if ibpa_deg_j is None else "ibpa_deg", value=float(lam[l]),
+                limit=MAX_REDUCED_FREQUENCY)
+    for l in [j] + [l for l in range(n) if l != j]:
+        row = system[l]
+        beta_l = math.radians(float(np.ravel(kin.ibpa_reduced_deg[l])[0]))
+        hit = resonance(row.spacing / row.chord, row.stagger, row.mach, float(lam[l]), beta_l)
+        if hit is None or hit[2] >= RESONANCE_TOL_DEG:
+            continue
+        r, edge, dist = hit
+        given = (f"ibpa_deg = {float(ibpa_deg_j)!r} of row {j}" if ibpa_deg_j is not None
+                 else f"m = {m!r}")
+        raise ResonanceError(
+            f"{given} puts {_row_label(system, l)} (its IBPA {math.degrees(beta_l):.9g} deg) on the "
+            f"acoustic resonance of mode r = {r} (cut-on boundary at {math.degrees(edge):.9g} deg, "
+            f"{dist:.2g} deg away); the linear theory is singular there: move the IBPA by more "
+            f"than {RESONANCE_TOL_DEG:g} deg",
+            row=row.name or l, ibpa_deg=float(ibpa_deg_j) if ibpa_deg_j is not None else None, r=r,
+            boundary_deg=math.degrees(edge), distance_deg=dist)

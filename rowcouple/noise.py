@@ -153,6 +153,8 @@ import numpy as np
 import scipy.optimize
 
 from . import _checks
+from . import domain
+from .errors import ResonanceError
 from .configurations import kaji_okazaki_pair
 from .coupling import couple, isolated_row_coefficients
 from .kinematics import wave_kinematics
@@ -192,8 +194,13 @@ DEFAULT_GAP = 0.5
 RESONANCE_TOL_DEG = 1e-6
 
 
-def _mach(mach):
-    return _checks.in_open_interval("mach", mach, 0.0, 1.0)
+def _mach(mach, name="mach"):
+    return _checks.in_open_interval(name, mach, 0.0, 1.0)
+
+
+def _user_mach(mach, name="mach"):
+    """A Mach number given to a public function: in (0, 1) and in the supported domain."""
+    return domain.check_mach(_mach(mach, name), name)
 
 
 def _stator_frame(mach):
@@ -320,9 +327,20 @@ def resonant_machs(max_mach: float = 0.951) -> np.ndarray:
 
     For these data the stator's modes r' = -1, -2, ... resonate at
     :math:`M^2 = r'^2/(r'^2 + |r'| + 1)` (the rotor's at the same Mach numbers, modes
-    +1, +2, ...); each is found here with :func:`mode_cut_on_mach`.
+    +1, +2, ...); each is found here with :func:`mode_cut_on_mach`. They crowd
+    towards M = 1 (about one per 1/(2|r'|) in 1 - M), so ``max_mach`` must lie in
+    (0, :data:`rowcouple.domain.MAX_MACH`].
+
+    Examples
+    --------
+    >>> resonant_machs(0.8).round(6).tolist()
+    [0.57735, 0.755929]
+    >>> resonant_machs(2.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: max_mach must lie in (0, 1), got 2.0
     """
-    max_mach = _checks.positive("max_mach", max_mach)
+    max_mach = _user_mach(max_mach, "max_mach")
     out = []
     r = -1
     while True:
@@ -334,20 +352,42 @@ def resonant_machs(max_mach: float = 0.951) -> np.ndarray:
     return np.array(out)
 
 
+def _resonance(mach, tol_deg):
+    """``(row index, r, edge_rad)`` of a mode within ``tol_deg`` of its cut-on boundary, or None."""
+    for l, row in enumerate(kaji_okazaki_pair(mach, 0.0)):
+        for edge in resonant_ibpa_rad(row.spacing / row.chord, row.stagger, mach, REDUCED_FREQUENCY):
+            r = round(edge / (2.0 * math.pi))
+            if abs(math.degrees(edge - 2.0 * math.pi * r)) < tol_deg:
+                return l, int(r), float(edge)
+    return None
+
+
 def is_resonant(mach: float, tol_deg: float = RESONANCE_TOL_DEG) -> bool:
     """True when a mode of either row lies within ``tol_deg`` of an acoustic resonance.
 
     The rows have IBPA 0 at the coupling wavenumber; a mode r is resonant when
     :math:`2\\pi r` equals one of the cut-on boundaries of
     :func:`rowcouple.modes.resonant_ibpa_rad`.
+
+    >>> is_resonant(1 / math.sqrt(3)), is_resonant(0.5)
+    (True, False)
     """
     mach = _mach(mach)
-    for row in kaji_okazaki_pair(mach, 0.0):
-        for edge in resonant_ibpa_rad(row.spacing / row.chord, row.stagger, mach, REDUCED_FREQUENCY):
-            r = round(edge / (2.0 * math.pi))
-            if abs(math.degrees(edge - 2.0 * math.pi * r)) < tol_deg:
-                return True
-    return False
+    return _resonance(mach, _checks.positive("tol_deg", tol_deg)) is not None
+
+
+def _refuse_resonance(mach):
+    hit = _resonance(mach, RESONANCE_TOL_DEG)
+    if hit is None:
+        return
+    l, r, edge = hit
+    name = ("rotor", "stator")[l]
+    raise ResonanceError(
+        f"mach = {mach!r} puts mode r = {r} of the {name} (IBPA {360 * r} deg, m s = 2 pi r; its "
+        f"cut-on boundary at {math.degrees(edge):.9g} deg) on its acoustic resonance; the linear "
+        f"theory is singular there: move the Mach number (see resonant_machs())",
+        row=name, ibpa_deg=360.0 * r, r=r, boundary_deg=math.degrees(edge),
+        distance_deg=abs(math.degrees(edge - 2.0 * math.pi * r)))
 
 
 def interaction_wavenumbers(mach: float):
@@ -435,9 +475,10 @@ def downstream_amplitude(mach: float, gap: float, coupled: bool = True) -> compl
     >>> round(abs(downstream_amplitude(0.5, 0.5, coupled=False)), 5)
     0.13681
     """
-    mach = _mach(mach)
+    mach = _user_mach(mach)
     gap = _checks.nonnegative("gap", gap)
-    return _coupled(mach, gap) if coupled else _isolated(mach)
+    _refuse_resonance(mach)
+    return _coupled(mach, gap) if _checks.flag("coupled", coupled) else _isolated(mach)
 
 
 def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,

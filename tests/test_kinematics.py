@@ -146,7 +146,9 @@ def test_frame_invariance(system, j):
         np.testing.assert_allclose(kin.k_down, (mx * w - rs) / (1 - mx**2), atol=1e-9)
         np.testing.assert_allclose(kin.k_up, (mx * w + rs) / (1 - mx**2), atol=1e-9)
     assert np.all(kin.frame_mismatch < 1e-9)
-    np.testing.assert_allclose(kin.ibpa_deg[j], ibpa, atol=1e-9)
+    # the given IBPA is reduced first (-180 is the same wave as 180): m = beta_red / s_j
+    np.testing.assert_allclose(kin.ibpa_deg[j], reduce_ibpa_deg(ibpa)[0], atol=1e-9)
+    assert kin.ibpa_deg[j][0] == pytest.approx(180.0)
 
 
 def test_wavenumbers_independent_of_reference_row():
