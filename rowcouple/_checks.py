@@ -107,3 +107,16 @@ def flag(name: str, value) -> bool:
     if not isinstance(value, (bool, np.bool_)):
         raise InputTypeError(f"{name} must be True or False, got {value!r}", parameter=name)
     return bool(value)
+
+
+def finite_complex(name: str, value) -> complex:
+    """A finite complex number (no strings: see the type rule)."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Complex):
+        raise InputTypeError(f"{name} must be a number, got {value!r} (a {type(value).__name__})",
+                             parameter=name)
+    z = complex(value)
+    if not (math.isfinite(z.real) and math.isfinite(z.imag)):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return z

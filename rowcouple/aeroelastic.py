@@ -1019,7 +1019,19 @@ def _one_row_response(frequency_ratio, name, coefficient, forcing, reduced_frequ
     lam, r, mu, g = _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping)
     _broadcast([("frequency_ratio", gam), (name, c), ("forcing", b), ("reduced_frequency", lam),
                 ("radius_of_gyration", r), ("mass_ratio", mu), ("damping", g)])
-    return b / (structural_coefficient(gam, lam, r, mu, g) + c)
+    den = structural_coefficient(gam, lam, r, mu, g) + c
+    _refuse_unbounded(np.abs(den) == 0.0, frequency_ratio)
+    return b / den
+
+
+def _refuse_unbounded(singular, frequency_ratio):
+    """Refuse a forced response exactly at an undamped resonance (S + C = 0): unbounded."""
+    if np.any(singular):
+        raise ValueError(
+            "the forced response is unbounded at frequency_ratio "
+            f"{np.ravel(np.broadcast_to(frequency_ratio, np.shape(singular))[singular])[:3].tolist()!r}: "
+            "S + C = 0 there (zero total damping exactly at resonance); give damping > 0 or move "
+            "frequency_ratio off the resonance")
 
 
 def dynamic_coupling_response(frequency_ratio, coefficients, forcing, reduced_frequency,
@@ -1085,4 +1097,9 @@ def dynamic_coupling_response(frequency_ratio, coefficients, forcing, reduced_fr
             f"reduced_frequency {lam.shape}, radius_of_gyration {r.shape}, "
             f"mass_ratio {mu.shape}, damping {g.shape}, frequency_shift {d.shape}, "
             f"natural_frequency {nu.shape}") from None
-    return np.linalg.solve(a, b[..., None])[..., 0]
+    try:
+        return np.linalg.solve(a, b[..., None])[..., 0]
+    except np.linalg.LinAlgError:
+        singular = np.abs(np.linalg.det(a)) == 0.0
+        _refuse_unbounded(singular, np.broadcast_to(frequency_ratio, singular.shape))
+        raise

@@ -74,6 +74,7 @@ import scipy.optimize
 from . import _checks
 from . import aeroelastic as ae
 from .coupling import CoupledSystem, couple
+from .kinematics import row_index
 from .rows import RowSystem
 from .stability import row_structure, signed_hysteresis
 
@@ -150,6 +151,7 @@ def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = ROTOR
         system = RowSystem(tuple(system))
     if isinstance(harmonic, bool) or int(harmonic) != harmonic or harmonic < 1:
         raise ValueError(f"harmonic must be a positive integer, got {harmonic!r}")
+    source, stator = row_index(system, source, "source"), row_index(system, stator, "stator")
     src, st = system[source], system[stator]
     m_g = 2.0 * np.pi * harmonic / src.spacing
     omega = m_g * (st.blade_mach - src.blade_mach)                      # Eq. (10), source frame at 0
@@ -260,6 +262,9 @@ def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitatio
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
     x = np.atleast_1d(_checks.finite_array("frequency_ratio", frequency_ratio))
+    stator = row_index(system, stator, "stator")
+    if _checks.finite_complex("upwash", upwash) == 0:
+        raise ValueError("upwash must be nonzero: the ratios divide by the response it drives, got 0")
     exc = wake_excitation(system, stator=stator, **couple_options) if excitation is None else excitation
     cs = exc.coupled
     row = system[stator]

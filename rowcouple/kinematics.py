@@ -280,14 +280,28 @@ class WaveKinematics:
     frame_mismatch: np.ndarray
 
 
-def _row_index(system, j):
+def row_index(system, j, name="j"):
+    """Validate a row index of ``system`` (an integer, 0 <= j < n), named ``name`` in errors.
+
+    >>> from rowcouple.configurations import configuration_I
+    >>> row_index(configuration_I(), 5, "stator")
+    Traceback (most recent call last):
+    ...
+    ValueError: stator must satisfy 0 <= stator <= 2 (a row of this 3-row system), got 5
+    """
+    if isinstance(j, (bool, np.bool_)):
+        raise ValueError(f"{name} must be an integer row index, got {j!r}")
     try:
         j = operator.index(j)
     except TypeError:
-        raise ValueError(f"j must be an integer row index, got {j!r}") from None
+        raise ValueError(f"{name} must be an integer row index, got {j!r}") from None
     if not 0 <= j < len(system):
-        raise ValueError(f"j must satisfy 0 <= j <= {len(system) - 1}, got {j}")
+        raise ValueError(f"{name} must satisfy 0 <= {name} <= {len(system) - 1} "
+                         f"(a row of this {len(system)}-row system), got {j}")
     return j
+
+
+_row_index = row_index  # the name stability imports
 
 
 def wave_kinematics(system: RowSystem, j: int, reduced_frequency_j, ibpa_deg_j=None, m=None):
