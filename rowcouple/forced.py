@@ -299,14 +299,19 @@ def _dc_peak(system, exc, stator, guess, upwash=1.0):
     return max(float(-res.fun), float(ys[k])), float(res.x)
 
 
-def peak_ratio(system: RowSystem, *, stator: int = STATOR, excitation=None, **couple_options):
+def peak_ratio(system: RowSystem, *, stator: int = STATOR, excitation=None, dc: bool = True,
+               **couple_options):
     r"""Peak stator response over the natural-frequency sweep, coupled over isolated.
+
+    ``dc=False`` leaves out the (numerical) DC peak search: only the closed-form
+    NC and AC peaks are computed.
 
     Returns
     -------
     dict
         ``{"AC": ratio, "DC": ratio, "NC_peak": (amplitude, ratio at peak),
-        "AC_peak": ..., "DC_peak": ...}``; ratios as defined in the module docstring.
+        "AC_peak": ..., "DC_peak": ...}``; ratios as defined in the module docstring
+        (no ``"DC"`` entries when ``dc`` is False).
     """
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
@@ -316,6 +321,8 @@ def peak_ratio(system: RowSystem, *, stator: int = STATOR, excitation=None, **co
     args = (exc.reduced_frequency, row.radius_gyration, row.mass_ratio, row.damping)
     nc = single_row_peak(cs.C_isolated[stator], cs.CG_isolated[stator], *args)
     ac = single_row_peak(cs.C[stator, stator], cs.CG[stator, stator], *args)
+    if not _checks.flag("dc", dc):
+        return {"AC": ac[0] / nc[0], "NC_peak": nc, "AC_peak": ac}
     dc = _dc_peak(system, exc, stator, ac[1])
     return {"AC": ac[0] / nc[0], "DC": dc[0] / nc[0], "NC_peak": nc, "AC_peak": ac, "DC_peak": dc}
 

@@ -84,21 +84,18 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import re
 import textwrap
 from dataclasses import dataclass
 
 import numpy as np
 
-from . import aeroelastic as ae
 from . import forced as _forced
 from . import plotting
 from .configurations import configuration_I, configuration_II
-from .coupling import couple, isolated_row_coefficients
-from .kinematics import wave_kinematics
-from .modes import resonant_ibpa_rad
+from .errors import ResonanceError
+from .kinematics import cut_on_window_deg
 from .rows import RowSystem
-from .stability import ac_roots, dc_roots
+from .stability import ac_roots, coupled_sweep, dc_roots, nc_roots
 from ._threads import single_threaded_blas
 
 __all__ = [
@@ -106,7 +103,7 @@ __all__ = [
     "COUPLINGS",
     "FORCED_COUPLINGS",
     "PAPER_VALUES",
-    "REDUCED_FREQUENCY",
+    "ROOT_LOCUS_REDUCED_FREQUENCY",
     "MESSAGE_GID",
     "LocusData",
     "ForcedData",
@@ -123,7 +120,7 @@ CONFIGURATIONS = ("I", "II")
 COUPLINGS = ("NC", "AC", "DC")
 FORCED_COUPLINGS = ("AC", "DC", "AC+DC")
 #: Real reduced frequency of the studied row, as in Figs. 3-8, [-].
-REDUCED_FREQUENCY = 1.0
+ROOT_LOCUS_REDUCED_FREQUENCY = 1.0
 #: Index of the studied (middle) row: the rotor (I) or the stator (II).
 MIDDLE = 1
 #: The paper's values of the sliders, per configuration (Tables 1 and 2).
@@ -209,7 +206,7 @@ def explorer_system(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8) ->
     return RowSystem(tuple(rows))
 
 
-def _betas(beta_step):
+def _beta_grid(beta_step):
     step = float(beta_step)
     if not (math.isfinite(step) and 0.0 < step <= 360.0):
         raise ValueError(f"beta_step must be a step in degrees, 0 < beta_step <= 360, got {beta_step!r}")
@@ -290,24 +287,25 @@ def _root_table(betas, roots, solution):
 
 
 def _short(exc):
-    """A short form of an exception message (one clause; resonances by name)."""
+    """A short form of an exception message (one clause; resonances from the error's attributes)."""
+    if isinstance(exc, ResonanceError):
+        return f"acoustic resonance of mode r = {exc.r}, where the linear theory is singular"
     text = str(exc).strip() or type(exc).__name__
-    m = re.search(r"acoustic resonance of mode r = (-?\d+)", text)
-    if m:
-        return f"acoustic resonance of mode r = {m.group(1)}, where the linear theory is singular"
     return text.split("; ")[0]
 
 
 def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, coupling="AC",
-                    beta_step=15.0) -> LocusData:
+                    beta_step=15.0, **couple_options) -> LocusData:
     r"""NC, AC or DC roots of the middle row over :math:`\beta` (what :func:`plot_root_locus` draws).
 
     The studied row j (index 1) has :math:`\mathrm{Re}(\bar\omega_j) = 1`; its IBPA
-    runs from -180 deg in steps of ``beta_step``. NC uses the isolated-row moment
-    :math:`\hat C_j` (Eq. (24)) at every beta. AC and DC couple the rows with
-    :func:`rowcouple.coupling.couple` at the cut-on betas only: below resonance AC
-    is NC exactly (decaying waves neglected) and the DC roots, not drawn by the
-    paper, are the rows' own isolated roots (:mod:`rowcouple.stability`).
+    runs from -180 deg in steps of ``beta_step``. The rows are coupled with
+    :func:`rowcouple.stability.coupled_sweep` one IBPA at a time (an IBPA that
+    cannot be solved is skipped, not fatal) and the roots come from
+    :func:`~rowcouple.stability.nc_roots` (Eq. (24)), :func:`~rowcouple.stability.ac_roots`
+    (Eq. (23); equal to NC below resonance, decaying waves neglected) and, at the
+    cut-on IBPAs only, :func:`~rowcouple.stability.dc_roots` (below resonance the DC
+    roots, not drawn by the paper, are the rows' own isolated roots).
 
     Parameters
     ----------
@@ -316,6 +314,8 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
     coupling : {"NC", "AC", "DC"}
     beta_step : float
         Step of :math:`\beta_j`, [deg].
+    **couple_options
+        Passed to :func:`rowcouple.coupling.couple` (``include_decaying``, ``n_points``, ...).
 
     Returns
     -------
@@ -330,68 +330,46 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
     """
     coupling = _choice("coupling", coupling, COUPLINGS)
     system = explorer_system(configuration, gap, rotor_solidity, mach)
-    betas = _betas(beta_step)
-    j, lam = MIDDLE, REDUCED_FREQUENCY
-    row = system[j]
-    w = resonant_ibpa_rad(row.spacing / row.chord, row.stagger, row.mach, lam)
-    window = (float(np.degrees(w[0])), float(np.degrees(w[1])))
-    kin = wave_kinematics(system, j, lam, ibpa_deg_j=betas)
-    cut = np.asarray(kin.cut_on[j], bool)
-    lam_j = np.asarray(kin.reduced_frequency[j], float)
-    r, mu, g = row.radius_gyration, row.mass_ratio, row.damping
+    betas = _beta_grid(beta_step)
+    j, lam = MIDDLE, ROOT_LOCUS_REDUCED_FREQUENCY
+    window = cut_on_window_deg(system[j], lam)
 
-    skipped = []
-    # NC: the studied row's own coefficient only (the call is that of coupling.couple, so
-    # the cache entries are shared with it)
-    nc_b, nc_c = [], []
-    for b, m, lj in zip(betas, kin.m, lam_j):
+    skipped, cs, cs_b = [], [], []
+    for b in betas:
         try:
-            c = isolated_row_coefficients(row.spacing / row.chord, row.stagger_deg, row.mach, float(lj),
-                                          float(m * row.spacing), row.elastic_axis, None)[0, 0]
+            cs.extend(coupled_sweep(system, j, lam, [b], **couple_options))
         except _MODEL_ERRORS as exc:
             skipped.append((float(b), _short(exc)))
             continue
-        nc_b.append(float(b))
-        nc_c.append(complex(c))
-    nc_b = np.array(nc_b)
-    nc_root = ae.isolated_roots(np.array(nc_c, complex), lam, r, mu, g).root if nc_c else np.array([], complex)
-    nc = _root_table(nc_b, nc_root, "NC")
-    ac = dc = None
-
-    if coupling != "NC":
-        solved_cut = nc_b[np.isin(nc_b, betas[cut])]
-        cs, cs_b = [], []
-        for b in solved_cut:
-            try:
-                cs.append(couple(system, j, lam, ibpa_deg=float(b)))
-                cs_b.append(float(b))
-            except _MODEL_ERRORS as exc:
-                skipped.append((float(b), _short(exc)))
-        cs_b = np.array(cs_b)
-        ac_root = np.array(nc_root, complex)
-        keep = ~np.isin(nc_b, solved_cut) | np.isin(nc_b, cs_b)
-        if cs:
-            res = ac_roots(system, j, lam, cs_b, couplings=cs)
-            ac_root[np.searchsorted(nc_b, cs_b)] = res.root
-        ac = _root_table(nc_b[keep], ac_root[keep], "AC")
-        if coupling == "DC":
-            rows_ = []
-            if cs:
-                res = dc_roots(system, j, lam, cs_b, couplings=cs)
-                for k in range(len(cs_b)):
-                    if not res.solved[k]:
-                        skipped.append((float(cs_b[k]), res.reason[k]))
-                        continue
-                    for i in range(res.n_rows):
-                        z = res.root[k, i]
-                        rows_.append((float(cs_b[k]), i, float(z.real), float(z.imag),
-                                      int(res.dominant_row[k, i])))
-            cols = list(zip(*rows_)) if rows_ else [[]] * 5
-            dc = {"beta_deg": np.array(cols[0], float), "root": np.array(cols[1], int),
-                  "re": np.array(cols[2], float), "im": np.array(cols[3], float),
-                  "row": np.array(cols[4], int)}
-    solved = np.isin(betas, nc_b)
-    return LocusData(configuration, coupling, system, j, lam, window, betas[solved], cut[solved], nc, ac, dc,
+        cs_b.append(float(b))
+    cs_b = np.array(cs_b, float)
+    cut = np.array([bool(np.ravel(c.kinematics.cut_on[j])[0]) for c in cs], bool)
+    if cs:
+        nc_res = nc_roots(system, j, lam, cs_b, couplings=cs)
+        ac_res = ac_roots(system, j, lam, cs_b, couplings=cs)
+        nc_root, ac_root = nc_res.root, ac_res.root
+    else:
+        nc_root = ac_root = np.array([], complex)
+    nc = _root_table(cs_b, nc_root, "NC")
+    ac = _root_table(cs_b, ac_root, "AC") if coupling != "NC" else None
+    dc = None
+    if coupling == "DC":
+        rows_ = []
+        on = np.flatnonzero(cut)
+        if on.size:
+            res = dc_roots(system, j, lam, cs_b[on], couplings=[cs[k] for k in on])
+            for k, b in enumerate(cs_b[on]):
+                if not res.solved[k]:
+                    skipped.append((float(b), res.reason[k]))
+                    continue
+                for i in range(res.n_rows):
+                    z = res.root[k, i]
+                    rows_.append((float(b), i, float(z.real), float(z.imag), int(res.dominant_row[k, i])))
+        cols = list(zip(*rows_)) if rows_ else [[]] * 5
+        dc = {"beta_deg": np.array(cols[0], float), "root": np.array(cols[1], int),
+              "re": np.array(cols[2], float), "im": np.array(cols[3], float),
+              "row": np.array(cols[4], int)}
+    return LocusData(configuration, coupling, system, j, lam, window, cs_b, cut, nc, ac, dc,
                      tuple(sorted(skipped)))
 
 
@@ -464,7 +442,7 @@ def plot_root_locus(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
     """
     _choice("configuration", configuration, CONFIGURATIONS)
     _choice("coupling", coupling, COUPLINGS)
-    _betas(beta_step)
+    _beta_grid(beta_step)
     ax = _axes(ax)
     try:
         title = _case_title(configuration, coupling, float(gap), float(rotor_solidity), float(mach))
@@ -651,16 +629,8 @@ def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", fr
     table = {"frequency_ratio": np.concatenate([x] * len(names)),
              "solution": np.array([n for n in names for _ in x], dtype=object),
              "response_ratio": np.concatenate([series[n] for n in names])}
-    if "DC" in names:
-        pk = _forced.peak_ratio(system, excitation=fr.excitation)
-        peak = {n: float(pk[n]) for n in names}
-    else:
-        cs, row = fr.excitation.coupled, system[_forced.STATOR]
-        args = (fr.excitation.reduced_frequency, row.radius_gyration, row.mass_ratio, row.damping)
-        nc = _forced.single_row_peak(cs.C_isolated[_forced.STATOR], cs.CG_isolated[_forced.STATOR], *args)
-        acp = _forced.single_row_peak(cs.C[_forced.STATOR, _forced.STATOR], cs.CG[_forced.STATOR, _forced.STATOR],
-                                      *args)
-        peak = {"AC": float(acp[0] / nc[0])}
+    pk = _forced.peak_ratio(system, excitation=fr.excitation, dc="DC" in names)
+    peak = {n: float(pk[n]) for n in names}
     return ForcedData(system, table, peak, fr.excitation)
 
 
