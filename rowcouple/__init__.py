@@ -5,10 +5,64 @@ cascade coefficients (Whitehead's LINSUB method, :mod:`rowcouple.cascade`),
 combined through the acoustic and vorticity waves that travel between rows
 into influence coefficients, then into the aeroelastic equations of several
 flexible rows.
+
+The entry points a user needs are importable from here (all but the cascade
+names load their module on first use, so ``import rowcouple`` stays fast):
+
+* rows and systems: :class:`BladeRow`, :class:`RowSystem`,
+  :func:`configuration_I`, :func:`configuration_II`, :func:`kaji_okazaki_pair`;
+* the isolated cascade: :class:`FlatPlateCascade`, :func:`linsub_table`,
+  :func:`resonant_ibpa_deg`;
+* coupled rows: :func:`couple`, :func:`wave_kinematics`, :func:`reduce_ibpa_deg`;
+* flutter: :func:`nc_roots`, :func:`ac_roots`, :func:`dc_roots`, :func:`stability_sweep`;
+* forced response: :func:`wake_excitation`, :func:`forced_response`, :func:`peak_ratio`;
+* errors: :class:`ResonanceError`, :class:`DomainError`, :class:`InputTypeError`.
+
+Examples
+--------
+>>> import rowcouple as rc
+>>> nc = rc.nc_roots(rc.configuration_I(), 1, 1.0, [0.0, 90.0])
+>>> bool(nc.stable.all())
+True
 """
 
 from .cascade import FlatPlateCascade
 from .linsub import linsub_table, resonant_ibpa_deg
 
-__all__ = ["FlatPlateCascade", "linsub_table", "resonant_ibpa_deg"]
+_LAZY = {
+    "BladeRow": "rows",
+    "RowSystem": "rows",
+    "configuration_I": "configurations",
+    "configuration_II": "configurations",
+    "kaji_okazaki_pair": "configurations",
+    "couple": "coupling",
+    "wave_kinematics": "kinematics",
+    "reduce_ibpa_deg": "kinematics",
+    "nc_roots": "stability",
+    "ac_roots": "stability",
+    "dc_roots": "stability",
+    "stability_sweep": "stability",
+    "wake_excitation": "forced",
+    "forced_response": "forced",
+    "peak_ratio": "forced",
+    "ResonanceError": "errors",
+    "DomainError": "errors",
+    "InputTypeError": "errors",
+}
+
+__all__ = ["FlatPlateCascade", "linsub_table", "resonant_ibpa_deg", *_LAZY]
 __version__ = "0.1.0"
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        import importlib
+
+        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))

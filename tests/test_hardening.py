@@ -1,0 +1,264 @@
+"""Bad and extreme input: bounded work, one IBPA convention, errors that name things.
+
+Each test here failed before the hardening of issue 10 (the input hung, exhausted
+memory, returned NaN/inf or raised an error naming the wrong thing).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+
+import rowcouple
+from rowcouple import aeroelastic as ae
+from rowcouple import domain, noise
+from rowcouple.cascade import FlatPlateCascade
+from rowcouple.configurations import configuration_I, configuration_II, kaji_okazaki_pair
+from rowcouple.coupling import couple
+from rowcouple.errors import DomainError, InputTypeError, ResonanceError
+from rowcouple.forced import forced_response
+from rowcouple.kinematics import cut_on_window_deg, reduce_ibpa, reduce_ibpa_deg, wave_kinematics
+from rowcouple.linsub import linsub_table
+from rowcouple.rows import BladeRow
+from rowcouple.stability import ac_roots, coupled_sweep, dc_roots, nc_roots, stability_sweep
+
+ROTOR_S = 1 / 1.4  # configuration I rotor: s/c, stagger 60, M 0.8
+
+
+# ----------------------------------------------------------------- bounded work
+def _fast(call, limit_s=2.0):
+    """Run ``call`` expecting a ValueError; return it, checking it came at once."""
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError) as info:
+        call()
+    assert time.perf_counter() - t0 < limit_s
+    return info.value
+
+
+@pytest.mark.parametrize("call, parameter", [
+    # `rowcouple demo --reduced-frequency 1e3` builds this table
+    (lambda: linsub_table(ROTOR_S, 60.0, 0.8, 1e3, 90.0), "reduced_frequency"),
+    (lambda: linsub_table(ROTOR_S, 60.0, 0.999, 1.0, 90.0), "mach"),
+    (lambda: linsub_table(1e6, 0.0, 0.5, 1.0, 10.0), "space_chord"),
+    (lambda: FlatPlateCascade(1.0, 0.0, 0.5, 1.0, 10.0, n_points=10_000), "n_points"),
+    (lambda: FlatPlateCascade(1.0, 0.0, 0.5, 1.0, 10.0, n_modes=100_000), "n_modes"),
+    (lambda: couple(configuration_I(), 1, 1.0, m=1e6), "m"),
+])
+def test_unbounded_work_is_refused_at_once_naming_the_parameter(call, parameter):
+    exc = _fast(call)
+    assert isinstance(exc, DomainError)
+    assert exc.parameter == parameter
+    assert parameter in str(exc) or "reduced_frequency" in str(exc)
+    assert "supported" in str(exc)
+
+
+def test_the_kernel_budget_is_estimated_before_allocating():
+    # inside every per-parameter limit but beyond the kernel budget together
+    exc = _fast(lambda: FlatPlateCascade(1.0, 0.0, 0.9, 50.0, 10.0, n_points=640, n_modes=400))
+    assert "GiB" in str(exc) and "allow_large" in str(exc)
+    assert domain.kernel_elements(640, 400) > domain.MAX_KERNEL_ELEMENTS
+
+
+def test_allow_large_lifts_the_work_limits_but_not_the_validity_limits():
+    cas = FlatPlateCascade(1.0, 0.0, 0.5, 101.0, 10.0, n_points=16, n_modes=2, allow_large=True)
+    assert cas.reduced_frequency == 101.0
+    with pytest.raises(DomainError, match="mach"):
+        FlatPlateCascade(1.0, 0.0, 0.995, 1.0, 10.0, allow_large=True)
+    with pytest.raises(DomainError, match="space_chord"):
+        FlatPlateCascade(1e-6, 0.0, 0.5, 1.0, 10.0, allow_large=True)
+
+
+def test_tiny_spacing_is_a_clear_error_not_scipys_nan_message():
+    exc = _fast(lambda: linsub_table(1e-6, 0.0, 0.5, 1.0, 10.0))
+    assert "space_chord" in str(exc) and "must not contain infs" not in str(exc)
+
+
+def test_the_edges_of_the_domain_compute():
+    # the paper's own extremes stay inside: Fig. 2's Mach sweep, the forced reduced frequency
+    assert np.isfinite(linsub_table(1.0, 0.0, 0.95, 2 * math.pi, 10.0)[:3, :3]).all()
+    assert np.isfinite(linsub_table(1 / 1.3, 0.0, 0.4, 16.32, 55.4)[:3, :3]).all()
+    assert domain.kernel_elements(320, 236) < domain.MAX_KERNEL_ELEMENTS  # the measured largest case
+
+
+def test_resonant_machs_refuses_max_mach_at_or_above_one():
+    for bad in (1.0, 2.0):
+        _fast(lambda: noise.resonant_machs(max_mach=bad))
+    with pytest.raises(DomainError, match="max_mach"):
+        noise.resonant_machs(0.999999)  # would list ~500000 modes
+    assert noise.resonant_machs(0.8) == pytest.approx([1 / math.sqrt(3), noise.mode_cut_on_mach(-2)])
+
+
+# ------------------------------------------------------------ one IBPA reducer
+def test_ac_roots_at_400_deg_equal_those_at_40_deg():
+    a = ac_roots(configuration_I(), 1, 1.0, [400.0])
+    b = ac_roots(configuration_I(), 1, 1.0, [40.0])
+    assert a.cut_on.tolist() == b.cut_on.tolist() == [True]
+    np.testing.assert_array_equal(a.root, b.root)
+    assert a.root[0] != nc_roots(configuration_I(), 1, 1.0, [40.0]).root[0]  # the coupled root
+
+
+def test_one_reducer():
+    import rowcouple.cascade as cascade
+    import rowcouple.kinematics as kinematics
+
+    assert cascade.reduce_ibpa is kinematics.reduce_ibpa
+    beta = np.linspace(-180.0, 180.0, 3601)[1:]
+    red, r = reduce_ibpa_deg(beta)
+    np.testing.assert_array_equal(red, beta)  # already reduced: unchanged, bit for bit
+    assert not r.any()
+    red, r = reduce_ibpa_deg(beta + 720.0)
+    np.testing.assert_allclose(red, beta, atol=1e-12)
+    assert (r == 2).all()
+    assert reduce_ibpa(-math.pi) == math.pi
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), "40"])
+def test_reduce_ibpa_deg_refuses_nan_inf_and_strings(bad):
+    with pytest.raises(ValueError, match="ibpa_deg"):
+        reduce_ibpa_deg(bad)
+    with pytest.raises(ValueError, match="ibpa_deg"):
+        reduce_ibpa_deg([0.0, bad])
+
+
+def _public_answers(beta):
+    """Every public function that takes an IBPA, at beta; arrays to compare."""
+    s1 = configuration_I()
+    s2 = configuration_II()
+    cas = FlatPlateCascade(ROTOR_S, 60.0, 0.8, 1.0, beta)
+    kin = wave_kinematics(s1, 1, 1.0, ibpa_deg_j=beta)
+    cs = couple(s2, 1, 1.0, ibpa_deg=beta)
+    sweep = stability_sweep(s1, 1, 1.0, [beta])
+    return {
+        "FlatPlateCascade.beta": np.array([cas.beta]),
+        "FlatPlateCascade.lift": np.array([cas.response("pitch", 0.4).lift]),
+        "linsub_table": linsub_table(ROTOR_S, 60.0, 0.8, 1.0, beta),
+        "wave_kinematics.m": kin.m, "wave_kinematics.cut_on": kin.cut_on,
+        "wave_kinematics.ibpa_reduced_deg": kin.ibpa_reduced_deg,
+        "couple.C": cs.C, "couple.CG": cs.CG,
+        "coupled_sweep.C": coupled_sweep(s1, 1, 1.0, [beta])[0].C,
+        "nc_roots": nc_roots(s1, 1, 1.0, [beta]).root,
+        "ac_roots": ac_roots(s1, 1, 1.0, [beta]).root,
+        "dc_roots": dc_roots(s1, 1, 1.0, [beta]).root,
+        "stability_sweep.AC": sweep["AC"].root, "stability_sweep.DC": sweep["DC"].root,
+    }
+
+
+@pytest.mark.parametrize("beta", [40.0, -170.0, 150.0, 179.0])
+def test_every_public_function_is_periodic_in_beta(beta):
+    base = _public_answers(beta)
+    for shift in (360.0, -720.0):
+        other = _public_answers(beta + shift)
+        for name, value in base.items():
+            np.testing.assert_allclose(other[name], value, rtol=1e-9, atol=1e-12, err_msg=name)
+
+
+# ------------------------------------------------------- errors with right names
+def test_resonance_through_nc_roots_names_the_row_and_its_ibpa():
+    system = configuration_I()
+    _, b2 = cut_on_window_deg(system[1], 1.0)
+    with pytest.raises(ResonanceError) as info:
+        nc_roots(system, 1, 1.0, [b2])
+    exc = info.value
+    assert exc.row == "rotor" and exc.r == 0
+    assert exc.ibpa_deg == b2 and exc.boundary_deg == pytest.approx(b2)
+    assert "rotor" in str(exc) and f"{b2!r}" in str(exc)
+
+
+def test_resonance_of_another_mode_is_reported_with_its_index():
+    system = configuration_I()
+    b1, _ = cut_on_window_deg(system[1], 1.0)
+    with pytest.raises(ResonanceError) as info:
+        ac_roots(system, 1, 1.0, [b1 + 360.0])
+    assert info.value.r == 0 and info.value.row == "rotor"  # 360 deg on: the same wave
+    with pytest.raises(ResonanceError) as info:
+        FlatPlateCascade(ROTOR_S, 60.0, 0.8, 1.0, b1 - 360.0 + 360.0)
+    assert info.value.row is None and info.value.r == 0
+
+
+def test_the_cascade_resonance_error_is_a_value_error_with_attributes():
+    b1, b2 = rowcouple.resonant_ibpa_deg(ROTOR_S, 60.0, 0.8, 1.0)
+    with pytest.raises(ValueError) as info:
+        linsub_table(ROTOR_S, 60.0, 0.8, 1.0, b1)
+    assert isinstance(info.value, ResonanceError)
+    assert info.value.boundary_deg == pytest.approx(b1) and info.value.distance_deg < 1e-7
+
+
+def test_noise_resonance_reports_the_resonant_mode_ibpa():
+    M = float(noise.resonant_machs(0.6)[0])
+    with pytest.raises(ResonanceError) as info:
+        noise.downstream_amplitude(M, 0.5)
+    exc = info.value
+    assert exc.r in (-1, 1) and exc.ibpa_deg == 360.0 * exc.r != 0.0
+    assert "ibpa_deg = 0.0" not in str(exc) and f"IBPA {360 * exc.r} deg" in str(exc)
+
+
+def test_couple_without_ibpa_or_m_names_its_own_parameters():
+    with pytest.raises(ValueError, match=r"give exactly one of ibpa_deg and m$"):
+        couple(configuration_I(), 1, 1.0)
+    with pytest.raises(ValueError, match=r"give exactly one of ibpa_deg and m$"):
+        couple(configuration_I(), 1, 1.0, ibpa_deg=10.0, m=1.0)
+
+
+def test_forced_response_bad_stator_is_a_value_error():
+    with pytest.raises(ValueError, match="stator"):
+        forced_response(configuration_II(), [1.0], stator=5)
+
+
+# ------------------------------------------------------------- no silent NaN/inf
+def test_forced_response_zero_upwash_is_refused():
+    with pytest.raises(ValueError, match="upwash"):
+        forced_response(configuration_II(), [1.0], upwash=0)
+
+
+def test_undamped_exact_resonance_is_refused_not_inf():
+    # S + C = 0 at gamma = 1 when C = 0 and g = 0
+    with pytest.raises(ValueError, match="unbounded"):
+        ae.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.0)
+    with pytest.raises(ValueError, match="unbounded"):
+        ae.aerodynamic_coupling_response([0.9, 1.0], 0.0, 1.0, 1.0, 0.4, 200.0, 0.0)
+    with pytest.raises(ValueError, match="unbounded"):
+        ae.dynamic_coupling_response([1.0], np.zeros((2, 2)), [1.0, 0.0], [1.0, 1.0], 0.4, 200.0, 0.0,
+                                     reference_row=0, frequency_shift=[0.0, 0.0])
+    # off resonance, or damped, the answer is finite
+    assert np.isfinite(ae.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.005)).all()
+
+
+# ---------------------------------------------------------------------- types
+@pytest.mark.parametrize("call, name", [
+    (lambda: linsub_table(1.0, 0.0, "0.8", 1.0, 10.0), "mach"),
+    (lambda: configuration_I("0.1"), "delta"),
+    (lambda: configuration_II(0.5, "1.5"), "rotor_solidity"),
+    (lambda: kaji_okazaki_pair("0.5", 0.5), "mach"),
+    (lambda: BladeRow(chord=1.0, solidity=1.0, stagger_deg=0.0, mach="0.4", blade_mach=0.0, le_x=0.0), "mach"),
+    (lambda: couple(configuration_I(), 1, "1.0", ibpa_deg=10.0), "reduced_frequency"),
+    (lambda: nc_roots(configuration_I(), 1, 1.0, ["10"]), "betas"),
+    (lambda: noise.downstream_amplitude(0.5, "0.5"), "gap"),
+    (lambda: FlatPlateCascade(1.0, 0.0, 0.5, 1.0, True), "ibpa_deg"),
+    (lambda: forced_response(configuration_II(), [1.0], upwash="1"), "upwash"),
+])
+def test_strings_and_bools_are_refused_naming_the_parameter(call, name):
+    with pytest.raises((TypeError, ValueError)) as info:
+        call()
+    assert name in str(info.value)
+
+
+def test_the_type_error_is_both_type_error_and_value_error():
+    with pytest.raises(InputTypeError) as info:
+        linsub_table(1.0, 0.0, "0.8", 1.0, 10.0)
+    assert isinstance(info.value, TypeError) and isinstance(info.value, ValueError)
+    # numpy scalars and 0-d arrays are numbers
+    assert np.isfinite(linsub_table(np.float32(1.0), np.int64(0), np.array(0.5), 1.0, 10.0)[0, 0])
+
+
+# ------------------------------------------------------------- the namespace
+def test_the_top_level_namespace_exports_the_entry_points():
+    for name in ("BladeRow", "RowSystem", "configuration_I", "configuration_II", "couple",
+                 "nc_roots", "ac_roots", "dc_roots", "forced_response", "peak_ratio",
+                 "linsub_table", "ResonanceError"):
+        assert name in rowcouple.__all__ and getattr(rowcouple, name) is not None
+    assert rowcouple.couple is couple
+    with pytest.raises(AttributeError):
+        rowcouple.no_such_name  # noqa: B018
