@@ -38,6 +38,31 @@ leading edge at :math:`(x_l, y_l)` (``y_l`` the tangential clocking). With
   (phase nβ) form the vorticity wave :math:`\omega_z = i\kappa G e^{i(k_v x+my)}`,
   :math:`\kappa = |(k_v, m)|`, so :math:`G = W M_l e^{-i\varphi_v}/(i\kappa s_l\cos\xi_l)`.
 
+Referring a row's waves to another point (variants)
+----------------------------------------------------
+The local amplitude of a wave :math:`e^{i(kx + my)}` at a point
+:math:`(x_r, y_r)` is its global amplitude times :math:`e^{i(kx_r + my_r)}`, so
+the local amplitudes of one wave at two points differ by
+:math:`e^{i(k\Delta x + m\Delta y)}`. Taking a row's coefficient for a slot as
+referred to the reference blade's trailing edge,
+:math:`(x_l + c_l\cos\xi_l,\; y_l + c_l\sin\xi_l)`, instead of its leading
+edge therefore multiplies the conversion above by
+
+.. math:: e^{\pm i(k\,c_l\cos\xi_l + m\,c_l\sin\xi_l)}
+
+(``+`` for an incident wave, ``-`` for an outgoing one, with that wave's own k):
+:math:`\varphi` is evaluated at the trailing edge. Only these per-row phase
+factors change; the isolated coefficients (cached) are the same.
+``variant`` (:mod:`rowcouple.variants`) chooses the point for each of the six
+slots. The default ``"faithful"`` refers every slot to the leading edge, where
+the cascade solver computes them; any other choice is *inconsistent* with the
+solver and is offered only to reconstruct what a program with that slip
+would print (``"paper"``: both A+ slots at the trailing edge). On the 60°
+staggered rotor the tangential offset :math:`c\sin\xi = 0.87c` carries most of
+that phase: :math:`m\,c\sin\xi = \beta\,\sigma\sin\xi`, 109° at
+:math:`\beta = 90°` (configuration I, σ = 1.4), against :math:`k^+ c\cos\xi =
+-8°` there.
+
 A row whose frame frequency is negative (possible through Eq. (10)) is solved
 at :math:`(-\lambda, -\beta)` and conjugated: the flow equations are real.
 
@@ -59,6 +84,7 @@ from . import _checks
 from .cascade import FlatPlateCascade, reduce_ibpa
 from .kinematics import wave_kinematics
 from .rows import RowSystem
+from .variants import resolve_variant
 
 __all__ = ["isolated_row_coefficients", "CoupledSystem", "couple"]
 
@@ -120,23 +146,33 @@ class RowScattering:
     moment_gust: complex
 
 
-def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points):
+def _reference_phase(row, k, m, y0, point):
+    """exp(i(k x_r + m y_r)) at the reference blade's leading ("LE") or trailing ("TE") edge."""
+    if point == "LE":
+        return np.exp(1j * (k * row.le_x + m * y0))
+    return np.exp(1j * (k * (row.le_x + row.chord * np.cos(row.stagger))
+                        + m * (y0 + row.chord * np.sin(row.stagger))))
+
+
+def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant=None):
     loc = isolated_row_coefficients(row.spacing / row.chord, row.stagger_deg, row.mach, float(lam),
                                     float(m * row.spacing), row.elastic_axis, n_points)
     M = row.mach
     xi = row.stagger
     kappa = np.hypot(k_vort.real, m)
     e_n = (m * np.sin(xi) + k_vort * np.cos(xi)) / kappa
-    ph_d = np.exp(1j * (k_down * row.le_x + m * y0))
-    ph_u = np.exp(1j * (k_up * row.le_x + m * y0))
-    ph_v = np.exp(1j * (k_vort * row.le_x + m * y0))
+    v = resolve_variant(variant)
+    ph_d, ph_u, ph_v = (_reference_phase(row, k, m, y0, p)
+                        for k, p in ((k_down, v.in_down), (k_up, v.in_up), (k_vort, v.in_gust)))
+    ph_d_out, ph_u_out, ph_v_out = (_reference_phase(row, k, m, y0, p)
+                                    for k, p in ((k_down, v.out_down), (k_up, v.out_up), (k_vort, v.out_wake)))
     a = 1.0 if acoustic else 0.0
     # global incoming (A+, A-, G) -> local excitation amplitudes (cols 2, 3, 1 of loc)
     to_local = np.array([a * ph_d / M**2, a * ph_u / M**2, e_n * ph_v / M])
     # local outgoing (up, down, wake) -> global (A+, A-, G)
-    out_down = a * M**2 / ph_d
-    out_up = a * M**2 / ph_u
-    out_wake = M / (1j * kappa * row.spacing * np.cos(xi) * ph_v)
+    out_down = a * M**2 / ph_d_out
+    out_up = a * M**2 / ph_u_out
+    out_wake = M / (1j * kappa * row.spacing * np.cos(xi) * ph_v_out)
 
     def to_global(col):
         return np.array([out_down * col[2], out_up * col[1], out_wake * col[3]])
@@ -187,7 +223,8 @@ class CoupledSystem:
 
 
 def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, *,
-           include_decaying=False, tangential_offsets=None, n_points=None) -> CoupledSystem:
+           include_decaying=False, tangential_offsets=None, n_points=None,
+           variant="faithful") -> CoupledSystem:
     r"""Influence coefficients of a row system for one wave, Eqs. (16)–(22).
 
     Parameters
@@ -209,6 +246,12 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         Tangential position of each row's reference blade at t = 0 [c_ref].
     n_points : int, optional
         Collocation points for the isolated rows.
+    variant : str or Variant, optional
+        Reference point of each wave slot (:mod:`rowcouple.variants`):
+        ``"faithful"`` (default, every wave at the leading edge, as the cascade
+        solver refers them) or ``"paper"`` (the labelled reconstruction of the
+        paper's program: A+ at the trailing edge), or any
+        :class:`~rowcouple.variants.Variant`.
 
     Returns
     -------
@@ -217,6 +260,7 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
     n = len(system)
+    variant = resolve_variant(variant)
     kin = wave_kinematics(system, j, reduced_frequency, ibpa_deg_j=ibpa_deg, m=m)
     if kin.m.ndim:
         if kin.m.size != 1:
@@ -231,7 +275,7 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     kd, ku, kv = (complex(np.ravel(k)[0]) for k in (kin.k_down, kin.k_up, kin.k_vort))
     rows = tuple(
         _row_scattering(row, np.ravel(kin.reduced_frequency[l])[0], mm, kd, ku, kv, y0[l], acoustic,
-                        n_points)
+                        n_points, variant)
         for l, row in enumerate(system)
     )
     return _solve(rows, kin)

@@ -315,7 +315,13 @@ def peak_ratio(system: RowSystem, *, stator: int = STATOR, excitation=None, **co
     return {"AC": ac[0] / nc[0], "DC": dc[0] / nc[0], "NC_peak": nc, "AC_peak": ac, "DC_peak": dc}
 
 
-def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, **couple_options):
+#: Normalisations of :func:`peak_ratio_vs_gap`.
+NORMALISATIONS = ("own", "baseline")
+#: Rotor solidity of the baseline configuration II (the ``"baseline"`` normalisation), [-].
+BASELINE_ROTOR_SOLIDITY = 1.5
+
+
+def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, normalisation="own", **couple_options):
     r"""Fig. 10: peak ratio (AC and DC) against the rotor-1/stator gap of configuration II.
 
     Parameters
@@ -324,6 +330,14 @@ def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, **couple_options):
         Upstream gap, [chord], 0..1 (rotors fixed; :func:`configuration_II`).
     rotor_solidity : float, optional
         Solidity of both rotors, [-].
+    normalisation : {"own", "baseline"}, optional
+        ``"own"`` (default): each coupled peak over the isolated stator peak of the
+        same configuration (:func:`peak_ratio`). ``"baseline"``: over the isolated
+        stator peak of the baseline configuration (rotor solidity
+        :data:`BASELINE_ROTOR_SOLIDITY`), the same number for every curve, at the
+        same gust upwash :math:`w/V`. The isolated peak itself changes with rotor
+        solidity (the wake harmonic sets the stator's frequency and IBPA), so the
+        two readings of "greater response than the isolated stator" differ.
 
     Returns
     -------
@@ -332,9 +346,17 @@ def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, **couple_options):
     """
     from .configurations import configuration_II
 
+    if normalisation not in NORMALISATIONS:
+        raise ValueError(f"normalisation must be one of {NORMALISATIONS}, got {normalisation!r}")
     gaps = np.atleast_1d(_checks.finite_array("gaps", gaps))
     ac, dc = np.empty(len(gaps)), np.empty(len(gaps))
+    base = None
+    if normalisation == "baseline":
+        base = peak_ratio(configuration_II(0.5, BASELINE_ROTOR_SOLIDITY), **couple_options)["NC_peak"][0]
     for k, gap in enumerate(gaps):
         res = peak_ratio(configuration_II(float(gap), rotor_solidity), **couple_options)
-        ac[k], dc[k] = res["AC"], res["DC"]
+        if base is None:
+            ac[k], dc[k] = res["AC"], res["DC"]
+        else:
+            ac[k], dc[k] = res["AC_peak"][0] / base, res["DC_peak"][0] / base
     return {"gap": gaps, "AC": ac, "DC": dc}

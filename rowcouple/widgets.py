@@ -99,6 +99,7 @@ from .kinematics import wave_kinematics
 from .modes import resonant_ibpa_rad
 from .rows import RowSystem
 from .stability import ac_roots, dc_roots
+from .variants import resolve_variant
 from ._threads import single_threaded_blas
 
 __all__ = [
@@ -299,7 +300,7 @@ def _short(exc):
 
 
 def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, coupling="AC",
-                    beta_step=15.0) -> LocusData:
+                    beta_step=15.0, variant="faithful") -> LocusData:
     r"""NC, AC or DC roots of the middle row over :math:`\beta` (what :func:`plot_root_locus` draws).
 
     The studied row j (index 1) has :math:`\mathrm{Re}(\bar\omega_j) = 1`; its IBPA
@@ -316,6 +317,9 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
     coupling : {"NC", "AC", "DC"}
     beta_step : float
         Step of :math:`\beta_j`, [deg].
+    variant : str or rowcouple.variants.Variant
+        Coupling bookkeeping passed to :func:`rowcouple.coupling.couple`
+        (``"faithful"`` default; ``"paper"`` the labelled reconstruction).
 
     Returns
     -------
@@ -363,7 +367,7 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
         cs, cs_b = [], []
         for b in solved_cut:
             try:
-                cs.append(couple(system, j, lam, ibpa_deg=float(b)))
+                cs.append(couple(system, j, lam, ibpa_deg=float(b), variant=variant))
                 cs_b.append(float(b))
             except _MODEL_ERRORS as exc:
                 skipped.append((float(b), _short(exc)))
@@ -421,7 +425,7 @@ def _case_title(configuration, coupling, gap, rotor_solidity, mach):
 
 
 def plot_root_locus(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, coupling="AC",
-                    beta_step=15.0, ax=None):
+                    beta_step=15.0, ax=None, variant="faithful"):
     r"""Root locus of the middle row, :math:`i\omega/\omega_u` (Eq. (13)), over :math:`\beta`.
 
     Draws the roots of the chosen solution with :math:`\beta` beside each point
@@ -448,6 +452,9 @@ def plot_root_locus(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
         IBPA step, [deg] (15 as in Fig. 3).
     ax : matplotlib.axes.Axes, optional
         Drawn on a new figure if None.
+    variant : str or rowcouple.variants.Variant
+        As in :func:`root_locus_data`; a variant other than the faithful one is
+        named in the title.
 
     Returns
     -------
@@ -459,19 +466,22 @@ def plot_root_locus(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
     Raises
     ------
     ValueError
-        Only for a ``configuration`` or ``coupling`` that is not one of the choices,
+        Only for a ``configuration``, ``coupling`` or ``variant`` that is not one of the choices,
         or a bad ``beta_step``.
     """
     _choice("configuration", configuration, CONFIGURATIONS)
     _choice("coupling", coupling, COUPLINGS)
     _betas(beta_step)
+    chosen = resolve_variant(variant)
     ax = _axes(ax)
     try:
         title = _case_title(configuration, coupling, float(gap), float(rotor_solidity), float(mach))
     except (TypeError, ValueError):
         title = f"Configuration {configuration}, {coupling}"
+    if not chosen.is_faithful:
+        title += f" [variant {chosen.name or chosen.label}]"
     try:
-        data = root_locus_data(configuration, gap, rotor_solidity, mach, coupling, beta_step)
+        data = root_locus_data(configuration, gap, rotor_solidity, mach, coupling, beta_step, variant)
     except _MODEL_ERRORS as exc:
         return _message(ax, f"Cannot compute this case: {_short(exc)}.", title)
     if not len(data.nc["re"]):
@@ -625,7 +635,8 @@ class ForcedData:
     excitation: object
 
 
-def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", frequency_ratio=None):
+def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", frequency_ratio=None,
+                         variant="faithful"):
     r"""Configuration-II stator response ratio over :math:`\omega_2/\omega_{u2}` (Fig. 9).
 
     Parameters
@@ -637,6 +648,8 @@ def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", fr
     coupling : {"AC", "DC", "AC+DC"}
     frequency_ratio : array_like, optional
         :math:`\omega_2/\omega_{u2}` (default 0.95..1.05, 401 values, as Fig. 9).
+    variant : str or rowcouple.variants.Variant
+        Coupling bookkeeping passed to :func:`rowcouple.coupling.couple`.
 
     Returns
     -------
@@ -645,7 +658,7 @@ def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", fr
     coupling = _choice("coupling", coupling, FORCED_COUPLINGS)
     x = FORCED_RATIOS if frequency_ratio is None else np.asarray(frequency_ratio, float)
     system = configuration_II(_slider(upstream_gap), _slider(rotor_solidity))
-    fr = _forced.forced_response(system, x)
+    fr = _forced.forced_response(system, x, variant=variant)
     names = ("AC", "DC") if coupling == "AC+DC" else (coupling,)
     series = {"AC": fr.ratio_ac, "DC": fr.ratio_dc}
     table = {"frequency_ratio": np.concatenate([x] * len(names)),
@@ -664,7 +677,7 @@ def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", fr
     return ForcedData(system, table, peak, fr.excitation)
 
 
-def plot_forced_response(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", ax=None):
+def plot_forced_response(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", ax=None, variant="faithful"):
     r"""Configuration-II stator response over its isolated response, Fig. 9 style.
 
     Draws :math:`|\alpha_2|/|\alpha_{2,\mathrm{isolated}}|` against
@@ -681,6 +694,8 @@ def plot_forced_response(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", ax
         [-] (paper: 1.5; Fig. 10 also 1.45 and 1.55).
     coupling : {"AC", "DC", "AC+DC"}
     ax : matplotlib.axes.Axes, optional
+    variant : str or rowcouple.variants.Variant
+        As in :func:`forced_response_data`.
 
     Returns
     -------
@@ -696,7 +711,7 @@ def plot_forced_response(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", ax
     except (TypeError, ValueError):
         title = f"Configuration II stator, {coupling}"
     try:
-        data = forced_response_data(upstream_gap, rotor_solidity, coupling)
+        data = forced_response_data(upstream_gap, rotor_solidity, coupling, variant=variant)
     except _MODEL_ERRORS as exc:
         return _message(ax, f"Cannot compute this case: {_short(exc)}.", title)
     plotting.response_ratio(data.table, ax)

@@ -1,0 +1,188 @@
+"""Variants of the coupling bookkeeping (rowcouple.variants) and their use by the drivers."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from rowcouple import forced, stability
+from rowcouple.configurations import configuration_I, configuration_II
+from rowcouple.coupling import couple, isolated_row_coefficients
+from rowcouple.variants import SLOTS, VARIANTS, Variant, all_assignments, resolve_variant
+
+_FIELDS = ("C", "CG", "C_isolated", "CG_isolated", "incoming", "leaving_upstream", "leaving_downstream")
+
+
+def _same(a, b):
+    return all(np.array_equal(getattr(a, f), getattr(b, f)) for f in _FIELDS)
+
+
+# ------------------------------------------------------------------ the Variant object
+def test_fields_are_the_six_slots_in_order():
+    assert tuple(f.name for f in dataclasses.fields(Variant))[:6] == SLOTS
+
+
+def test_registered_variants():
+    assert VARIANTS["faithful"].is_faithful
+    assert VARIANTS["faithful"].assignment == ("LE",) * 6
+    assert VARIANTS["paper"].trailing_edge_slots == ("in_down", "out_down")
+    assert VARIANTS["paper"].label == "TE: in A+, out A+"
+
+
+def test_resolve_variant():
+    assert resolve_variant(None) is VARIANTS["faithful"]
+    assert resolve_variant("paper") is VARIANTS["paper"]
+    v = Variant(out_up="TE")
+    assert resolve_variant(v) is v
+    for bad in ("Paper", "", 3, ("LE",) * 6):
+        with pytest.raises(ValueError, match=r"variant must be .*'faithful', 'paper'"):
+            resolve_variant(bad)
+
+
+def test_variant_rejects_other_points():
+    with pytest.raises(ValueError, match=r"Variant.in_gust must be one of \('LE', 'TE'\)"):
+        Variant(in_gust="mid")
+    with pytest.raises(ValueError, match="slots must be among"):
+        Variant.from_trailing_edge(["in_A+"])
+
+
+def test_all_assignments():
+    a = all_assignments()
+    assert len(a) == 64 == len(set(a))
+    assert a[0].is_faithful
+    assert VARIANTS["paper"] in a
+    assert Variant(in_down="TE", out_down="TE", name="x") == VARIANTS["paper"]   # the name is a label
+
+
+# --------------------------------------------------------- the default is today's result
+@pytest.mark.parametrize("system, betas", [(configuration_I(), (0.0, 45.0, 90.0, 120.0, -150.0)),
+                                           (configuration_II(), (0.0, 10.0, 15.0, -60.0))])
+def test_faithful_is_the_default_exactly(system, betas):
+    for b in betas:
+        ref = couple(system, 1, 1.0, ibpa_deg=b)
+        assert _same(couple(system, 1, 1.0, ibpa_deg=b, variant="faithful"), ref)
+        assert _same(couple(system, 1, 1.0, ibpa_deg=b, variant=Variant()), ref)
+        assert _same(couple(system, 1, 1.0, ibpa_deg=b, variant=None), ref)
+
+
+def test_faithful_default_in_forced_excitation():
+    ref = forced.wake_excitation(configuration_II()).coupled
+    assert _same(forced.wake_excitation(configuration_II(), variant="faithful").coupled, ref)
+
+
+# ------------------------------------------------------------- the phase factor by hand
+def test_trailing_edge_phase_factor_by_hand():
+    """Moving A+ to the trailing edge multiplies each row's A+ conversions by exp(+-i(k dx + m dy))."""
+    system = configuration_I()
+    f = couple(system, 1, 1.0, ibpa_deg=90.0)
+    p = couple(system, 1, 1.0, ibpa_deg=90.0, variant="paper")
+    kin = f.kinematics
+    k = complex(np.ravel(kin.k_down)[0])
+    m = float(np.ravel(kin.m)[0])
+    for l, row in enumerate(system):
+        # local amplitude of exp(i(kx + my)) at the trailing edge over that at the leading edge
+        x_le, y_le = row.le_x, 0.0
+        x_te, y_te = x_le + row.chord * np.cos(row.stagger), y_le + row.chord * np.sin(row.stagger)
+        d = np.exp(1j * (k * x_te + m * y_te)) / np.exp(1j * (k * x_le + m * y_le))
+        rf, rp = f.rows[l], p.rows[l]
+        np.testing.assert_allclose(rp.moment_in, rf.moment_in * [d, 1, 1], rtol=1e-13)
+        np.testing.assert_allclose(rp.motion, rf.motion * [1 / d, 1, 1], rtol=1e-13)
+        np.testing.assert_allclose(rp.gust, rf.gust * [1 / d, 1, 1], rtol=1e-13)
+        # scatter[o, i] gains 1/d on the outgoing A+ row and d on the incident A+ column
+        expect = (rf.scatter - np.diag([1, 1, 1])) * np.outer([1 / d, 1, 1], [d, 1, 1]) + np.diag([1, 1, 1])
+        np.testing.assert_allclose(rp.scatter, expect, rtol=1e-12, atol=1e-15)
+        np.testing.assert_equal(rp.moment_motion, rf.moment_motion)
+    # the isolated coefficients are the same for both variants
+    np.testing.assert_array_equal(p.C_isolated, f.C_isolated)
+
+
+def test_isolated_coefficients_are_shared_between_variants():
+    system = configuration_I(0.37)
+    couple(system, 1, 1.0, ibpa_deg=75.0)
+    before = isolated_row_coefficients.cache_info()
+    for v in all_assignments()[:8] + (VARIANTS["paper"],):
+        couple(system, 1, 1.0, ibpa_deg=75.0, variant=v)
+    after = isolated_row_coefficients.cache_info()
+    assert after.misses == before.misses
+    assert after.hits > before.hits
+
+
+def test_sub_resonant_beta_is_unaffected():
+    """Below resonance only the vorticity wave couples; the A+ slots then do nothing."""
+    system = configuration_I()
+    assert _same(couple(system, 1, 1.0, ibpa_deg=-60.0, variant="paper"),
+                 couple(system, 1, 1.0, ibpa_deg=-60.0))
+
+
+# ----------------------------------------------------------- variant= through the drivers
+def test_variant_passes_through_stability_drivers():
+    system, betas = configuration_I(), np.array([0.0, 90.0, 105.0])
+    direct = [couple(system, 1, 1.0, ibpa_deg=b, variant="paper") for b in betas]
+    sw = stability.coupled_sweep(system, 1, 1.0, betas, variant="paper")
+    assert all(_same(a, b) for a, b in zip(sw, direct))
+    ac = stability.ac_roots(system, 1, 1.0, betas, variant="paper")
+    ac_f = stability.ac_roots(system, 1, 1.0, betas)
+    np.testing.assert_array_equal(ac.coefficient, [cs.C[1, 1] for cs in direct])
+    assert np.all(np.abs(ac.coefficient[1:] - ac_f.coefficient[1:]) > 1e-4)
+    nc = stability.nc_roots(system, 1, 1.0, betas, variant="paper")
+    np.testing.assert_array_equal(nc.root, stability.nc_roots(system, 1, 1.0, betas).root)
+    dc = stability.dc_roots(system, 1, 1.0, betas, variant="paper")
+    dc_ref = stability.dc_roots(system, 1, 1.0, betas, couplings=direct)
+    np.testing.assert_array_equal(dc.root, dc_ref.root)
+    full = stability.stability_sweep(system, 1, 1.0, betas, variant="paper")
+    np.testing.assert_array_equal(full["AC"].root, ac.root)
+    np.testing.assert_array_equal(full["DC"].root, dc.root)
+
+
+def test_variant_passes_through_forced_drivers():
+    system = configuration_II()
+    exc = forced.wake_excitation(system, variant="paper")
+    direct = couple(system, 1, exc.reduced_frequency, m=exc.coupling_wavenumber, variant="paper")
+    assert _same(exc.coupled, direct)
+    assert not np.allclose(exc.coupled.C, forced.wake_excitation(system).coupled.C)
+    fr = forced.forced_response(system, [0.99, 1.0, 1.01], variant="paper")
+    fr_ref = forced.forced_response(system, [0.99, 1.0, 1.01], excitation=exc)
+    np.testing.assert_array_equal(fr.ratio_ac, fr_ref.ratio_ac)
+    pk = forced.peak_ratio(system, variant="paper")
+    assert pk["AC"] == forced.peak_ratio(system, excitation=exc)["AC"]
+    vs = forced.peak_ratio_vs_gap([0.5], 1.5, variant="paper")
+    assert vs["AC"][0] == pk["AC"] and vs["DC"][0] == pk["DC"]
+
+
+# ----------------------------------------------------------------- Fig. 10 normalisation
+def test_fig10_own_normalisation_is_the_default():
+    gaps = [0.2, 0.6]
+    ref = forced.peak_ratio_vs_gap(gaps, 1.45)
+    own = forced.peak_ratio_vs_gap(gaps, 1.45, normalisation="own")
+    for key in ("gap", "AC", "DC"):
+        np.testing.assert_array_equal(own[key], ref[key])
+
+
+def test_fig10_baseline_normalisation():
+    gaps = [0.2, 0.6]
+    base_peak = forced.peak_ratio(configuration_II(0.5, 1.5))["NC_peak"][0]
+    for sol in (1.45, 1.5):
+        res = forced.peak_ratio_vs_gap(gaps, sol, normalisation="baseline")
+        for k, gap in enumerate(gaps):
+            pk = forced.peak_ratio(configuration_II(gap, sol))
+            assert res["AC"][k] == pytest.approx(pk["AC_peak"][0] / base_peak, rel=1e-14)
+            assert res["DC"][k] == pytest.approx(pk["DC_peak"][0] / base_peak, rel=1e-14)
+    # at the baseline solidity the two readings agree
+    np.testing.assert_allclose(forced.peak_ratio_vs_gap(gaps, 1.5, normalisation="baseline")["AC"],
+                               forced.peak_ratio_vs_gap(gaps, 1.5)["AC"], rtol=1e-13)
+    with pytest.raises(ValueError, match=r"normalisation must be one of \('own', 'baseline'\)"):
+        forced.peak_ratio_vs_gap(gaps, 1.5, normalisation="isolated")
+
+
+# ------------------------------------------------------------------------------ widgets
+def test_widgets_accept_the_variant():
+    from rowcouple import widgets
+
+    f = widgets.root_locus_data("I", coupling="AC")
+    p = widgets.root_locus_data("I", coupling="AC", variant="paper")
+    np.testing.assert_array_equal(p.nc["re"], f.nc["re"])
+    assert p.least_stable()[0].real > 0 > f.least_stable()[0].real
+    with pytest.raises(ValueError, match="variant must be"):
+        widgets.plot_root_locus("I", variant="LINSUB")
+    fd = widgets.forced_response_data(coupling="AC", frequency_ratio=[1.0], variant="paper")
+    assert fd.peak["AC"] == forced.peak_ratio(configuration_II(), variant="paper")["AC"]
