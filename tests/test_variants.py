@@ -186,3 +186,71 @@ def test_widgets_accept_the_variant():
         widgets.plot_root_locus("I", variant="LINSUB")
     fd = widgets.forced_response_data(coupling="AC", frequency_ratio=[1.0], variant="paper")
     assert fd.peak["AC"] == forced.peak_ratio(configuration_II(), variant="paper")["AC"]
+
+
+# --------------------------------------------------------------- the reconstruction (coarse)
+from rowcouple import reconstruction as rc  # noqa: E402
+
+
+def test_faithful_claims_on_the_coarse_grid():
+    out = rc.evaluate_claims("faithful", rc.COARSE)
+    assert out["fig3_unstable_15"] == "none" and out["fig3_max_re"] < -0.03
+    assert out["fig6_unstable"] == "none"
+    assert not (out["pass_fig3_near"] or out["pass_fig6_unstable"] or out["pass_fig6_destabilising"])
+    assert out["pass_fig7"]
+    assert out["fig8_unstable"] == "15"
+
+
+def test_paper_variant_reconstructs_figs_3_and_6_on_the_coarse_grid():
+    out = rc.evaluate_claims("paper", rc.COARSE)
+    assert out["fig3_unstable_15"] == "90, 105, 120"
+    assert -0.002 < out["fig3_re_75"] < 0.0 and out["pass_fig3_near"] and not out["pass_fig3"]
+    assert out["fig6_unstable"] == "0..0.3" and out["fig6_stabilising"] == "0.8..1"
+    assert out["pass_fig6_unstable"] and out["pass_fig6_stabilising"] and out["pass_fig6_destabilising"]
+    assert out["pass_fig3_and_fig6"] and out["pass_fig7"]
+    assert out["fig8_unstable"] == "15"
+
+
+def test_scan_table_shape_and_the_single_winner():
+    table = rc.scan_reference_points(grid=rc.COARSE, dc=False)
+    assert len(table["variant"]) == 64 + len(rc.DELTA_TRANSFORMS)
+    assert table["variant"][0] == "all LE"
+    winners = [v for v, ok in zip(table["variant"], table["pass_fig3_and_fig6"]) if ok]
+    assert winners == ["TE: in A+, out A+"]
+    # the transformations of the faithful correction do not give Fig. 6
+    assert not any(table["pass_fig6_unstable"][64:])
+    text = rc.format_scan(table, only=table["pass_fig3_and_fig6"])
+    assert "TE: in A+, out A+" in text and len(text.splitlines()) == 2
+
+
+def test_delta_transform_is_checked():
+    with pytest.raises(ValueError, match="delta_transform must be None or one of"):
+        rc.fig3_roots("faithful", delta_transform="mirror")
+
+
+def test_sub_resonant_shortcut_matches_couple():
+    """Below resonance the scan takes the isolated coefficient; couple() gives exactly that for C_jj."""
+    system = configuration_I(0.4)
+    betas = np.array([-90.0, -30.0, 160.0])
+    nc, ac, cut = rc._nc_ac(system, betas, "paper")
+    assert not cut.any()
+    for b, r in zip(betas, ac):
+        cs = couple(system, 1, 1.0, ibpa_deg=b, variant="paper")
+        assert cs.C[1, 1] == cs.C_isolated[1]
+        assert r == stability.ac_roots(system, 1, 1.0, [b], variant="paper").root[0]
+
+
+# ------------------------------------------------------------------ exercise checkers
+def test_exercise_checkers_say_what_is_wrong_without_the_answer():
+    from rowcouple.exercises import check_scan_row, check_trailing_edge_phases
+
+    v = Variant(out_up="TE")
+    assert check_scan_row(None, None, None).startswith("Not answered yet")
+    assert "exactly the slots" in check_scan_row(Variant(in_up="TE"), [], 0.1, slots=["out_up"])
+    wrong = check_scan_row(v, [120.0], 0.1, slots=["out_up"])
+    assert wrong.startswith("Not yet") and "135" not in wrong and "0.4" not in wrong
+    assert check_scan_row(v, [120.0, 135.0], 0.4, slots=["out_up"]).startswith("Correct")
+    assert check_trailing_edge_phases(None, None).startswith("Not answered yet")
+    bad = check_trailing_edge_phases(1.9, -7.7)
+    assert bad.startswith("Not yet") and "109" not in bad
+    assert check_trailing_edge_phases(109.12, -7.73).startswith("Correct")
