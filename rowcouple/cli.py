@@ -6,7 +6,9 @@
   isolated rotor of Buffum's configuration I (s/c = 1/1.4, stagger 60 deg,
   M = 0.8, reduced frequency 1, inter-blade phase angle 90 deg) and the
   inter-blade phase angles at which an acoustic mode is resonant.
-* ``rowcouple figures --out DIR`` writes the paper's figures into ``DIR``.
+* ``rowcouple figures --out DIR [--variant paper] [--jobs N]`` writes the
+  paper's figures into ``DIR`` (:mod:`rowcouple.figures`).
+* ``rowcouple --version``.
 
 Physics modules are imported inside the commands, so ``rowcouple --help`` works
 without importing numpy, scipy or matplotlib.
@@ -118,14 +120,29 @@ def _as_list(values) -> list:
         return [float(values)]
 
 
-def run_figures(out_dir: str) -> int:
-    """Write the paper's figures, their data and the claims table into ``out_dir``."""
+def run_figures(out_dir: str, jobs: int = 2, variant: str = "faithful") -> int:
+    """Write the paper's figures, their data and the claims table into ``out_dir``.
+
+    The directory is checked before any work (a ValueError, exit code 2, if it is
+    empty, a file, under a file or not writable)."""
     figures = importlib.import_module("rowcouple.figures")
-    written = figures.write_all(out_dir)
-    if written is not None:
-        for path in written:
-            print(path)
+    run = figures.generate(out_dir, jobs=jobs, variant=variant)
+    print(f"wrote {len(run.written)} files to {out_dir}")
     return 0
+
+
+def _jobs(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 1, got {value}")
+    return value
+
+
+def _version() -> str:
+    return importlib.import_module("rowcouple").__version__
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -136,6 +153,7 @@ def build_parser() -> argparse.ArgumentParser:
             "(Buffum 1995)."
         ),
     )
+    parser.add_argument("--version", action="version", version=f"{PROG} {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     demo = sub.add_parser(
@@ -161,11 +179,22 @@ def build_parser() -> argparse.ArgumentParser:
 
     fig = sub.add_parser(
         "figures",
-        help="write the paper's figures",
-        description="Write the paper's figures into a directory.",
+        help="write the paper's figures, their data and the claims table",
+        description=(
+            "Write Figs. 2-10 of the paper (PNG and CSV), claims.csv (every claim of the "
+            "paper with this package's value and verdict) and timings.csv into DIR. "
+            "Takes about 25 s with 2 jobs on an idle 2-core machine, 1-2 minutes on a "
+            "loaded laptop; one line per figure reports progress. Existing files of "
+            "these names in DIR are overwritten (the command says so)."
+        ),
     )
     fig.add_argument("--out", default="figures", metavar="DIR",
-                     help="output directory (default: figures)")
+                     help="output directory, created if needed (default: figures)")
+    fig.add_argument("--jobs", type=_jobs, default=2, metavar="N",
+                     help="worker processes, 1 = serial (default: 2)")
+    fig.add_argument("--variant", choices=("faithful", "paper"), default="faithful",
+                     help="faithful: the paper's method as stated (default); paper: the labelled "
+                          "reconstruction of the published figures (rowcouple.variants)")
     return parser
 
 
@@ -188,13 +217,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "demo":
             return run_demo(args.space_chord, args.stagger_deg, args.mach,
                             args.reduced_frequency, args.ibpa_deg)
-        return run_figures(args.out)
+        return run_figures(args.out, args.jobs, args.variant)
     except ValueError as exc:
         _error(exc)
         return 2
     except CommandError as exc:
         _error(exc)
         return exc.code
+    except OSError as exc:  # e.g. the disk filled up while writing
+        _error(exc)
+        return 1
 
 
 def _error(exc: Exception) -> None:

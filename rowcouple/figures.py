@@ -1,18 +1,24 @@
 r"""Write every figure of the paper, its data and the claims table: :func:`write_all`.
 
-``python -m rowcouple figures --out DIR`` calls :func:`write_all`. It writes
+``python -m rowcouple figures --out DIR [--variant paper]`` calls :func:`write_all`.
+For every figure of the registry :data:`rowcouple.paper.FIGURES` it writes
 
-* ``fig2.png`` .. ``fig10.png`` (Fig. 2 only if :mod:`rowcouple.noise` provides
-  ``fig2_data``), drawn by :mod:`rowcouple.plotting` on the Agg canvas (no
-  display, no global backend change);
 * ``fig2.csv`` .. ``fig10.csv``, the data of :mod:`rowcouple.paper` with a header
   row of exactly its columns (:data:`rowcouple.paper.COLUMNS`);
-* ``claims.csv`` (figure, claim, paper, reproduced) from
-  :func:`rowcouple.paper.claims`, also printed as an aligned table, followed by
-  the wall time.
+* ``fig2.png`` .. ``fig10.png``, drawn by :mod:`rowcouple.plotting` on the Agg
+  canvas (no display, no global backend change); each PNG records the SHA-256 of
+  the CSV it was drawn from (:data:`DATA_TAG`);
 
-The two configurations share no isolated-row coefficients, so their figures are
-computed in separate processes (``jobs=2``), Fig. 2 in a third task.
+and then
+
+* ``claims.csv`` (figure, claim, paper, reproduced, variant) from
+  :func:`rowcouple.paper.claims`: the same bytes on every run;
+* ``timings.csv`` (figure, compute_s, draw_s): the seconds, which change every run.
+
+The output directory is checked (:func:`check_out_dir`) before any work. The
+figures of one registry group share cached sweeps and are computed, written and
+drawn in one worker process (``jobs`` processes, longest group first); a line per
+figure reports progress on stderr as it finishes.
 """
 
 from __future__ import annotations
@@ -21,35 +27,26 @@ import csv
 import hashlib
 import multiprocessing
 import os
+import sys
+import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
 
 from . import paper, plotting
 from ._threads import single_threaded_blas
 
-__all__ = ["write_all", "write_csv", "format_table", "file_sha256", "DATA_TAG", "FIG2_OPTIONS", "TITLES"]
+__all__ = ["write_all", "generate", "Run", "check_out_dir", "planned_files", "write_csv", "format_table",
+           "summary", "file_sha256", "DATA_TAG", "FIG2_OPTIONS", "TITLES", "TIMING_COLUMNS"]
 
-#: Options passed to :func:`rowcouple.noise.fig2_data` by :func:`write_all`: a Mach
-#: step of 0.05 (instead of that function's default 0.01) keeps the run short.
-FIG2_OPTIONS = {"machs": np.round(np.arange(0.05, 0.951, 0.05), 2)}
-
-TITLES = {
-    "fig2": "Fig. 2 Rotor-stator interaction noise: downstream-running acoustic wave",
-    "fig3": "Fig. 3 Configuration I rotor stability: AC vs NC",
-    "fig4": "Fig. 4 Configuration I stability: DC solution",
-    "fig5": "Fig. 5 Configuration I stability: AC vs DC",
-    "fig6": "Fig. 6 Effect of axial gap on least stable solution, configuration I",
-    "fig7": "Fig. 7 Configuration II stator stability: AC vs NC",
-    "fig8": "Fig. 8 Configuration II stability: DC solution",
-    "fig9": "Fig. 9 Forced response of configuration II stator vs frequency",
-    "fig10": "Fig. 10 Peak stator forced response vs gap and rotor solidity",
-}
-_ROW_NAMES = {"fig4": ("stator 1", "rotor", "stator 2"), "fig8": ("rotor 1", "stator", "rotor 3")}
-
+#: Options passed to :func:`rowcouple.noise.fig2_data` (:data:`rowcouple.paper.FIG2_OPTIONS`).
+FIG2_OPTIONS = paper.FIG2_OPTIONS
+#: Title of each figure (from the registry).
+TITLES = {name: spec.title for name, spec in paper.FIGURES.items() if spec.columns}
+#: Columns of ``timings.csv``.
+TIMING_COLUMNS = ("figure", "compute_s", "draw_s")
 
 #: Prefix of the PNG text chunk that records the SHA-256 of the figure's CSV data.
 DATA_TAG = "rowcouple data sha256"
@@ -90,101 +87,211 @@ def format_table(table, columns):
     return "\n".join(lines)
 
 
-def _fig2_task(options):
-    t = time.perf_counter()
-    data = paper.fig2(**options)
-    return ({} if data is None else {"fig2": data}), ({} if data is None else {"fig2": time.perf_counter() - t})
+# ------------------------------------------------------------ output directory
+def planned_files(out_dir):
+    """Every file :func:`write_all` writes into ``out_dir``, in the order it lists them."""
+    names = []
+    for name in paper.COLUMNS:
+        names += [f"{name}.csv", f"{name}.png"]
+    return [os.path.join(out_dir, n) for n in names + ["claims.csv", "timings.csv"]]
 
 
-def _single_threaded(fn, *args):
-    """Run ``fn(*args)`` with one BLAS thread (in a worker process or in the parent)."""
+def check_out_dir(out_dir):
+    """Make sure ``out_dir`` is (or can be made) a writable directory, before any work.
+
+    Creates it (and its parents) if missing, then writes and removes a probe file,
+    so a read-only directory is found here and not after the computation (a test of
+    the permission bits alone would pass for root). Returns the path.
+
+    Raises
+    ------
+    ValueError
+        ``out_dir`` is empty, is a file, lies under a file, or cannot be created
+        or written; the message names the path and the reason.
+    """
+    path = os.fspath(out_dir) if out_dir is not None else ""
+    if not str(path).strip():
+        raise ValueError("the output directory (--out) is empty: give a directory to write the figures into")
+    if os.path.exists(path) and not os.path.isdir(path):
+        raise ValueError(f"the output directory {path!r} is a file, not a directory")
+    parent = os.path.abspath(path)
+    while not os.path.exists(parent):
+        parent = os.path.dirname(parent)
+    if not os.path.isdir(parent):
+        raise ValueError(f"cannot create the output directory {path!r}: {parent!r} is a file")
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as exc:
+        raise ValueError(f"cannot create the output directory {path!r}: {exc.strerror or exc}") from None
+    try:
+        with tempfile.NamedTemporaryFile(dir=path, prefix=".rowcouple-write-test-"):
+            pass
+    except OSError as exc:
+        raise ValueError(f"cannot write into the output directory {path!r}: {exc.strerror or exc}") from None
+    return path
+
+
+# ------------------------------------------------------------------ one group
+def _draw(spec, table):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=spec.size, constrained_layout=True)
+    FigureCanvasAgg(fig)
+    draw = getattr(plotting, spec.draw)
+    if spec.panels > 1:
+        draw(table, [fig.add_subplot(1, spec.panels, k + 1) for k in range(spec.panels)], **spec.draw_options)
+        fig.suptitle(spec.title, fontsize=10)
+    else:
+        draw(table, fig.add_subplot(1, 1, 1), title=spec.title, **spec.draw_options)
+    return fig
+
+
+def _write_figure(spec, table, out_dir):
+    """CSV, then the PNG that names the CSV's SHA-256; returns the two paths."""
+    csv_path = write_csv(os.path.join(out_dir, f"{spec.name}.csv"), spec.columns, table)
+    png_path = os.path.join(out_dir, f"{spec.name}.png")
+    # the PNG names the data it was drawn from, so a stale image can be detected
+    _draw(spec, table).savefig(png_path, dpi=130,
+                               metadata={"Description": f"{DATA_TAG} {file_sha256(csv_path)}"})
+    return [csv_path, png_path]
+
+
+def _group_task(group, variant, out_dir, options, verbose):
+    """Compute, write and draw every figure of one registry group (in a worker)."""
+    data, timings, written = {}, {}, []
     with single_threaded_blas():
-        return fn(*args)
+        for spec in paper.FIGURES.values():
+            if spec.group != group:
+                continue
+            t0 = time.perf_counter()
+            data[spec.name] = table = spec.data(variant=variant, **options.get(spec.name, {}))
+            t1 = time.perf_counter()
+            if not spec.columns:
+                continue
+            written += _write_figure(spec, table, out_dir)
+            t2 = time.perf_counter()
+            timings[spec.name] = (t1 - t0, t2 - t1)
+            if verbose:
+                print(f"  {spec.name:5s} done: {t1 - t0:5.1f} s data, {t2 - t1:4.1f} s drawing "
+                      f"-> {spec.name}.csv, {spec.name}.png", file=sys.stderr, flush=True)
+    return data, timings, written
 
 
-def _compute(jobs, fig2_options):
-    tasks = [(paper.config_II_data, ()), (paper.config_I_data, ()), (_fig2_task, (fig2_options,))]
-    data, timings = {}, {}
+def _compute(jobs, variant, out_dir, options, verbose):
+    groups = list(dict.fromkeys(spec.group for spec in paper.FIGURES.values()))
+    results = []
     if jobs > 1:
         try:
             ctx = multiprocessing.get_context("fork") if "fork" in multiprocessing.get_all_start_methods() \
                 else None
             with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
-                futures = [pool.submit(_single_threaded, fn, *args) for fn, args in tasks]
-                for fut in futures:
-                    d, t = fut.result()
-                    data.update(d)
-                    timings.update(t)
-            return data, timings
+                futures = [pool.submit(_group_task, g, variant, out_dir, options, verbose) for g in groups]
+                results = [fut.result() for fut in futures]
         except (OSError, PermissionError, NotImplementedError) as exc:  # no processes available
-            print(f"note: running serially ({exc})")
-    for fn, args in tasks:
-        d, t = _single_threaded(fn, *args)
+            print(f"note: running serially ({exc})", file=sys.stderr)
+            results = []
+    if not results:
+        results = [_group_task(g, variant, out_dir, options, verbose) for g in groups]
+    data, timings, written = {}, {}, []
+    for d, t, w in results:
         data.update(d)
         timings.update(t)
-    return data, timings
+        written += w
+    order = {p: k for k, p in enumerate(planned_files(out_dir))}
+    return data, timings, sorted(written, key=order.get)
 
 
-def _draw(name, table):
-    fig = Figure(figsize=(10, 4.2) if name == "fig2" else (6.6, 5.4), constrained_layout=True)
-    FigureCanvasAgg(fig)
-    title = TITLES[name]
-    if name == "fig2":
-        axs = [fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)]
-        plotting.noise_amplitude(table, axs)
-        fig.suptitle(title, fontsize=10)
-    else:
-        ax = fig.add_subplot(1, 1, 1)
-        if name in ("fig3", "fig5", "fig7"):
-            plotting.root_locus(table, ax, title=title)
-        elif name in ("fig4", "fig8"):
-            plotting.dc_root_locus(table, ax, row_names=_ROW_NAMES[name], title=title)
-        elif name == "fig6":
-            plotting.least_stable_vs_gap(table, ax, title=title)
-        elif name == "fig9":
-            plotting.response_ratio(table, ax, title=title)
-        elif name == "fig10":
-            plotting.peak_ratio_vs_gap(table, ax, title=title)
-    return fig
+# ------------------------------------------------------------------ the run
+@dataclass
+class Run:
+    """What :func:`generate` did: ``written`` files, figure ``data`` (for reuse, e.g.
+    by the tests), ``timings`` {figure: (compute_s, draw_s)}, the ``claims`` table,
+    the ``variant``, the files that existed before (``overwritten``) and the wall time."""
+
+    written: list
+    data: dict
+    timings: dict
+    claims: dict
+    variant: str
+    overwritten: list
+    wall: float
 
 
-def write_all(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True):
-    """Compute every figure, write PNG and CSV files and the claims table.
+def generate(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
+             variant: str = paper.DEFAULT_VARIANT) -> Run:
+    """Compute every figure, write PNG and CSV files, the claims and the timings.
 
     Parameters
     ----------
     out_dir : str or path
-        Output directory (created if needed).
+        Output directory (created if needed; checked before any work).
     jobs : int, optional
-        Worker processes (1 = serial).
+        Worker processes, >= 1 (1 = serial).
     fig2_options : dict, optional
         Passed to :func:`rowcouple.noise.fig2_data` (default :data:`FIG2_OPTIONS`).
     verbose : bool, optional
-        Print the claims table and the wall time.
+        Progress lines on stderr, then the claims summary and the wall time.
+    variant : str, optional
+        Key of :data:`rowcouple.paper.VARIANTS` (``"faithful"`` or ``"paper"``).
 
     Returns
     -------
-    list of str
-        The files written.
+    Run
     """
     t0 = time.perf_counter()
-    os.makedirs(out_dir, exist_ok=True)
-    data, timings = _compute(int(jobs), FIG2_OPTIONS if fig2_options is None else fig2_options)
-    t_data = time.perf_counter() - t0
-    written = []
-    for name in sorted((k for k in data if k in paper.COLUMNS), key=lambda s: int(s[3:])):
-        csv_path = write_csv(os.path.join(out_dir, f"{name}.csv"), paper.COLUMNS[name], data[name])
-        written.append(csv_path)
-        fig = _draw(name, data[name])
-        path = os.path.join(out_dir, f"{name}.png")
-        # the PNG names the data it was drawn from, so a stale image can be detected
-        fig.savefig(path, dpi=130, metadata={"Description": f"{DATA_TAG} {file_sha256(csv_path)}"})
-        written.append(path)
-    table = paper.claims(data, timings)
+    if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1:
+        raise ValueError(f"jobs must be a whole number >= 1, got {jobs!r}")
+    variant = paper._variant(variant)
+    out_dir = check_out_dir(out_dir)
+    overwritten = [p for p in planned_files(out_dir) if os.path.exists(p)]
+    if verbose:
+        if overwritten:
+            print(f"note: overwriting {len(overwritten)} existing files in {out_dir}", file=sys.stderr)
+        print(f"computing the figures ({variant} model) with jobs={jobs} ...", file=sys.stderr, flush=True)
+    options = {"fig2": dict(FIG2_OPTIONS if fig2_options is None else fig2_options)}
+    data, timings, written = _compute(int(jobs), variant, out_dir, options, verbose)
+    first = {k: v[0] for k, v in timings.items()}
+    table = paper.claims(data, first, variant=variant)
     written.append(write_csv(os.path.join(out_dir, "claims.csv"), paper.CLAIM_COLUMNS, table))
     wall = time.perf_counter() - t0
+    rows = {"figure": [], "compute_s": [], "draw_s": []}
+    for name in paper.COLUMNS:
+        if name in timings:
+            rows["figure"].append(name)
+            rows["compute_s"].append(round(timings[name][0], 3))
+            rows["draw_s"].append(round(timings[name][1], 3))
+    rows["figure"].append("total")
+    rows["compute_s"].append(round(wall, 3))
+    rows["draw_s"].append("")
+    written.append(write_csv(os.path.join(out_dir, "timings.csv"), TIMING_COLUMNS, rows))
+    run = Run(written, data, timings, table, variant, overwritten, wall)
     if verbose:
-        print(format_table(table, paper.CLAIM_COLUMNS))
-        per = ", ".join(f"{k} {v:.1f} s" for k, v in sorted(timings.items(), key=lambda kv: int(kv[0][3:])))
-        print(f"\ndata {t_data:.1f} s ({per}); total wall time {wall:.1f} s with jobs={jobs}")
-    return written
+        print(summary(run, os.path.join(out_dir, "claims.csv")))
+        print(f"\ntotal wall time {wall:.1f} s with jobs={jobs} (seconds per figure in "
+              f"{os.path.join(out_dir, 'timings.csv')})")
+    return run
+
+
+def write_all(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
+              variant: str = paper.DEFAULT_VARIANT):
+    """:func:`generate`, returning the list of files written (figure order, then
+    ``claims.csv`` and ``timings.csv``)."""
+    return generate(out_dir, jobs=jobs, fig2_options=fig2_options, verbose=verbose, variant=variant).written
+
+
+def summary(run, claims_path=None, width=100):
+    """The claims in a few readable lines: counts per verdict, then every claim that
+    is not reproduced (figure, claim, the paper's value), each cut to ``width``."""
+    verdicts = list(run.claims["verdict"])
+    counts = {v: verdicts.count(v) for v in paper.VERDICTS if v in verdicts}
+    head = ", ".join(f"{n} {v}" for v, n in counts.items())
+    lines = [f"claims of the paper ({run.variant} model): {head} (of {len(verdicts)})"]
+    for fig, claim, pap, verdict in zip(run.claims["figure"], run.claims["claim"], run.claims["paper"],
+                                        verdicts):
+        if verdict in ("differs", "partly"):
+            line = f"  {verdict:8s} Fig. {fig:5s} {claim} (paper: {pap})"
+            lines.append(line if len(line) <= width else line[:width - 3] + "...")
+    if claims_path:
+        lines.append(f"the values of every claim: {claims_path}")
+    return "\n".join(lines)

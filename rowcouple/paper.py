@@ -38,14 +38,28 @@ Choices made here (the paper does not state them):
 * Fig. 10: gap 0 to 1 in steps of 0.01; peak ratio as defined in
   :mod:`rowcouple.forced` (maximum over the sweep, coupled over isolated).
 
+Every figure is registered once, in :data:`FIGURES` (name, title, CSV columns,
+data function, the :mod:`rowcouple.plotting` function that draws it, and the
+group of figures that share a cached sweep); :data:`COLUMNS` and
+:mod:`rowcouple.figures` read it. Every figure function takes ``variant=``, a key
+of :data:`VARIANTS`: ``"faithful"`` (default) or ``"paper"``, the labelled
+reconstruction of the published figures (:mod:`rowcouple.variants`); Fig. 10 also
+takes ``normalisation=``.
+
 :func:`claims` lists every claim of the paper's Results section with the value
-this reproduction gives.
+this reproduction gives and a verdict. The claims themselves -- figure, claim,
+the paper's value, tolerance, what is measured, how it is judged, the verdict
+recorded per variant -- are data, in ``rowcouple/paper_claims.csv``
+(:func:`claim_table`); the tests read the same table.
 """
 
 from __future__ import annotations
 
+import csv
 import time
+from dataclasses import dataclass, field
 from functools import lru_cache
+from importlib import resources
 
 import numpy as np
 
@@ -55,25 +69,12 @@ from .modes import resonant_ibpa_rad
 from .stability import coupled_sweep, dc_roots, nc_roots, ac_roots, stability_sweep
 
 __all__ = [
-    "COLUMNS", "LAMBDA", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS", "FIG7_BETAS",
-    "FIG9_RATIOS", "FIG10_GAPS", "FIG10_SOLIDITIES",
+    "COLUMNS", "CLAIM_COLUMNS", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
+    "FIG7_BETAS", "FIG9_RATIOS", "FIG10_GAPS", "FIG10_SOLIDITIES", "VARIANTS", "DEFAULT_VARIANT",
+    "FigureSpec", "FIGURES", "Claim", "claim_table", "judge",
     "fig2", "fig3", "fig4", "fig4_modes", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
     "claims", "config_I_data", "config_II_data", "all_data",
 ]
-
-#: CSV columns of each figure.
-COLUMNS = {
-    "fig2": ("relative_mach", "gap_over_c", "solution", "amplitude"),
-    "fig3": ("beta_deg", "solution", "re", "im"),
-    "fig4": ("beta_deg", "root", "re", "im", "row"),
-    "fig5": ("beta_deg", "solution", "re", "im"),
-    "fig6": ("delta_over_c", "solution", "re", "im", "beta_deg"),
-    "fig7": ("beta_deg", "solution", "re", "im"),
-    "fig8": ("beta_deg", "root", "re", "im", "row"),
-    "fig9": ("frequency_ratio", "solution", "response_ratio"),
-    "fig10": ("rotor_solidity", "gap_over_c", "solution", "peak_response_ratio"),
-}
-CLAIM_COLUMNS = ("figure", "claim", "paper", "reproduced")
 
 #: Real reduced frequency of the row studied in Figs. 3-8, [-].
 LAMBDA = 1.0
@@ -86,6 +87,41 @@ FIG7_BETAS = np.arange(-180.0, 180.1, 5.0)
 FIG9_RATIOS = np.linspace(0.95, 1.05, 401)
 FIG10_GAPS = np.round(np.arange(101) * 0.01, 2)
 FIG10_SOLIDITIES = (1.45, 1.5, 1.55)
+#: Options of :func:`rowcouple.noise.fig2_data` used for the figure files: a Mach
+#: step of 0.05 (instead of that function's default 0.01) keeps the run short.
+FIG2_OPTIONS = {"machs": np.round(np.arange(0.05, 0.951, 0.05), 2)}
+
+# ---------------------------------------------------------------------- variants
+#: The two readings of the paper's figures. ``couple`` holds the options passed to
+#: :func:`rowcouple.coupling.couple` (:mod:`rowcouple.variants`); ``normalisation``
+#: is Fig. 10's (:func:`rowcouple.forced.peak_ratio_vs_gap`).
+#:
+#: * ``"faithful"`` (default): the method as the paper states it, every wave
+#:   referred to the leading edge of the reference blade; each Fig. 10 curve over
+#:   its own isolated stator.
+#: * ``"paper"``: the labelled *reconstruction* of the program behind the
+#:   published figures (both downstream-running acoustic slots referred to the
+#:   trailing edge; Fig. 10 over the baseline isolated stator). A hypothesis about
+#:   that program, not a correction of the physics.
+VARIANTS = {
+    "faithful": {"couple": {}, "normalisation": "own"},
+    "paper": {"couple": {"variant": "paper"}, "normalisation": "baseline"},
+}
+DEFAULT_VARIANT = "faithful"
+
+
+def _variant(variant):
+    if variant is None:
+        return DEFAULT_VARIANT
+    if variant not in VARIANTS:
+        raise ValueError(f"variant must be one of {tuple(VARIANTS)}, got {variant!r}")
+    return variant
+
+
+def _couple_options(variant):
+    """Options for :func:`rowcouple.coupling.couple` (empty for the default, so the
+    default path calls exactly what it always called)."""
+    return dict(VARIANTS[_variant(variant)]["couple"])
 
 
 def _table(columns, rows):
@@ -112,13 +148,13 @@ def _window_deg(row, lam=LAMBDA):
 
 # ------------------------------------------------------------------ sweeps (cached)
 @lru_cache(maxsize=None)
-def _sweep_I():
-    return stability_sweep(configuration_I(), MIDDLE, LAMBDA, FIG3_BETAS)
+def _sweep_I(variant=DEFAULT_VARIANT):
+    return stability_sweep(configuration_I(), MIDDLE, LAMBDA, FIG3_BETAS, **_couple_options(variant))
 
 
 @lru_cache(maxsize=None)
-def _sweep_II():
-    return stability_sweep(configuration_II(), MIDDLE, LAMBDA, FIG7_BETAS)
+def _sweep_II(variant=DEFAULT_VARIANT):
+    return stability_sweep(configuration_II(), MIDDLE, LAMBDA, FIG7_BETAS, **_couple_options(variant))
 
 
 def _root_rows(betas, roots, solution):
@@ -135,35 +171,30 @@ def _dc_rows(dc):
 
 
 # ------------------------------------------------------------------------ figures
-def fig2(**options):
+def fig2(variant=DEFAULT_VARIANT, **options):
     """Fig. 2 data from :func:`rowcouple.noise.fig2_data` (columns relative_mach,
-    gap_over_c, solution, amplitude); None, with a printed note, if that module is
-    not available. ``options`` are passed to ``fig2_data`` (e.g. ``machs``)."""
-    try:
-        from . import noise
-        fn = noise.fig2_data
-    except (ImportError, AttributeError) as exc:
-        print(f"note: Fig. 2 skipped: rowcouple.noise.fig2_data is not available ({exc})")
-        return None
-    data = fn(**options)
-    if isinstance(data, dict):
-        return {c: np.asarray(data[c]) for c in COLUMNS["fig2"]}
+    gap_over_c, solution, amplitude). ``options`` are passed to ``fig2_data`` (e.g.
+    ``machs``). The noise problem has no variant: ``variant`` is only checked."""
+    from . import noise
+
+    _variant(variant)
+    data = noise.fig2_data(**options)
     return _table(COLUMNS["fig2"], [tuple(row[c] for c in COLUMNS["fig2"]) for row in data])
 
 
-def fig3():
+def fig3(variant=DEFAULT_VARIANT):
     """Configuration I rotor: NC and AC roots at every 15 deg of beta, -180..180."""
-    sw = _sweep_I()
+    sw = _sweep_I(_variant(variant))
     rows = _root_rows(FIG3_BETAS, sw["NC"].root, "NC") + _root_rows(FIG3_BETAS, sw["AC"].root, "AC")
     return _table(COLUMNS["fig3"], rows)
 
 
-def fig4():
+def fig4(variant=DEFAULT_VARIANT):
     """Configuration I: all three DC roots at the cut-on betas of Fig. 3."""
-    return _table(COLUMNS["fig4"], _dc_rows(_sweep_I()["DC"]))
+    return _table(COLUMNS["fig4"], _dc_rows(_sweep_I(_variant(variant))["DC"]))
 
 
-def fig4_modes():
+def fig4_modes(variant=DEFAULT_VARIANT):
     """Mode-shape shares of the Fig. 4 DC roots (cut-on betas), for the decoupling claim.
 
     Returns
@@ -173,7 +204,7 @@ def fig4_modes():
         ``rotor_in_stator``: largest rotor component of a stator-dominated root
         (mode shapes scaled so the dominant component is 1), [-].
     """
-    sw = _sweep_I()["DC"]
+    sw = _sweep_I(_variant(variant))["DC"]
     cut = sw.cut_on & sw.solved
     ev = np.abs(sw.eigenvector[cut])
     rotor_roots = sw.dominant_row[cut] == MIDDLE
@@ -182,9 +213,9 @@ def fig4_modes():
             "rotor_in_stator": float(np.max(np.where(~rotor_roots, ev[..., MIDDLE], 0.0)))}
 
 
-def fig5():
+def fig5(variant=DEFAULT_VARIANT):
     """Configuration I: AC roots and the rotor-dominated DC roots at the cut-on betas."""
-    sw = _sweep_I()
+    sw = _sweep_I(_variant(variant))
     dc = sw["DC"]
     cut = np.nonzero(dc.cut_on)[0]
     rows = _root_rows(FIG3_BETAS[cut], sw["AC"].root[cut], "AC")
@@ -195,7 +226,7 @@ def fig5():
     return _table(COLUMNS["fig5"], rows)
 
 
-def fig6(deltas=None, betas=None):
+def fig6(deltas=None, betas=None, variant=DEFAULT_VARIANT):
     """Least-stable root over beta against delta/c (NC, AC, DC rotor group, DC_all).
 
     Parameters
@@ -204,13 +235,16 @@ def fig6(deltas=None, betas=None):
         delta/c values (default :data:`FIG6_DELTAS`, 0..1 step 0.01).
     betas : array_like, optional
         beta grid [deg] (default :data:`FIG6_BETAS`, every 5 deg, full circle).
+    variant : str, optional
+        Key of :data:`VARIANTS`.
     """
     deltas = FIG6_DELTAS if deltas is None else np.asarray(deltas, float)
     betas = FIG6_BETAS if betas is None else np.asarray(betas, float)
+    opts = _couple_options(variant)
     rows = []
     for d in deltas:
         system = configuration_I(float(d))
-        cs = coupled_sweep(system, MIDDLE, LAMBDA, betas)
+        cs = coupled_sweep(system, MIDDLE, LAMBDA, betas, **opts)
         for name, res in (("NC", nc_roots(system, MIDDLE, LAMBDA, betas, couplings=cs)),
                           ("AC", ac_roots(system, MIDDLE, LAMBDA, betas, couplings=cs))):
             root, beta = res.least_stable()
@@ -223,81 +257,264 @@ def fig6(deltas=None, betas=None):
     return _table(COLUMNS["fig6"], rows)
 
 
-def fig7():
+def fig7(variant=DEFAULT_VARIANT):
     """Configuration II stator: NC and AC roots at every 5 deg of beta, -180..180."""
-    sw = _sweep_II()
+    sw = _sweep_II(_variant(variant))
     rows = _root_rows(FIG7_BETAS, sw["NC"].root, "NC") + _root_rows(FIG7_BETAS, sw["AC"].root, "AC")
     return _table(COLUMNS["fig7"], rows)
 
 
-def fig8():
+def fig8(variant=DEFAULT_VARIANT):
     """Configuration II: all three DC roots at the cut-on betas of Fig. 7."""
-    return _table(COLUMNS["fig8"], _dc_rows(_sweep_II()["DC"]))
+    return _table(COLUMNS["fig8"], _dc_rows(_sweep_II(_variant(variant))["DC"]))
 
 
-def fig9(ratios=None):
+def fig9(ratios=None, variant=DEFAULT_VARIANT):
     """Configuration II stator forced response over its isolated response (AC, DC)."""
     ratios = FIG9_RATIOS if ratios is None else np.asarray(ratios, float)
-    fr = _forced.forced_response(configuration_II(), ratios)
+    fr = _forced.forced_response(configuration_II(), ratios, **_couple_options(variant))
     rows = [(float(x), "AC", float(r)) for x, r in zip(ratios, fr.ratio_ac)]
     rows += [(float(x), "DC", float(r)) for x, r in zip(ratios, fr.ratio_dc)]
     return _table(COLUMNS["fig9"], rows)
 
 
-def fig10(gaps=None, solidities=FIG10_SOLIDITIES):
-    """Peak stator response ratio (AC, DC) against the upstream gap, per rotor solidity."""
+def fig10(gaps=None, solidities=FIG10_SOLIDITIES, variant=DEFAULT_VARIANT, normalisation=None):
+    """Peak stator response ratio (AC, DC) against the upstream gap, per rotor solidity.
+
+    ``normalisation`` (``"own"`` or ``"baseline"``, :func:`rowcouple.forced.peak_ratio_vs_gap`)
+    defaults to the variant's (:data:`VARIANTS`): ``"own"`` for ``"faithful"``.
+    """
     gaps = FIG10_GAPS if gaps is None else np.asarray(gaps, float)
+    variant = _variant(variant)
+    opts = _couple_options(variant)
+    norm = VARIANTS[variant]["normalisation"] if normalisation is None else normalisation
+    if norm != "own":
+        opts["normalisation"] = norm
     rows = []
     for sol in solidities:
-        res = _forced.peak_ratio_vs_gap(gaps, sol)
+        res = _forced.peak_ratio_vs_gap(gaps, sol, **opts)
         for name in ("AC", "DC"):
             rows += [(float(sol), float(g), name, float(v)) for g, v in zip(gaps, res[name])]
     return _table(COLUMNS["fig10"], rows)
 
 
-# --------------------------------------------------------------- grouped drivers
-def config_I_data():
-    """Figs. 4, 3, 5, 6 (in that order, so Fig. 4 is timed from a cold cache).
+# ----------------------------------------------------------------- the registry
+@dataclass(frozen=True)
+class FigureSpec:
+    """One entry of :data:`FIGURES`: everything needed to compute, write and draw a figure.
 
-    Returns ``(data, timings)``: dicts keyed by figure name (plus ``"modes4"``, the
-    :func:`fig4_modes` shares); timings in seconds.
+    Attributes
+    ----------
+    name : str
+        Key and file stem (``fig3`` -> ``fig3.csv``, ``fig3.png``).
+    title : str
+        Title drawn on the figure.
+    columns : tuple of str or None
+        CSV columns (None: data used by the claims only, no files).
+    data : callable
+        ``data(variant=...)`` returns the table (a dict of arrays).
+    group : str
+        Figures of one group share cached sweeps and are computed in one process,
+        in the order of :data:`FIGURES`; groups start longest first.
+    draw : str or None
+        Name of the :mod:`rowcouple.plotting` function that draws the table.
+    draw_options : dict
+        Extra keyword arguments of that function.
+    size : tuple
+        Figure size, [inch].
+    panels : int
+        Side-by-side axes handed to the draw function (1: one ``Axes``; more: a
+        list, and the title becomes the figure's suptitle).
     """
+
+    name: str
+    title: str
+    columns: tuple | None
+    data: object
+    group: str
+    draw: str | None = None
+    draw_options: dict = field(default_factory=dict)
+    size: tuple = (6.6, 5.4)
+    panels: int = 1
+
+    @property
+    def number(self) -> int:
+        return int(self.name[3:]) if self.name[3:].isdigit() else 0
+
+
+_SPECS = (
+    FigureSpec("fig2", "Fig. 2 Rotor-stator interaction noise: downstream-running acoustic wave",
+               ("relative_mach", "gap_over_c", "solution", "amplitude"),
+               lambda variant=DEFAULT_VARIANT, **o: fig2(variant, **(FIG2_OPTIONS if not o else o)),
+               "noise", "noise_amplitude", size=(10, 4.2), panels=2),
+    FigureSpec("fig6", "Fig. 6 Effect of axial gap on least stable solution, configuration I",
+               ("delta_over_c", "solution", "re", "im", "beta_deg"),
+               lambda variant=DEFAULT_VARIANT: fig6(variant=variant), "I-gap", "least_stable_vs_gap"),
+    FigureSpec("fig7", "Fig. 7 Configuration II stator stability: AC vs NC",
+               ("beta_deg", "solution", "re", "im"), fig7, "II", "root_locus"),
+    FigureSpec("fig8", "Fig. 8 Configuration II stability: DC solution",
+               ("beta_deg", "root", "re", "im", "row"), fig8, "II", "dc_root_locus",
+               {"row_names": ("rotor 1", "stator", "rotor 3")}),
+    FigureSpec("fig9", "Fig. 9 Forced response of configuration II stator vs frequency",
+               ("frequency_ratio", "solution", "response_ratio"),
+               lambda variant=DEFAULT_VARIANT: fig9(variant=variant), "II", "response_ratio"),
+    FigureSpec("fig10", "Fig. 10 Peak stator forced response vs gap and rotor solidity",
+               ("rotor_solidity", "gap_over_c", "solution", "peak_response_ratio"),
+               lambda variant=DEFAULT_VARIANT: fig10(variant=variant), "II", "peak_ratio_vs_gap"),
+    # Fig. 4 first in its process, so that it is timed from a cold cache (the claim
+    # on the paper's computing time); Figs. 3 and 5 reuse its sweep.
+    FigureSpec("fig4", "Fig. 4 Configuration I stability: DC solution",
+               ("beta_deg", "root", "re", "im", "row"), fig4, "I", "dc_root_locus",
+               {"row_names": ("stator 1", "rotor", "stator 2")}),
+    FigureSpec("fig3", "Fig. 3 Configuration I rotor stability: AC vs NC",
+               ("beta_deg", "solution", "re", "im"), fig3, "I", "root_locus"),
+    FigureSpec("fig5", "Fig. 5 Configuration I stability: AC vs DC",
+               ("beta_deg", "solution", "re", "im"), fig5, "I", "root_locus"),
+    FigureSpec("modes4", "mode-shape shares of the Fig. 4 roots", None, fig4_modes, "I"),
+)
+#: Every figure (and the claims' extra data), in the order the work starts.
+FIGURES = {spec.name: spec for spec in _SPECS}
+
+#: CSV columns of each figure (from :data:`FIGURES`), in figure order.
+COLUMNS = {s.name: s.columns for s in sorted(_SPECS, key=lambda s: s.number) if s.columns}
+CLAIM_COLUMNS = ("figure", "claim", "paper", "reproduced", "variant")
+
+
+# --------------------------------------------------------------- grouped drivers
+def _group_data(group, variant=DEFAULT_VARIANT, options=None):
+    """Data and timings [s] of every entry of one group of :data:`FIGURES`."""
     data, timings = {}, {}
-    for name, fn in (("fig4", fig4), ("fig3", fig3), ("fig5", fig5), ("fig6", fig6)):
-        t = time.perf_counter()
-        data[name] = fn()
-        timings[name] = time.perf_counter() - t
-    data["modes4"] = fig4_modes()
+    for spec in FIGURES.values():
+        if spec.group == group:
+            t = time.perf_counter()
+            data[spec.name] = spec.data(variant=variant, **(options or {}).get(spec.name, {}))
+            if spec.columns:
+                timings[spec.name] = time.perf_counter() - t
     return data, timings
 
 
-def config_II_data():
+def config_I_data(variant=DEFAULT_VARIANT):
+    """Figs. 4, 3, 5, 6 (Fig. 4 timed from a cold cache) and ``"modes4"``
+    (:func:`fig4_modes`); returns ``(data, timings)``, timings in seconds."""
+    data, timings = _group_data("I", variant)
+    d, t = _group_data("I-gap", variant)
+    data.update(d)
+    timings.update(t)
+    return data, timings
+
+
+def config_II_data(variant=DEFAULT_VARIANT):
     """Figs. 7, 8, 9, 10; returns ``(data, timings)``."""
-    data, timings = {}, {}
-    for name, fn in (("fig7", fig7), ("fig8", fig8), ("fig9", fig9), ("fig10", fig10)):
-        t = time.perf_counter()
-        data[name] = fn()
-        timings[name] = time.perf_counter() - t
-    return data, timings
+    return _group_data("II", variant)
 
 
-def all_data(include_fig2=True):
+def all_data(include_fig2=True, variant=DEFAULT_VARIANT):
     """Every figure's data, serially; returns ``(data, timings)``."""
     data, timings = {}, {}
-    if include_fig2:
-        t = time.perf_counter()
-        f2 = fig2()
-        if f2 is not None:
-            data["fig2"] = f2
-            timings["fig2"] = time.perf_counter() - t
-    for group in (config_I_data, config_II_data):
-        d, t = group()
+    for group in dict.fromkeys(s.group for s in _SPECS):
+        if group == "noise" and not include_fig2:
+            continue
+        d, t = _group_data(group, variant)
         data.update(d)
         timings.update(t)
     return data, timings
 
 
-# ------------------------------------------------------------------------ claims
+# ------------------------------------------------------------------ claims table
+#: Verdicts a claim can get.
+VERDICTS = ("agrees", "partly", "differs", "not compared", "not computed")
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One row of the claims table (``rowcouple/paper_claims.csv``).
+
+    ``paper_value`` and ``tolerance`` are tuples of floats (``;``-separated in the
+    file); ``test`` says how the measured value is judged against them
+    (:func:`judge`); ``otherwise`` is the verdict when the test fails; ``card``
+    names the gallery figure whose one-line reproduction card this claim is;
+    ``verdicts`` holds the verdict recorded for each variant (held by the tests).
+    """
+
+    id: str
+    figure: str
+    claim: str
+    paper: str
+    quantity: str
+    paper_value: tuple
+    tolerance: tuple
+    test: str
+    otherwise: str
+    card: str
+    verdicts: dict
+
+
+def _floats(text):
+    return tuple(float(x) for x in text.split(";")) if text.strip() else ()
+
+
+@lru_cache(maxsize=None)
+def _claim_rows():
+    with resources.files(__package__).joinpath("paper_claims.csv").open("r", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    out = []
+    for r in rows:
+        verdicts = {k[len("verdict_"):]: v for k, v in r.items() if k.startswith("verdict_")}
+        out.append(Claim(r["id"], r["figure"], r["claim"], r["paper"], r["quantity"],
+                         _floats(r["paper_value"]), _floats(r["tolerance"]), r["test"],
+                         r["otherwise"] or "differs", r["card"], verdicts))
+    return tuple(out)
+
+
+def claim_table():
+    """Every claim of the paper's Results section, as data: a dict id -> :class:`Claim`."""
+    return {c.id: c for c in _claim_rows()}
+
+
+def judge(claim, measured):
+    """Verdict on ``measured`` against ``claim``'s paper value and tolerance.
+
+    Tests (``claim.test``), every comparison element-wise over the ``;``-separated values:
+
+    * ``within``: ``|measured - paper_value| <= tolerance`` (NaN fails);
+    * ``below`` / ``above``: ``measured < paper_value`` / ``> paper_value``;
+    * ``between``: ``paper_value[0] < measured < paper_value[1]`` for every element;
+    * ``set``: the set of measured values equals the paper's;
+    * ``overlap``: as ``set``; ``"partly"`` if the sets share a value;
+    * ``crossing``: ``measured = (x, flag)``; agrees if ``flag`` holds for every
+      x above ``paper_value + tolerance`` and for none below ``paper_value - tolerance``;
+    * ``none``: ``"not compared"``.
+
+    A failed test gives ``claim.otherwise`` (``"differs"`` unless stated).
+    """
+    t, p, tol = claim.test, np.asarray(claim.paper_value, float), np.asarray(claim.tolerance, float)
+    if t == "none":
+        return "not compared"
+    if t in ("set", "overlap"):
+        got, want = {float(v) for v in np.ravel(measured)}, set(p.tolist())
+        if got == want:
+            return "agrees"
+        return "partly" if t == "overlap" and got & want else claim.otherwise
+    if t == "crossing":
+        x, flag = (np.asarray(v) for v in measured)
+        lo, hi = round(float(p[0] - tol[0]), 12), round(float(p[0] + tol[0]), 12)
+        ok = bool(np.all(flag[x > hi]) and not np.any(flag[x < lo]))
+    else:
+        m = np.asarray(measured, float).ravel()
+        if t == "within":
+            ok = m.size == p.size and bool(np.all(np.abs(m - p) <= tol))
+        elif t == "below":
+            ok = bool(np.all(m < p))
+        elif t == "above":
+            ok = bool(np.all(m > p))
+        elif t == "between":
+            ok = bool(np.all((m > p[0]) & (m < p[1])))
+        else:
+            raise ValueError(f"claim {claim.id}: unknown test {t!r}")
+    return "agrees" if ok else claim.otherwise
+
+
+# ------------------------------------------------------- measuring each claim
 def _sel(table, **where):
     mask = np.ones(len(next(iter(table.values()))), bool)
     for key, value in where.items():
@@ -324,194 +541,280 @@ def _ranges(x, mask):
     return ", ".join(out) if out else "none"
 
 
-def claims(data=None, timings=None):
-    """Every claim of the paper's Results section, with this reproduction's value.
+#: claim id -> function(data, timings) returning (text, measured), or None to leave
+#: the claim out; registered below.
+_MEASURES = {}
+_NOT_COMPUTED = object()
 
-    Parameters
-    ----------
-    data : dict, optional
-        Figure data keyed ``"fig2"``..``"fig10"`` (computed if missing).
-    timings : dict, optional
-        Seconds per figure (``"fig4"`` is reported against the paper's 5 minutes).
 
-    Returns
-    -------
-    dict of arrays
-        Columns figure, claim, paper, reproduced. ``reproduced`` ends in
-        ``[agrees]``, ``[partly]``, ``[differs]`` or ``[not computed]``.
-    """
-    data = {} if data is None else dict(data)
-    for name, fn in (("fig3", fig3), ("fig4", fig4), ("fig5", fig5), ("fig6", fig6), ("fig7", fig7),
-                     ("fig8", fig8), ("fig9", fig9), ("fig10", fig10)):
-        if name not in data:
-            data[name] = fn()
-    rows = []
+def _measures(claim_id):
+    def register(fn):
+        _MEASURES[claim_id] = fn
+        return fn
+    return register
 
-    def add(fig, claim, paper, reproduced, verdict):
-        rows.append((fig, claim, paper, f"{reproduced} [{verdict}]"))
 
-    # Fig. 2
-    f2 = data.get("fig2")
+@_measures("fig2_noise")
+def _(d, t):
+    f2 = d.get("fig2")
     if f2 is None:
-        add("2", "rotor-stator noise vs Kaji & Okazaki", "good agreement (qualitative)",
-            "rowcouple.noise.fig2_data not available", "not computed")
-    else:
-        sols = sorted(set(f2["solution"].tolist()))
-        amp = np.asarray(f2["amplitude"], float)
-        text = (f"{len(amp)} points, solutions {', '.join(map(str, sols))}, amplitude "
-                f"{amp.min():.3g}..{amp.max():.3g}; no Kaji & Okazaki data here to compare with")
-        add("2", "rotor-stator noise vs Kaji & Okazaki", "good agreement (qualitative)", text,
-            "not compared")
+        return "Fig. 2 data not given", _NOT_COMPUTED
+    sols = sorted(set(f2["solution"].tolist()))
+    amp = np.asarray(f2["amplitude"], float)
+    return (f"{len(amp)} points, solutions {', '.join(map(str, sols))}, amplitude "
+            f"{amp.min():.3g}..{amp.max():.3g}; no Kaji & Okazaki data here to compare with"), None
 
-    # Configuration I rotor window
-    rotor = configuration_I()[MIDDLE]
-    w1, w2 = _window_deg(rotor)
-    add("3", "rotor cut-on window (lambda = 1)", "-20.3 < beta < 146.4 deg",
-        f"{w1:.1f} < beta < {w2:.1f} deg", "agrees" if abs(w1 + 20.3) < 0.05 and abs(w2 - 146.4) < 0.05
-        else "differs")
 
-    f3 = data["fig3"]
-    nc = _sel(f3, solution="NC")
-    ac = _sel(f3, solution="AC")
+@_measures("fig3_rotor_window")
+def _(d, t):
+    w1, w2 = _window_deg(configuration_I()[MIDDLE])
+    return f"{w1:.1f} < beta < {w2:.1f} deg", (w1, w2)
+
+
+def _fig3(d):
+    f3 = d["fig3"]
+    nc, ac = _sel(f3, solution="NC"), _sel(f3, solution="AC")
     b3 = f3["beta_deg"][nc]
-    nc_re, ac_re = f3["re"][nc], f3["re"][ac]
-    nc_root = nc_re + 1j * f3["im"][nc]
-    ac_root = ac_re + 1j * f3["im"][ac]
+    w1, w2 = _window_deg(configuration_I()[MIDDLE])
+    return (b3, f3["re"][nc], f3["re"][ac], f3["re"][nc] + 1j * f3["im"][nc],
+            f3["re"][ac] + 1j * f3["im"][ac], (b3 > w1) & (b3 < w2))
+
+
+@_measures("fig3_nc_stable")
+def _(d, t):
+    b3, nc_re, *_ = _fig3(d)
     k = int(np.argmax(nc_re))
-    add("3", "NC (isolated rotor) stable at all beta", "stable at every beta (15 deg steps)",
-        f"max Re = {nc_re[k]:.4f} at beta = {b3[k]:g}", "agrees" if np.all(nc_re < 0) else "differs")
-    inside = (b3 > w1) & (b3 < w2)
+    return f"max Re = {nc_re[k]:.4f} at beta = {b3[k]:g}", nc_re.max()
+
+
+@_measures("fig3_ac_equals_nc")
+def _(d, t):
+    _, _, _, nc_root, ac_root, inside = _fig3(d)
     dev_out = float(np.max(np.abs(ac_root[~inside] - nc_root[~inside])))
-    add("3", "AC = NC outside the cut-on window", "identical (decaying waves neglected)",
-        f"max |AC - NC| = {dev_out:.1e} over {int((~inside).sum())} subresonant beta",
-        "agrees" if dev_out < 1e-12 else "differs")
+    return f"max |AC - NC| = {dev_out:.1e} over {int((~inside).sum())} subresonant beta", dev_out
+
+
+@_measures("fig3_ac_flutter")
+def _(d, t):
+    b3, nc_re, ac_re, _, _, inside = _fig3(d)
     unstable = b3[ac_re > 0]
     shift = ac_re[inside] - nc_re[inside]
-    add("3", "AC flutter range", "75 <= beta <= 120 deg",
-        f"beta {_fmt_betas(unstable)}; max AC Re = {ac_re.max():.4f}; AC more stable than NC at "
-        f"beta {_ranges(b3[inside], shift < 0)} (shift {shift.min():+.4f}..{shift.max():+.4f})",
-        "agrees" if set(unstable.tolist()) == {75.0, 90.0, 105.0, 120.0} else "differs")
+    return (f"beta {_fmt_betas(unstable)}; max AC Re = {ac_re.max():.4f}; AC more stable than NC at "
+            f"beta {_ranges(b3[inside], shift < 0)} (shift {shift.min():+.4f}..{shift.max():+.4f})"), unstable
 
-    # Figs. 4 and 5
-    f4 = data["fig4"]
+
+@_measures("fig4_root_count")
+def _(d, t):
+    f4 = d["fig4"]
     betas4 = np.unique(f4["beta_deg"])
     counts = [int(_sel(f4, beta_deg=b).sum()) for b in betas4]
-    add("4", "DC roots per super-resonant beta", "three",
-        f"{min(counts)}..{max(counts)} roots at each of {len(betas4)} cut-on beta",
-        "agrees" if set(counts) == {3} else "differs")
+    return f"{min(counts)}..{max(counts)} roots at each of {len(betas4)} cut-on beta", counts
+
+
+@_measures("fig45_rotor_group")
+def _(d, t):
+    f4, f5 = d["fig4"], d["fig5"]
     rot = f4["row"] == MIDDLE
-    st = ~rot
-    f5 = data["fig5"]
-    ac5 = _sel(f5, solution="AC")
-    dc5 = _sel(f5, solution="DC")
+    ac5, dc5 = _sel(f5, solution="AC"), _sel(f5, solution="DC")
     dev = []
     for b in np.unique(f5["beta_deg"][dc5]):
         a = f5["re"][ac5 & _sel(f5, beta_deg=b)] + 1j * f5["im"][ac5 & _sel(f5, beta_deg=b)]
-        d = f5["re"][dc5 & _sel(f5, beta_deg=b)] + 1j * f5["im"][dc5 & _sel(f5, beta_deg=b)]
-        dev.append(np.min(np.abs(d[:, None] - a[None, :])))
+        c = f5["re"][dc5 & _sel(f5, beta_deg=b)] + 1j * f5["im"][dc5 & _sel(f5, beta_deg=b)]
+        dev.append(np.min(np.abs(c[:, None] - a[None, :])))
     dev = float(np.max(dev)) if dev else np.nan
-    add("4, 5", "rotor group (Im ~ 1) equals AC", "effectively identical",
-        f"{int(rot.sum())} rotor-dominated roots, Im {f4['im'][rot].min():.3f}..{f4['im'][rot].max():.3f}; "
-        f"max |DC - AC| = {dev:.1e}", "agrees" if dev < 5e-3 else "differs")
-    add("4", "stator group just on the stable side", "vertical group, Re slightly < 0",
-        f"{int(st.sum())} stator-dominated roots, Re {f4['re'][st].min():.4f}..{f4['re'][st].max():.4f}, "
-        f"Im {f4['im'][st].min():.2f}..{f4['im'][st].max():.2f}",
-        "agrees" if np.all(f4["re"][st] < 0) and np.all(f4["re"][st] > -0.05) else "differs")
-    modes = data["modes4"] if "modes4" in data else fig4_modes()
-    stator_in_rotor, rotor_in_stator = modes["stator_in_rotor"], modes["rotor_in_stator"]
-    add("4", "rows effectively decoupled (small off-diagonal A)", "decoupled",
-        f"mode shapes: stator share of rotor roots <= {stator_in_rotor:.2f}, rotor share of stator "
-        f"roots <= {rotor_in_stator:.2f} (the two stators mix with each other: equal roots)",
-        "agrees" if max(stator_in_rotor, rotor_in_stator) < 0.25 else "partly")
-    if timings and "fig4" in timings:
-        add("4", "computing time of the Fig. 4 DC solutions", "about 5 min (80486 PC)",
-            f"{timings['fig4']:.1f} s here (the first figure of its process, so the isolated-row "
-            f"coefficients are included)", "agrees")
+    return (f"{int(rot.sum())} rotor-dominated roots, Im {f4['im'][rot].min():.3f}..{f4['im'][rot].max():.3f}; "
+            f"max |DC - AC| = {dev:.1e}"), dev
 
-    # Fig. 6
-    f6 = data["fig6"]
+
+@_measures("fig4_stator_group")
+def _(d, t):
+    f4 = d["fig4"]
+    st = f4["row"] != MIDDLE
+    return (f"{int(st.sum())} stator-dominated roots, Re {f4['re'][st].min():.4f}..{f4['re'][st].max():.4f}, "
+            f"Im {f4['im'][st].min():.2f}..{f4['im'][st].max():.2f}"), f4["re"][st]
+
+
+@_measures("fig4_decoupled")
+def _(d, t):
+    modes = d["modes4"]
+    a, b = modes["stator_in_rotor"], modes["rotor_in_stator"]
+    return (f"mode shapes: stator share of rotor roots <= {a:.2f}, rotor share of stator "
+            f"roots <= {b:.2f} (the two stators mix with each other: equal roots)"), max(a, b)
+
+
+@_measures("fig4_time")
+def _(d, t):
+    if not t or "fig4" not in t:
+        return None
+    # the seconds themselves go to timings.csv: claims.csv stays the same from run to run
+    minutes = "under" if t["fig4"] < 300 else "over"
+    return f"{minutes} 5 min here (seconds in timings.csv; the first figure of its process)", t["fig4"]
+
+
+def _fig6(d):
+    f6 = d["fig6"]
     dl = np.unique(f6["delta_over_c"])
+
     def curve(sol):
         m = _sel(f6, solution=sol)
         order = np.argsort(f6["delta_over_c"][m])
         return f6["re"][m][order]
-    nc6, ac6, dc6, dca6 = curve("NC"), curve("AC"), curve("DC"), curve("DC_all")
-    unst_ac = dl[ac6 > 0]
-    add("6", "rotor unstable for delta/c <", "0.31",
-        (f"AC unstable for delta/c in {_ranges(dl, ac6 > 0)}; DC (rotor) in {_ranges(dl, dc6 > 0)}; "
-         f"max AC Re = {ac6.max():.4f}"),
-        "agrees" if unst_ac.size and abs(unst_ac.max() - 0.3) <= 0.03 and unst_ac.min() == 0 else "differs")
+    return dl, curve("NC"), curve("AC"), curve("DC"), curve("DC_all")
+
+
+@_measures("fig6_unstable_below")
+def _(d, t):
+    dl, nc6, ac6, dc6, _ = _fig6(d)
+    unst = dl[ac6 > 0]
+    text = (f"AC unstable for delta/c in {_ranges(dl, ac6 > 0)}; DC (rotor) in {_ranges(dl, dc6 > 0)}; "
+            f"max AC Re = {ac6.max():.4f}")
+    return text, (unst.min(), unst.max()) if unst.size else (np.nan, np.nan)
+
+
+@_measures("fig6_stabilising_above")
+def _(d, t):
+    dl, nc6, ac6, _, _ = _fig6(d)
     stab = ac6 < nc6
-    add("6", "coupling stabilising for delta/c >", "0.8 (destabilising below)",
-        f"AC below NC (stabilising) for delta/c in {_ranges(dl, stab)}; above NC for {_ranges(dl, ~stab)}",
-        "agrees" if np.all(stab[dl > 0.82]) and not np.any(stab[dl < 0.78]) else "differs")
-    add("6", "coupling mostly destabilising", "generally destabilising",
-        f"AC less stable than NC at {int((~stab).sum())} of {len(dl)} delta/c; DC_all max Re "
-        f"{dca6.max():.4f}", "agrees" if (~stab).mean() > 0.5 else "differs")
+    return (f"AC below NC (stabilising) for delta/c in {_ranges(dl, stab)}; above NC for "
+            f"{_ranges(dl, ~stab)}"), (dl, stab)
 
-    # Fig. 7
-    f7 = data["fig7"]
+
+@_measures("fig6_mostly_destabilising")
+def _(d, t):
+    dl, nc6, ac6, _, dca6 = _fig6(d)
+    stab = ac6 < nc6
+    return (f"AC less stable than NC at {int((~stab).sum())} of {len(dl)} delta/c; DC_all max Re "
+            f"{dca6.max():.4f}"), (~stab).mean()
+
+
+@_measures("fig7_stator_window")
+def _(d, t):
+    v1, v2 = _window_deg(configuration_II()[MIDDLE])
+    return f"{v1:.1f} < beta < {v2:.1f} deg", (v1, v2)
+
+
+def _fig7(d):
+    f7 = d["fig7"]
     nc7, ac7 = _sel(f7, solution="NC"), _sel(f7, solution="AC")
-    b7 = f7["beta_deg"][nc7]
-    stator = configuration_II()[MIDDLE]
-    v1, v2 = _window_deg(stator)
-    add("7", "stator cut-on window (lambda = 1)", "beta = +-19.2 deg", f"{v1:.1f} < beta < {v2:.1f} deg",
-        "agrees" if abs(v2 - 19.2) < 0.05 and abs(v1 + 19.2) < 0.05 else "differs")
-    re_nc7, re_ac7 = f7["re"][nc7], f7["re"][ac7]
-    add("7", "NC and AC stable", "both stable",
-        f"max Re NC = {re_nc7.max():.4f}, AC = {re_ac7.max():.4f}",
-        "agrees" if re_nc7.max() < 0 and re_ac7.max() < 0 else "differs")
-    less = b7[re_ac7 > re_nc7 + 1e-12]
-    add("7", "AC less stable than NC at some beta", "some beta",
-        f"beta {_fmt_betas(less)}", "agrees" if less.size else "differs")
+    return f7, ac7, f7["beta_deg"][nc7], f7["re"][nc7], f7["re"][ac7]
 
-    # Fig. 8
-    f8 = data["fig8"]
+
+@_measures("fig7_stable")
+def _(d, t):
+    _, _, _, re_nc7, re_ac7 = _fig7(d)
+    return f"max Re NC = {re_nc7.max():.4f}, AC = {re_ac7.max():.4f}", (re_nc7.max(), re_ac7.max())
+
+
+@_measures("fig7_ac_less_stable")
+def _(d, t):
+    _, _, b7, re_nc7, re_ac7 = _fig7(d)
+    less = b7[re_ac7 > re_nc7 + 1e-12]
+    return f"beta {_fmt_betas(less)}", less.size
+
+
+@_measures("fig8_unstable")
+def _(d, t):
+    f8 = d["fig8"]
     b8 = np.unique(f8["beta_deg"])
     least = np.array([f8["re"][_sel(f8, beta_deg=b)].max() for b in b8])
-    unstable8 = b8[least > 0]
     detail = ", ".join(f"{b:g}: {r:+.4f}" for b, r in zip(b8, least) if b in (10.0, 15.0))
-    ok = set(unstable8.tolist()) == {10.0, 15.0}
-    partly = 15.0 in unstable8 or 10.0 in unstable8
-    add("8", "unstable DC beta (config II)", "10, 15 deg",
-        f"{_fmt_betas(unstable8)} (least-stable Re {detail})",
-        "agrees" if ok else ("partly" if partly else "differs"))
+    return f"{_fmt_betas(b8[least > 0])} (least-stable Re {detail})", b8[least > 0]
+
+
+@_measures("fig8_far")
+def _(d, t):
+    f7, ac7, *_ = _fig7(d)
+    f8 = d["fig8"]
     far = 0
-    for b in b8:
+    for b in np.unique(f8["beta_deg"]):
         a = f7["re"][ac7 & _sel(f7, beta_deg=b)] + 1j * f7["im"][ac7 & _sel(f7, beta_deg=b)]
         m = _sel(f8, beta_deg=b)
         far += int(np.sum(np.abs(f8["re"][m] + 1j * f8["im"][m] - a[0]) > 0.05))
-    add("8", "several DC roots far from AC", "a number of roots",
-        f"{far} of {len(f8['re'])} DC roots farther than 0.05 from the AC root", "agrees" if far else "differs")
+    return f"{far} of {len(f8['re'])} DC roots farther than 0.05 from the AC root", far
 
-    # Fig. 9
-    f9 = data["fig9"]
+
+def _fig9(d):
+    f9 = d["fig9"]
     x = np.unique(f9["frequency_ratio"])
-    r_ac = f9["response_ratio"][_sel(f9, solution="AC")]
-    r_dc = f9["response_ratio"][_sel(f9, solution="DC")]
-    f10 = data["fig10"]
+    return (x, f9["response_ratio"][_sel(f9, solution="AC")], f9["response_ratio"][_sel(f9, solution="DC")])
+
+
+@_measures("fig9_resonance")
+def _(d, t):
+    x, r_ac, _ = _fig9(d)
+    f10 = d["fig10"]
     base = _sel(f10, rotor_solidity=1.5, gap_over_c=0.5)
     pk_ac = float(f10["peak_response_ratio"][base & _sel(f10, solution="AC")][0])
     pk_dc = float(f10["peak_response_ratio"][base & _sel(f10, solution="DC")][0])
-    add("9", "AC/NC response ratio at resonance", "about 1.45",
-        f"{pk_ac:.3f} (peak over peak; DC {pk_dc:.3f}); {r_ac[np.argmin(np.abs(x - 1.0))]:.3f} at "
-        f"omega/omega_u = 1", "agrees" if abs(pk_ac - 1.45) < 0.1 else "differs")
-    add("9", "AC/NC response ratio away from resonance", "about 1.2",
-        f"{r_ac[0]:.3f} at {x[0]:g}, {r_ac[-1]:.3f} at {x[-1]:g}",
-        "agrees" if abs(r_ac[0] - 1.2) < 0.05 and abs(r_ac[-1] - 1.2) < 0.05 else "differs")
-    add("9", "DC response equals AC", "essentially identical",
-        f"max |DC - AC| ratio = {np.max(np.abs(r_dc - r_ac)):.1e}",
-        "agrees" if np.max(np.abs(r_dc - r_ac)) < 0.01 else "differs")
+    return (f"{pk_ac:.3f} (peak over peak; DC {pk_dc:.3f}); {r_ac[np.argmin(np.abs(x - 1.0))]:.3f} at "
+            f"omega/omega_u = 1"), pk_ac
 
-    # Fig. 10
-    def pr(sol, name):
-        return f10["peak_response_ratio"][_sel(f10, rotor_solidity=sol, solution=name)]
-    a155, a145 = pr(1.55, "AC"), pr(1.45, "AC")
-    add("10", "solidity 1.55: peak ratio range over gap", "+60% to -15%",
-        f"{100 * (a155.max() - 1):+.1f}% to {100 * (a155.min() - 1):+.1f}% (AC); DC "
-        f"{100 * (pr(1.55, 'DC').max() - 1):+.1f}% to {100 * (pr(1.55, 'DC').min() - 1):+.1f}%",
-        "agrees" if abs(a155.max() - 1.6) < 0.1 and abs(a155.min() - 0.85) < 0.05 else "differs")
-    add("10", "solidity 1.45: peak ratio, little variation", "about +13%",
-        f"{100 * (a145.mean() - 1):+.1f}% mean, {100 * (a145.min() - 1):+.1f}%..{100 * (a145.max() - 1):+.1f}% (AC)",
-        "agrees" if abs(a145.mean() - 1.13) < 0.04 and np.ptp(a145) < 0.1 else "differs")
-    return _table(CLAIM_COLUMNS, rows)
+
+@_measures("fig9_off_resonance")
+def _(d, t):
+    x, r_ac, _ = _fig9(d)
+    return f"{r_ac[0]:.3f} at {x[0]:g}, {r_ac[-1]:.3f} at {x[-1]:g}", (r_ac[0], r_ac[-1])
+
+
+@_measures("fig9_dc_equals_ac")
+def _(d, t):
+    _, r_ac, r_dc = _fig9(d)
+    dev = np.max(np.abs(r_dc - r_ac))
+    return f"max |DC - AC| ratio = {dev:.1e}", dev
+
+
+def _fig10(d, sol, name):
+    f10 = d["fig10"]
+    return f10["peak_response_ratio"][_sel(f10, rotor_solidity=sol, solution=name)]
+
+
+@_measures("fig10_solidity_155")
+def _(d, t):
+    a155, d155 = _fig10(d, 1.55, "AC"), _fig10(d, 1.55, "DC")
+    return (f"{100 * (a155.max() - 1):+.1f}% to {100 * (a155.min() - 1):+.1f}% (AC); DC "
+            f"{100 * (d155.max() - 1):+.1f}% to {100 * (d155.min() - 1):+.1f}%"), (a155.max(), a155.min())
+
+
+@_measures("fig10_solidity_145")
+def _(d, t):
+    a145 = _fig10(d, 1.45, "AC")
+    return (f"{100 * (a145.mean() - 1):+.1f}% mean, {100 * (a145.min() - 1):+.1f}%.."
+            f"{100 * (a145.max() - 1):+.1f}% (AC)"), (a145.mean(), np.ptp(a145))
+
+
+def claims(data=None, timings=None, variant=DEFAULT_VARIANT):
+    """Every claim of the paper's Results section (:func:`claim_table`), with this
+    reproduction's value and verdict for one variant.
+
+    Parameters
+    ----------
+    data : dict, optional
+        Figure data keyed ``"fig2"``..``"fig10"`` and ``"modes4"``, all of one
+        variant (computed if missing; Fig. 2 only if given).
+    timings : dict, optional
+        Seconds per figure (``"fig4"`` is judged against the paper's 5 minutes; the
+        claim is left out without it).
+    variant : str, optional
+        Key of :data:`VARIANTS` (the data's, and of any figure computed here).
+
+    Returns
+    -------
+    dict of arrays
+        Columns :data:`CLAIM_COLUMNS` (figure, claim, paper, reproduced, variant),
+        plus ``id`` and ``verdict``. ``reproduced`` ends in the verdict in brackets:
+        ``[agrees]``, ``[partly]``, ``[differs]`` or ``[not compared]``.
+    """
+    variant = _variant(variant)
+    data = {} if data is None else dict(data)
+    for spec in FIGURES.values():
+        if spec.name not in data and spec.name != "fig2":
+            data[spec.name] = spec.data(variant=variant)
+    rows = []
+    for claim in _claim_rows():
+        got = _MEASURES[claim.id](data, timings)
+        if got is None:
+            continue
+        text, measured = got
+        verdict = "not computed" if measured is _NOT_COMPUTED else judge(claim, measured)
+        rows.append((claim.figure, claim.claim, claim.paper, f"{text} [{verdict}]", variant, claim.id, verdict))
+    return _table(CLAIM_COLUMNS + ("id", "verdict"), rows)
