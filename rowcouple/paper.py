@@ -325,6 +325,8 @@ class FigureSpec:
     panels : int
         Side-by-side axes handed to the draw function (1: one ``Axes``; more: a
         list, and the title becomes the figure's suptitle).
+    caption : str
+        Short caption of the README gallery.
     """
 
     name: str
@@ -336,6 +338,7 @@ class FigureSpec:
     draw_options: dict = field(default_factory=dict)
     size: tuple = (6.6, 5.4)
     panels: int = 1
+    caption: str = ""
 
     @property
     def number(self) -> int:
@@ -346,30 +349,37 @@ _SPECS = (
     FigureSpec("fig2", "Fig. 2 Rotor-stator interaction noise: downstream-running acoustic wave",
                ("relative_mach", "gap_over_c", "solution", "amplitude"),
                lambda variant=DEFAULT_VARIANT, **o: fig2(variant, **(FIG2_OPTIONS if not o else o)),
-               "noise", "noise_amplitude", size=(10, 4.2), panels=2),
+               "noise", "noise_amplitude", size=(10, 4.2), panels=2,
+               caption="Fig. 2 Kaji–Okazaki rotor–stator noise"),
     FigureSpec("fig6", "Fig. 6 Effect of axial gap on least stable solution, configuration I",
                ("delta_over_c", "solution", "re", "im", "beta_deg"),
-               lambda variant=DEFAULT_VARIANT: fig6(variant=variant), "I-gap", "least_stable_vs_gap"),
+               lambda variant=DEFAULT_VARIANT: fig6(variant=variant), "I-gap", "least_stable_vs_gap",
+               caption="Fig. 6 least stable root vs gap"),
     FigureSpec("fig7", "Fig. 7 Configuration II stator stability: AC vs NC",
-               ("beta_deg", "solution", "re", "im"), fig7, "II", "root_locus"),
+               ("beta_deg", "solution", "re", "im"), fig7, "II", "root_locus",
+               caption="Fig. 7 configuration II, NC vs AC"),
     FigureSpec("fig8", "Fig. 8 Configuration II stability: DC solution",
                ("beta_deg", "root", "re", "im", "row"), fig8, "II", "dc_root_locus",
-               {"row_names": ("rotor 1", "stator", "rotor 3")}),
+               {"row_names": ("rotor 1", "stator", "rotor 3")}, caption="Fig. 8 configuration II, DC"),
     FigureSpec("fig9", "Fig. 9 Forced response of configuration II stator vs frequency",
                ("frequency_ratio", "solution", "response_ratio"),
-               lambda variant=DEFAULT_VARIANT: fig9(variant=variant), "II", "response_ratio"),
+               lambda variant=DEFAULT_VARIANT: fig9(variant=variant), "II", "response_ratio",
+               caption="Fig. 9 forced response ratio"),
     FigureSpec("fig10", "Fig. 10 Peak stator forced response vs gap and rotor solidity",
                ("rotor_solidity", "gap_over_c", "solution", "peak_response_ratio"),
-               lambda variant=DEFAULT_VARIANT: fig10(variant=variant), "II", "peak_ratio_vs_gap"),
-    # Fig. 4 first in its process, so that it is timed from a cold cache (the claim
-    # on the paper's computing time); Figs. 3 and 5 reuse its sweep.
+               lambda variant=DEFAULT_VARIANT: fig10(variant=variant), "II", "peak_ratio_vs_gap",
+               caption="Fig. 10 peak response vs gap"),
+    # Fig. 4 first in its group (the claim on the paper's computing time times it);
+    # Figs. 3 and 5 reuse its sweep.
     FigureSpec("fig4", "Fig. 4 Configuration I stability: DC solution",
                ("beta_deg", "root", "re", "im", "row"), fig4, "I", "dc_root_locus",
-               {"row_names": ("stator 1", "rotor", "stator 2")}),
+               {"row_names": ("stator 1", "rotor", "stator 2")}, caption="Fig. 4 configuration I, DC"),
     FigureSpec("fig3", "Fig. 3 Configuration I rotor stability: AC vs NC",
-               ("beta_deg", "solution", "re", "im"), fig3, "I", "root_locus"),
+               ("beta_deg", "solution", "re", "im"), fig3, "I", "root_locus",
+               caption="Fig. 3 configuration I, NC vs AC"),
     FigureSpec("fig5", "Fig. 5 Configuration I stability: AC vs DC",
-               ("beta_deg", "solution", "re", "im"), fig5, "I", "root_locus"),
+               ("beta_deg", "solution", "re", "im"), fig5, "I", "root_locus",
+               caption="Fig. 5 AC vs DC rotor group"),
     FigureSpec("modes4", "mode-shape shares of the Fig. 4 roots", None, fig4_modes, "I"),
 )
 #: Every figure (and the claims' extra data), in the order the work starts.
@@ -648,7 +658,7 @@ def _(d, t):
         return None
     # the seconds themselves go to timings.csv: claims.csv stays the same from run to run
     minutes = "under" if t["fig4"] < 300 else "over"
-    return f"{minutes} 5 min here (seconds in timings.csv; the first figure of its process)", t["fig4"]
+    return f"{minutes} 5 min here (the seconds are in timings.csv)", t["fig4"]
 
 
 def _fig6(d):

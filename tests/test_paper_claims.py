@@ -1,60 +1,34 @@
 """The claims of Buffum (1995), Results section, against this reproduction.
 
-Where the reproduction agrees, the claim is tested with a tolerance that a reading
-of the paper's figures supports. Where it disagrees, the test pins what the model
-gives (so a change in the model shows up) and its docstring states the paper's
-value, ours and what we found when looking for the cause.
+The paper's values and tolerances are data: ``rowcouple/paper_claims.csv``
+(:func:`rowcouple.paper.claim_table`), read here and by :func:`rowcouple.paper.claims`.
+Each claim's verdict is held per variant (the faithful model and the labelled
+reconstruction of the published figures) against the verdict recorded in that
+table. Where the faithful model disagrees, a test also pins what the model gives
+(so a change in the model shows up) and its docstring states the paper's value,
+ours and what we found when looking for the cause.
 """
 
 from __future__ import annotations
 
+import pathlib
+
 import numpy as np
 import pytest
 
-from rowcouple import paper
+from rowcouple import figures, paper
 from rowcouple.configurations import configuration_I, configuration_II
 
-FIG6_DELTAS = np.round(np.arange(0.0, 1.0001, 0.05), 2)
+CLAIMS = paper.claim_table()
+VARIANTS = tuple(paper.VARIANTS)
 
 
-@pytest.fixture(scope="module")
-def fig3():
-    return paper.fig3()
+def faithful(name):
+    return pytest.fixture(scope="module", name=name)(lambda figure_run: figure_run("faithful").data[name])
 
 
-@pytest.fixture(scope="module")
-def fig4():
-    return paper.fig4()
-
-
-@pytest.fixture(scope="module")
-def fig5():
-    return paper.fig5()
-
-
-@pytest.fixture(scope="module")
-def fig6():
-    return paper.fig6(deltas=FIG6_DELTAS)
-
-
-@pytest.fixture(scope="module")
-def fig7():
-    return paper.fig7()
-
-
-@pytest.fixture(scope="module")
-def fig8():
-    return paper.fig8()
-
-
-@pytest.fixture(scope="module")
-def fig9():
-    return paper.fig9()
-
-
-@pytest.fixture(scope="module")
-def fig10():
-    return paper.fig10()
+# Every figure of the faithful model, from the one run of the session (tests/conftest.py).
+fig3, fig4, fig5, fig6, fig7, fig8, fig9, fig10 = (faithful(f"fig{n}") for n in range(3, 11))
 
 
 def pick(table, **where):
@@ -81,8 +55,9 @@ def test_every_figure_has_exactly_its_columns(fig3, fig4, fig5, fig7, fig8, fig9
 # ------------------------------------------------------------ Fig. 3 (config I)
 def test_cut_on_windows():
     """Both windows quoted by the paper: -20.3 < beta < 146.4 (rotor), +-19.2 (stator)."""
-    assert paper._window_deg(configuration_I()[1]) == pytest.approx((-20.3, 146.4), abs=0.05)
-    assert paper._window_deg(configuration_II()[1]) == pytest.approx((-19.2, 19.2), abs=0.05)
+    for claim, row in (("fig3_rotor_window", configuration_I()[1]), ("fig7_stator_window", configuration_II()[1])):
+        c = CLAIMS[claim]
+        assert paper._window_deg(row) == pytest.approx(c.paper_value, abs=max(c.tolerance))
 
 
 def test_fig3_isolated_rotor_stable_at_every_beta(fig3):
@@ -162,8 +137,8 @@ def test_fig5_rotor_dc_roots_equal_ac(fig5):
         assert abs(ac[0] - dc[0]) < 1e-3
 
 
-def test_fig4_rows_decoupled():
-    m = paper.fig4_modes()
+def test_fig4_rows_decoupled(figure_run):
+    m = figure_run("faithful").data["modes4"]
     assert m["stator_in_rotor"] < 0.2 and m["rotor_in_stator"] < 0.03
 
 
@@ -319,3 +294,115 @@ def test_every_figure_draws(fig3, fig4, fig5, fig6, fig7, fig8, fig9, fig10):
     assert len(plotting.least_stable_vs_gap(fig6, axes()).lines) >= 4
     assert len(plotting.response_ratio(fig9, axes()).lines) == 3        # AC, DC, reference
     assert len(plotting.peak_ratio_vs_gap(fig10, axes()).lines) == 7    # 3 solidities x 2 + 1
+
+
+# ------------------------------------------------------------- the claims table
+def test_claims_table_is_complete_and_well_formed():
+    """One measurement per claim, a known test, a recorded verdict per variant, and
+    one reproduction card per figure of the gallery."""
+    assert set(CLAIMS) == set(paper._MEASURES)
+    tests = {"within", "below", "above", "between", "set", "overlap", "crossing", "none"}
+    for c in CLAIMS.values():
+        assert c.test in tests, c.id
+        assert set(c.verdicts) == set(VARIANTS), c.id
+        assert set(c.verdicts.values()) <= set(paper.VERDICTS), c.id
+        assert c.otherwise in paper.VERDICTS, c.id
+        if c.test == "within":
+            assert len(c.paper_value) == len(c.tolerance) > 0, c.id
+        if c.test not in ("none", "crossing", "within"):
+            assert c.paper_value and not c.tolerance, c.id
+    cards = [c.card for c in CLAIMS.values() if c.card]
+    assert sorted(cards) == sorted(paper.COLUMNS), "one card per gallery figure"
+
+
+def _claim(test, value, tol=(), otherwise="differs"):
+    return paper.Claim("x", "0", "c", "p", "q", tuple(value), tuple(tol), test, otherwise, "", {})
+
+
+@pytest.mark.parametrize("test, value, tol, measured, verdict", [
+    ("within", (1.45,), (0.1,), 1.5, "agrees"),
+    ("within", (1.45,), (0.1,), 1.6, "differs"),
+    ("within", (1.45,), (0.1,), float("nan"), "differs"),
+    ("within", (0.0, 0.3), (0.0, 0.03), (0.0, 0.3), "agrees"),
+    ("within", (0.0, 0.3), (0.0, 0.03), (0.01, 0.3), "differs"),
+    ("below", (0.0,), (), -1e-9, "agrees"),
+    ("below", (0.0, 0.0), (), (-1.0, 0.0), "differs"),
+    ("above", (0.5,), (), 0.51, "agrees"),
+    ("between", (-0.05, 0.0), (), [-0.04, -0.001], "agrees"),
+    ("between", (-0.05, 0.0), (), [-0.06, -0.001], "differs"),
+    ("set", (3.0,), (), [3, 3, 3], "agrees"),
+    ("set", (3.0,), (), [3, 2], "differs"),
+    ("overlap", (10.0, 15.0), (), [15.0], "partly"),
+    ("overlap", (10.0, 15.0), (), [], "differs"),
+    ("overlap", (10.0, 15.0), (), [15.0, 10.0], "agrees"),
+    ("none", (), (), None, "not compared"),
+])
+def test_judge(test, value, tol, measured, verdict):
+    assert paper.judge(_claim(test, value, tol), measured) == verdict
+
+
+def test_judge_crossing_and_otherwise():
+    """Fig. 6's 'stabilising above 0.8': flags must hold above 0.82 and nowhere below 0.78;
+    0.78..0.82 is free. A failed test gives the claim's ``otherwise`` verdict."""
+    x = np.round(np.arange(101) * 0.01, 2)
+    c = _claim("crossing", (0.8,), (0.02,))
+    assert paper.judge(c, (x, x >= 0.79)) == "agrees"
+    assert paper.judge(c, (x, x >= 0.82)) == "agrees"       # 0.82 itself is in the free band
+    assert paper.judge(c, (x, x >= 0.84)) == "differs"
+    assert paper.judge(c, (x, x >= 0.77)) == "differs"
+    assert paper.judge(_claim("below", (0.25,), (), "partly"), 0.3) == "partly"
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_every_verdict_is_the_recorded_one(figure_run, variant):
+    """Each claim's verdict per variant, from the whole figure set, equals the one
+    recorded in the claims table (a change of model or tolerance shows up here)."""
+    table = figure_run(variant).claims
+    got = dict(zip(table["id"], table["verdict"]))
+    assert set(got) == set(CLAIMS)                       # the timing claim included
+    want = {k: c.verdicts[variant] for k, c in CLAIMS.items()}
+    assert got == want
+    assert set(table["variant"]) == {variant}
+    for text, verdict in zip(table["reproduced"], table["verdict"]):
+        assert text.endswith(f"[{verdict}]")
+
+
+def test_claims_csv_has_no_wall_time(figure_run):
+    """claims.csv is the same on every run: the seconds go to timings.csv."""
+    run = figure_run("faithful")
+    out = pathlib.Path(run.written[0]).parent
+    text = (out / "claims.csv").read_text()
+    assert " s here" not in text and "timings.csv" in text
+    assert (out / "timings.csv").read_text().splitlines()[0] == ",".join(figures.TIMING_COLUMNS)
+
+
+def test_the_reconstruction_reproduces_figs_3_and_6(figure_run):
+    """The 'paper' variant (labelled reconstruction, both A+ slots at the trailing edge):
+    AC flutter at 90..120 deg on the 15 deg grid (75 just stable: the paper's range
+    but for its lower end), the rotor unstable at small gaps, the coupling
+    destabilising below delta/c = 0.8 and stabilising above. Pinned."""
+    f3, f6 = figure_run("paper").data["fig3"], figure_run("paper").data["fig6"]
+    ac = roots(f3, solution="AC")
+    b = f3["beta_deg"][pick(f3, solution="AC")]
+    np.testing.assert_array_equal(b[ac.real > 0], [90.0, 105.0, 120.0])
+    assert ac.real[b == 75.0][0] == pytest.approx(-0.001, abs=0.001)
+    d, ac6 = _curve(f6, "AC")
+    _, nc6 = _curve(f6, "NC")
+    assert d[ac6 > 0].min() == 0.0 and d[ac6 > 0].max() == pytest.approx(0.39, abs=0.015)
+    assert np.all(ac6[d >= 0.8] < nc6[d >= 0.8]) and np.all(ac6[d < 0.8] > nc6[d < 0.8])
+
+
+def test_fig10_normalisation_option():
+    """Fig. 10 passes ``normalisation``; 'baseline' divides by the solidity-1.5 isolated
+    stator, so at solidity 1.5 both readings agree and at 1.45 they differ."""
+    own = paper.fig10(gaps=[0.5], solidities=(1.45, 1.5))
+    base = paper.fig10(gaps=[0.5], solidities=(1.45, 1.5), normalisation="baseline")
+    r_own, r_base = own["peak_response_ratio"], base["peak_response_ratio"]
+    at15 = own["rotor_solidity"] == 1.5
+    np.testing.assert_allclose(r_base[at15], r_own[at15], rtol=1e-12)
+    assert np.all(np.abs(r_base[~at15] - r_own[~at15]) > 0.05)
+
+
+def test_unknown_variant_is_refused():
+    with pytest.raises(ValueError, match="variant must be one of"):
+        paper.fig3(variant="LE")

@@ -1,0 +1,35 @@
+"""Fixtures shared by the test files: one run of ``rowcouple figures`` per variant.
+
+``figure_run(variant)`` runs :func:`rowcouple.figures.generate` once per test
+session and variant into a temporary directory and returns its
+:class:`~rowcouple.figures.Run` (files, figure data, claims). The claims tests
+and the gallery tests read the same run instead of each computing the figures
+again; tests that use it are marked ``slow``.
+"""
+
+import pytest
+
+from rowcouple import figures
+
+
+@pytest.fixture(scope="session")
+def figure_run(tmp_path_factory):
+    runs = {}
+
+    def get(variant="faithful"):
+        if variant not in runs:
+            out = tmp_path_factory.mktemp(f"figures-{variant}")
+            # Fig. 2 (rotor-stator noise) has no variant: the reconstruction reuses it
+            reuse = {"fig2": runs["faithful"].data["fig2"]} if variant != "faithful" and "faithful" in runs \
+                else None
+            runs[variant] = figures.generate(out, verbose=False, variant=variant, reuse=reuse)
+        return runs[variant]
+
+    return get
+
+
+def pytest_collection_modifyitems(config, items):
+    """Every test that needs a figure run (directly or through a fixture) is ``slow``."""
+    for item in items:
+        if "figure_run" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.slow)
