@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import textwrap
 from collections.abc import Sequence
 
 PROG = "rowcouple"
@@ -45,9 +46,15 @@ class CommandError(Exception):
         self.code = code
 
 
+#: Shown instead of ``nan``: a coefficient of a wave that does not propagate.
+NOT_AVAILABLE = "n/a"
+
+
 def _format_number(z) -> str:
-    """Format a real or complex number with 5 significant digits."""
+    """Format a real or complex number with 5 significant digits (NaN as ``n/a``)."""
     z = complex(z)
+    if z != z:  # NaN: the coefficient of a cut-off (sub-resonant) acoustic wave
+        return NOT_AVAILABLE
     if z.imag == 0.0:
         return f"{z.real:.5g}"
     return f"{z.real:.5g}{z.imag:+.5g}j"
@@ -108,8 +115,18 @@ def run_demo(
         f"IBPA = {ibpa_deg:.5g} deg"
     )
     print(format_table(table))
-    angles = ", ".join(f"{a:.5g}" for a in _as_list(resonant))
+    window = _as_list(resonant)
+    # + 0.0 turns a negative zero into 0 (no "-0" in the output)
+    angles = ", ".join(f"{a + 0.0:.5g}" for a in window)
     print(f"Resonant IBPAs [deg]: {angles if angles else 'none'}")
+    if any(complex(z) != complex(z) for row in table for z in row):
+        inside = ("outside the cut-on window " + " < beta < ".join(f"{a + 0.0:.5g}" for a in window)
+                  if len(window) == 2 else "outside the cut-on window")
+        print(textwrap.fill(
+            f"{NOT_AVAILABLE}: at IBPA = {ibpa_deg:.5g} deg ({inside} deg) the acoustic waves are "
+            "sub-resonant: they decay instead of travelling up or down, so there is no wave up or "
+            "down to excite the cascade or to be scattered by it. LINSUB leaves these coefficients "
+            "undefined, and the coupled model (like the paper's) drops decaying waves.", width=88))
     return 0
 
 
