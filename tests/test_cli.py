@@ -140,7 +140,7 @@ def test_figures_help_says_how_long_and_that_it_overwrites(capsys):
     with pytest.raises(SystemExit):
         cli.main(["figures", "--help"])
     out = " ".join(capsys.readouterr().out.split())
-    assert "overwritten" in out and "s with 2 jobs" in out and "minutes" in out
+    assert "overwritten" in out and "s with 2 jobs" in out and "1-2 minutes" in out
     assert "--jobs" in out and "--variant" in out
 
 
