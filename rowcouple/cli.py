@@ -6,7 +6,9 @@
   isolated rotor of Buffum's configuration I (s/c = 1/1.4, stagger 60 deg,
   M = 0.8, reduced frequency 1, inter-blade phase angle 90 deg) and the
   inter-blade phase angles at which an acoustic mode is resonant.
-* ``rowcouple figures --out DIR`` writes the paper's figures into ``DIR``.
+* ``rowcouple figures --out DIR [--variant paper] [--jobs N]`` writes the
+  paper's figures into ``DIR`` (:mod:`rowcouple.figures`).
+* ``rowcouple --version``.
 
 Physics modules are imported inside the commands, so ``rowcouple --help`` works
 without importing numpy, scipy or matplotlib.
@@ -17,6 +19,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import textwrap
 from collections.abc import Sequence
 
 PROG = "rowcouple"
@@ -43,9 +46,15 @@ class CommandError(Exception):
         self.code = code
 
 
+#: Shown instead of ``nan``: a coefficient of a wave that does not propagate.
+NOT_AVAILABLE = "n/a"
+
+
 def _format_number(z) -> str:
-    """Format a real or complex number with 5 significant digits."""
+    """Format a real or complex number with 5 significant digits (NaN as ``n/a``)."""
     z = complex(z)
+    if z != z:  # NaN: the coefficient of a cut-off (sub-resonant) acoustic wave
+        return NOT_AVAILABLE
     if z.imag == 0.0:
         return f"{z.real:.5g}"
     return f"{z.real:.5g}{z.imag:+.5g}j"
@@ -106,8 +115,18 @@ def run_demo(
         f"IBPA = {ibpa_deg:.5g} deg"
     )
     print(format_table(table))
-    angles = ", ".join(f"{a:.5g}" for a in _as_list(resonant))
+    window = _as_list(resonant)
+    # + 0.0 turns a negative zero into 0 (no "-0" in the output)
+    angles = ", ".join(f"{a + 0.0:.5g}" for a in window)
     print(f"Resonant IBPAs [deg]: {angles if angles else 'none'}")
+    if any(complex(z) != complex(z) for row in table for z in row):
+        inside = ("outside the cut-on window " + " < beta < ".join(f"{a + 0.0:.5g}" for a in window)
+                  if len(window) == 2 else "outside the cut-on window")
+        print(textwrap.fill(
+            f"{NOT_AVAILABLE}: at IBPA = {ibpa_deg:.5g} deg ({inside} deg) the acoustic waves are "
+            "sub-resonant: they decay instead of travelling up or down, so there is no wave up or "
+            "down to excite the cascade or to be scattered by it. LINSUB leaves these coefficients "
+            "undefined, and the coupled model (like the paper's) drops decaying waves.", width=88))
     return 0
 
 
@@ -118,14 +137,29 @@ def _as_list(values) -> list:
         return [float(values)]
 
 
-def run_figures(out_dir: str) -> int:
-    """Write the paper's figures, their data and the claims table into ``out_dir``."""
+def run_figures(out_dir: str, jobs: int = 2, variant: str = "faithful") -> int:
+    """Write the paper's figures, their data and the claims table into ``out_dir``.
+
+    The directory is checked before any work (a ValueError, exit code 2, if it is
+    empty, a file, under a file or not writable)."""
     figures = importlib.import_module("rowcouple.figures")
-    written = figures.write_all(out_dir)
-    if written is not None:
-        for path in written:
-            print(path)
+    run = figures.generate(out_dir, jobs=jobs, variant=variant)
+    print(f"wrote {len(run.written)} files to {out_dir}")
     return 0
+
+
+def _jobs(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 1, got {value}")
+    return value
+
+
+def _version() -> str:
+    return importlib.import_module("rowcouple").__version__
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -136,6 +170,7 @@ def build_parser() -> argparse.ArgumentParser:
             "(Buffum 1995)."
         ),
     )
+    parser.add_argument("--version", action="version", version=f"{PROG} {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     demo = sub.add_parser(
@@ -161,11 +196,22 @@ def build_parser() -> argparse.ArgumentParser:
 
     fig = sub.add_parser(
         "figures",
-        help="write the paper's figures",
-        description="Write the paper's figures into a directory.",
+        help="write the paper's figures, their data and the claims table",
+        description=(
+            "Write Figs. 2-10 of the paper (PNG and CSV), claims.csv (every claim of the "
+            "paper with this package's value and verdict) and timings.csv into DIR. "
+            "Takes about 15 s of CPU: some 10 s with 2 jobs on an idle 2-core machine, "
+            "1-2 minutes on a loaded laptop; one line per figure reports progress. "
+            "Existing files of these names in DIR are overwritten (the command says so)."
+        ),
     )
     fig.add_argument("--out", default="figures", metavar="DIR",
-                     help="output directory (default: figures)")
+                     help="output directory, created if needed (default: figures)")
+    fig.add_argument("--jobs", type=_jobs, default=2, metavar="N",
+                     help="worker processes, 1 = serial (default: 2)")
+    fig.add_argument("--variant", choices=("faithful", "paper"), default="faithful",
+                     help="faithful: the paper's method as stated (default); paper: the labelled "
+                          "reconstruction of the published figures (rowcouple.variants)")
     return parser
 
 
@@ -188,13 +234,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "demo":
             return run_demo(args.space_chord, args.stagger_deg, args.mach,
                             args.reduced_frequency, args.ibpa_deg)
-        return run_figures(args.out)
+        return run_figures(args.out, args.jobs, args.variant)
     except ValueError as exc:
         _error(exc)
         return 2
     except CommandError as exc:
         _error(exc)
         return exc.code
+    except OSError as exc:  # e.g. the disk filled up while writing
+        _error(exc)
+        return 1
 
 
 def _error(exc: Exception) -> None:
