@@ -17,3 +17,9 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 def pytest_collection_modifyitems(session, config, items):
     """Run the browser end-to-end test last, after the unit and notebook tests."""
     items.sort(key=lambda item: item.get_closest_marker("browser") is not None)
+
+
+# The conftest files are plugins, not modules with docstring examples: keep
+# --doctest-modules from importing them a second time as test modules (two files
+# named conftest.py in folders without __init__.py would clash).
+collect_ignore = ["tests/conftest.py", "tests/browser/conftest.py"]
