@@ -176,6 +176,7 @@ __all__ = [
     "gap_period",
     "downstream_amplitude",
     "fig2_data",
+    "fig2_machs",
 ]
 
 #: Row indices in :func:`rowcouple.configurations.kaji_okazaki_pair`.
@@ -440,6 +441,28 @@ def downstream_amplitude(mach: float, gap: float, coupled: bool = True) -> compl
     return _coupled(mach, gap) if coupled else _isolated(mach)
 
 
+def fig2_machs(step: float = 0.005, refine: float = 0.001, halfwidth: float = 0.01,
+               resonances: int = 4) -> np.ndarray:
+    r"""Default Mach grid of the Mach sweep of Fig. 2: fine everywhere, finer at resonances.
+
+    ``step`` from 0.05 to 0.95, plus points ``refine`` apart within ``halfwidth``
+    of the first ``resonances`` resonant Mach numbers (:func:`resonant_machs`:
+    0.5774, 0.7559, 0.8321, 0.8729), where the coupled amplitude has its narrow
+    peaks; rounded to 4 digits and sorted. A point on a resonance itself is
+    skipped later by :func:`fig2_data`.
+
+    Examples
+    --------
+    >>> g = fig2_machs()
+    >>> float(g[0]), float(g[-1]), bool(np.all(np.diff(g) > 0))
+    (0.05, 0.95, True)
+    """
+    grid = [np.arange(0.05, 0.95 + 1e-9, step)]
+    for M in resonant_machs()[:int(resonances)]:
+        grid.append(np.arange(M - halfwidth, M + halfwidth + 1e-9, refine))
+    return np.unique(np.round(np.concatenate(grid), 4))
+
+
 def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
               mach_for_gap_sweep: float = 0.5) -> list[dict]:
     r"""The data of Fig. 2: downstream sound vs relative Mach number and vs gap.
@@ -447,8 +470,8 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
     Parameters
     ----------
     machs : array, optional
-        Relative Mach numbers of the Mach sweep (default 0.05 to 0.95 in steps of
-        0.01); any within :data:`RESONANCE_TOL_DEG` of an acoustic resonance
+        Relative Mach numbers of the Mach sweep (default :func:`fig2_machs`: steps
+        of 0.005, 0.001 near the first resonances); any within :data:`RESONANCE_TOL_DEG` of an acoustic resonance
         (:func:`is_resonant`) is skipped.
     gap_for_mach_sweep : float, optional
         Axial gap of the Mach sweep, [chord] (default :data:`DEFAULT_GAP`).
@@ -470,7 +493,7 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
     :func:`rowcouple.coupling.isolated_row_coefficients`: only the first gap solves
     the two cascades, every other gap is a 6 x 6 linear solve.
     """
-    machs = np.arange(0.05, 0.951, 0.01) if machs is None else _checks.finite_array("machs", machs)
+    machs = fig2_machs() if machs is None else _checks.finite_array("machs", machs)
     gaps = np.arange(0.0, 2.0001, 0.01) if gaps is None else _checks.finite_array("gaps", gaps)
     g0 = _checks.nonnegative("gap_for_mach_sweep", gap_for_mach_sweep)
     m0 = _mach(mach_for_gap_sweep)

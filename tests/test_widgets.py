@@ -129,10 +129,12 @@ def test_plot_root_locus_paper_values_is_fig3():
     title = ax.get_title()
     assert "-20.3" in title and "146.4" in title and "stable" in title
     assert ax.get_xlabel() == widgets.plotting.ROOT_XLABEL
-    labels = [t.get_text() for t in ax.texts]
-    # a beta beside every point; AC = NC below resonance share one label, so do -180 and 180
-    assert labels.count("90") == 2 and labels.count("165") == 1 and labels.count("\u00b1180") == 1
-    assert len(labels) == 1 + 2 * 11 + 12          # neutral line, 11 cut-on pairs, 12 shared
+    labels = [t.get_text() for t in ax.texts if t.get_gid() == "beta-label"]
+    # every other beta (multiples of 30) beside its point, AC and NC apart inside the window;
+    # AC = NC below resonance share one label, so do -180 and 180 (rowcouple.plotting)
+    assert labels.count("90") == 2 and labels.count("\u00b1180") == 1
+    assert "165" not in labels and "75" not in labels
+    assert 12 <= len(labels) <= 7 + 2 * 5          # 7 shared below resonance, 5 cut-on pairs
 
 
 @pytest.mark.parametrize("coupling, expected", [

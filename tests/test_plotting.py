@@ -1,0 +1,132 @@
+"""Readability of the paper's figures (rowcouple.plotting), measured at the saved size.
+
+Rendered on the Agg canvas at the gallery's size (6.6 x 5.4 in, 130 dpi): no two
+beta labels overlap, every other beta is written, legend/tick/axis fonts are at
+least 9 pt, the neutral-stability text lies inside the axes, the unstable
+half-plane is shaded, and the paper's stated values are drawn where the issue
+asks (Fig. 3 band, Fig. 6 thresholds, Figs. 9 and 10 levels).
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import matplotlib
+import matplotlib.text
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")
+
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from rowcouple import paper, plotting  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def tables():
+    return {"fig3": paper.fig3(), "fig4": paper.fig4(), "fig5": paper.fig5(), "fig7": paper.fig7(),
+            "fig8": paper.fig8()}
+
+
+def drawn(name, table):
+    fig = Figure(figsize=(6.6, 5.4), constrained_layout=True)
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot(1, 1, 1)
+    plotting.draw_figure(name, table, ax, title=f"{name} title")
+    fig.canvas.draw()
+    return fig, ax
+
+
+def beta_labels(ax):
+    return [t for t in ax.texts if t.get_gid() == "beta-label"]
+
+
+@pytest.mark.parametrize("name", ["fig3", "fig4", "fig5", "fig7", "fig8"])
+def test_root_locus_labels_do_not_overlap_and_fonts_are_readable(name, tables):
+    fig, ax = drawn(name, tables[name])
+    r = fig.canvas.get_renderer()
+    labels = beta_labels(ax)
+    assert len(labels) >= 5
+    # the text itself (an Annotation's own extent also covers its leader line)
+    boxes = [matplotlib.text.Text.get_window_extent(t, r) for t in labels]
+    axbox = ax.get_window_extent(r)
+    for a, b in itertools.combinations(boxes, 2):
+        assert not a.overlaps(b), (name, a, b)
+    for bx in boxes:
+        assert axbox.x0 - 1 <= bx.x0 and bx.x1 <= axbox.x1 + 1 and axbox.y0 - 1 <= bx.y0 and bx.y1 <= axbox.y1 + 1
+    assert all(t.get_fontsize() >= 9 for t in ax.get_legend().get_texts())
+    assert all(t.get_fontsize() >= 9 for t in ax.get_xticklabels() + ax.get_yticklabels())
+    assert ax.xaxis.label.get_fontsize() >= 9 and ax.yaxis.label.get_fontsize() >= 9
+    neutral = next(t for t in ax.texts if t.get_gid() == "neutral-text")
+    nb = neutral.get_window_extent(r)
+    assert axbox.x0 <= nb.x0 and nb.x1 <= axbox.x1 and axbox.y0 <= nb.y0 and nb.y1 <= axbox.y1
+    shade = [p for p in ax.patches if p.get_gid() == "unstable-half-plane"]
+    assert len(shade) == 1 and ax.get_xlim()[1] > 0
+    # a beta colour bar beside the axes
+    assert len(fig.axes) == 2 and "beta" in fig.axes[1].get_ylabel()
+
+
+def test_every_other_beta_is_labelled(tables):
+    fig, ax = drawn("fig3", tables["fig3"])
+    texts = {t.get_text() for t in beta_labels(ax)}
+    # the 15-degree grid: multiples of 30 are named, the odd multiples of 15 are not
+    assert {"0", "30", "60", "90", "120", "150"} <= texts | {"\u00b1180"}
+    assert not texts & {"15", "45", "75", "105", "135", "165", "-15", "-45"}
+
+
+def test_fig3_rings_the_paper_flutter_band(tables):
+    _, ax = drawn("fig3", tables["fig3"])
+    ring = [ln for ln in ax.lines if ln.get_label().startswith("paper:")]
+    assert len(ring) == 1
+    lo, hi = plotting.PAPER_FIG3_FLUTTER_BETA_DEG
+    t = tables["fig3"]
+    sel = (t["solution"] == "AC") & (t["beta_deg"] >= lo) & (t["beta_deg"] <= hi)
+    assert (lo, hi) == (75.0, 120.0) and sel.sum() == 4
+    np.testing.assert_array_equal(np.sort(ring[0].get_xdata()), np.sort(t["re"][sel]))
+
+
+def line_values(ax, axis):
+    out = {}
+    for ln in ax.lines:
+        if ln.get_label().startswith("paper"):
+            data = ln.get_xdata() if axis == "x" else ln.get_ydata()
+            if len(data):
+                out[ln.get_label()] = float(data[0])
+    return out
+
+
+def test_paper_values_on_figs_6_9_10():
+    fig6 = {"delta_over_c": np.array([0.0, 1.0, 0.0, 1.0]), "solution": np.array(["NC", "NC", "AC", "AC"]),
+            "re": np.array([-0.01, -0.01, 0.01, -0.02]), "im": np.ones(4), "beta_deg": np.zeros(4)}
+    _, ax = drawn("fig6", fig6)
+    assert sorted(line_values(ax, "x").values()) == [0.31, 0.8]
+    fig9 = {"frequency_ratio": np.array([0.95, 1.05]), "solution": np.array(["AC", "AC"]),
+            "response_ratio": np.array([1.0, 1.1])}
+    _, ax = drawn("fig9", fig9)
+    assert sorted(line_values(ax, "y").values()) == [1.2, 1.45]
+    fig10 = {"rotor_solidity": np.array([1.45, 1.45, 1.55, 1.55]), "gap_over_c": np.array([0.0, 1.0] * 2),
+             "solution": np.array(["AC"] * 4), "peak_response_ratio": np.array([1.0, 1.1, 0.9, 1.2])}
+    _, ax = drawn("fig10", fig10)
+    values = sorted(v for ln in ax.lines for v in ln.get_ydata()[:1]
+                    if ln.get_linestyle() != "-" and ln.get_color() != "0.5")
+    assert np.allclose(sorted(set(np.round(values, 6))), [0.85, 1.13, 1.6])
+    assert plotting.PAPER_FIG10_HIGH_RANGE == (0.85, 1.60) and plotting.PAPER_FIG10_LOW_LEVEL == 1.13
+    assert plotting.PAPER_FIG9_PEAK_RATIO == 1.45 and plotting.PAPER_FIG9_OFF_RESONANCE_RATIO == 1.2
+
+
+def test_fig2_axis_states_the_normalisation():
+    data = {"relative_mach": np.array([0.3, 0.4, 0.5, 0.5]), "gap_over_c": np.array([0.5, 0.5, 0.5, 1.0]),
+            "solution": np.array(["coupled"] * 4), "amplitude": np.array([0.1, 0.12, 0.13, 0.11])}
+    fig = Figure(figsize=(10, 4.2))
+    FigureCanvasAgg(fig)
+    axs = [fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)]
+    plotting.draw_figure("fig2", data, axs)
+    for ax in axs:
+        assert "rho V_2^2" in ax.get_ylabel() and "w/V_2" in ax.get_ylabel()
+
+
+def test_draw_figure_rejects_unknown_names():
+    with pytest.raises(ValueError, match="name"):
+        plotting.draw_figure("fig11", {})
