@@ -180,10 +180,8 @@ def _place_labels(ax, items, points):
     if not items:
         return []
     fig = ax.figure
-    try:
-        fig.draw_without_rendering()          # run the layout engine: final axes position
-    except Exception:                         # noqa: BLE001 - best effort; the estimate below still holds
-        pass
+    if fig.get_layout_engine() is not None:
+        fig.draw_without_rendering()          # run the layout engine: the final axes position
     px = fig.dpi / 72.0
     box = ax.get_window_extent()
     to_disp = ax.transData.transform
