@@ -50,7 +50,7 @@ def test_dc_mode_is_the_eigenvector_and_drives_the_field(row):
         assert abs(d.mode[row]) > 0.1
     assert np.max(np.abs(d.mode)) == pytest.approx(1.0)
     t = d.locus.dc
-    sel = (t["beta_deg"] == 90.0) & (t["row"] == row)
+    sel = (t["beta_deg"] == 90.0) & (t["row"] == d.dominant_row)
     assert np.min(np.abs(t["re"][sel] + 1j * t["im"][sel] - d.root)) < 1e-12
     # superposition: the field of the mode is the mode-weighted sum of the torsion columns
     cs = couple(d.locus.system, 1, 1.0, ibpa_deg=90.0)
