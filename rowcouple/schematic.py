@@ -30,7 +30,8 @@ import numpy as np
 
 from .rows import RowSystem
 
-__all__ = ["blade_segments", "draw_blades", "draw_system", "frame_speed", "ROW_COLOURS"]
+__all__ = ["blade_segments", "draw_blades", "draw_system", "frame_speed", "ROW_COLOURS", "GEOMETRY_COLUMNS",
+           "geometry_table", "system_from_table", "gallery_data", "gallery_draw"]
 
 #: One colour per row (upstream first), shared with the wave-field pictures.
 ROW_COLOURS = ("tab:green", "tab:red", "tab:purple", "tab:brown", "tab:olive")
@@ -211,3 +212,62 @@ def draw_system(system, ax=None, n_blades=3, t=0.0, frame="absolute", tangential
     where = "absolute frame" if frame == "absolute" else f"frame of {system[int(frame)].name or f'row {frame}'}"
     ax.set_title(title if title is not None else f"{len(system)} rows to scale ({where})", fontsize=fontsize + 1)
     return ax
+
+
+# ------------------------------------------------------------------ gallery
+#: Columns of :func:`geometry_table`: one row per blade row and configuration.
+GEOMETRY_COLUMNS = ("configuration", "row", "name", "chord", "solidity", "stagger_deg", "mach", "blade_mach",
+                    "le_x", "te_x", "gap_after")
+
+
+def geometry_table(systems) -> dict:
+    """The rows of ``{label: RowSystem}`` as a table (:data:`GEOMETRY_COLUMNS`).
+
+    ``gap_after`` is ``system.gaps`` (NaN behind the last row).
+    """
+    rows = []
+    for label, system in systems.items():
+        gaps = list(system.gaps) + [float("nan")]
+        for l, r in enumerate(system):
+            rows.append((label, l, r.name, r.chord, r.solidity, r.stagger_deg, r.mach, r.blade_mach, r.le_x,
+                         r.te_x, gaps[l]))
+    cols = list(zip(*rows))
+    out = {}
+    for c, v in zip(GEOMETRY_COLUMNS, cols):
+        out[c] = np.array(v, dtype=object if c in ("configuration", "name") else float)
+    out["row"] = out["row"].astype(int)
+    return out
+
+
+def system_from_table(table, configuration) -> RowSystem:
+    """The :class:`RowSystem` of one configuration of :func:`geometry_table`."""
+    from .rows import BladeRow
+
+    sel = np.flatnonzero(np.asarray(table["configuration"]).astype(str) == str(configuration))
+    if not sel.size:
+        raise ValueError(f"configuration {configuration!r} is not in the table")
+    sel = sel[np.argsort(np.asarray(table["row"])[sel])]
+    return RowSystem(tuple(BladeRow(chord=float(table["chord"][i]), solidity=float(table["solidity"][i]),
+                                    stagger_deg=float(table["stagger_deg"][i]), mach=float(table["mach"][i]),
+                                    blade_mach=float(table["blade_mach"][i]), le_x=float(table["le_x"][i]),
+                                    name=str(table["name"][i])) for i in sel))
+
+
+def gallery_data() -> dict:
+    """Geometry table of configurations I and II (the gallery's "rows to scale")."""
+    from .configurations import configuration_I, configuration_II
+
+    return geometry_table({"I": configuration_I(), "II": configuration_II()})
+
+
+def gallery_draw(table, fig=None):
+    """Both configurations to scale, side by side, from :func:`gallery_data`'s table. Returns the figure."""
+    if fig is None:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=(12.0, 4.8), constrained_layout=True)
+    labels = list(dict.fromkeys(np.asarray(table["configuration"]).astype(str).tolist()))
+    axs = fig.subplots(1, len(labels), squeeze=False)[0]
+    for ax, label in zip(axs, labels):
+        draw_system(system_from_table(table, label), ax, title=f"Configuration {label} to scale")
+    return fig

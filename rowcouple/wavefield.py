@@ -97,6 +97,11 @@ __all__ = [
     "animate_field",
     "field_animation_html",
     "QUANTITIES",
+    "FIELD_COLUMNS",
+    "field_table",
+    "field_from_table",
+    "gallery_data",
+    "gallery_draw",
 ]
 
 #: What :func:`draw_field` can draw: acoustic pressure :math:`p/\rho a^2` (both
@@ -117,8 +122,9 @@ class WaveField:
     Attributes
     ----------
     system : RowSystem
-    coupled : CoupledSystem
-    weights : (2n,) complex
+    coupled : CoupledSystem or None
+        None for a field rebuilt from its table (:func:`field_from_table`).
+    weights : (2n,) complex or None
         Source combination (torsion of rows 0..n-1, gusts on rows 0..n-1).
     m : float
         Tangential wavenumber, [1/c_ref].
@@ -136,8 +142,8 @@ class WaveField:
     """
 
     system: RowSystem
-    coupled: CoupledSystem
-    weights: np.ndarray
+    coupled: CoupledSystem | None
+    weights: np.ndarray | None
     m: float
     k: np.ndarray
     omega_abs: float
@@ -399,6 +405,8 @@ def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", gri
 
 
 def _case(field):
+    if field.coupled is None:
+        return f"m = {field.m:.3f}/c, $\\omega_a$ = {field.omega_abs:.3f} a/c"
     kin = field.coupled.kinematics
     j = kin.reference_row
     beta = float(np.ravel(kin.ibpa_deg[j])[0])
@@ -492,3 +500,76 @@ def field_animation_html(field, frame="absolute", n_frames=24, **options) -> str
     # JPEG frames: a third of the size of PNG for these smooth colour maps
     with matplotlib.rc_context({"animation.frame_format": "jpeg"}):
         return anim.to_jshtml(default_mode="loop")
+
+
+# ------------------------------------------------------------------ gallery
+#: Columns of :func:`field_table` (one row per region and wave).
+FIELD_COLUMNS = ("region", "x_from", "x_to", "wave", "k_re", "k_im", "amplitude_re", "amplitude_im", "m",
+                 "omega_abs")
+_WAVE_NAMES = ("A+", "A-", "G")
+
+
+def field_table(field) -> dict:
+    """The field as a small table: every region's three amplitudes and the wavenumbers.
+
+    Region 0 is upstream of row 0 (from -inf), region l + 1 the gap behind row l,
+    region n downstream of the last row (to +inf); amplitudes are global
+    (:mod:`rowcouple.coupling`). :func:`field_from_table` rebuilds the field.
+    """
+    n = len(field.system)
+    lo = np.concatenate([[-np.inf], field.edges[1::2]])
+    hi = np.concatenate([field.edges[0::2], [np.inf]])
+    rows = [(r, lo[r], hi[r], _WAVE_NAMES[w], field.k[w].real, field.k[w].imag, field.amplitudes[r, w].real,
+             field.amplitudes[r, w].imag, field.m, field.omega_abs) for r in range(n + 1) for w in range(3)]
+    cols = list(zip(*rows))
+    table = {c: np.array(v, dtype=object if c == "wave" else float) for c, v in zip(FIELD_COLUMNS, cols)}
+    table["region"] = table["region"].astype(int)
+    return table
+
+
+def field_from_table(system, table) -> WaveField:
+    """Rebuild a :class:`WaveField` (without its coupled system) from :func:`field_table`.
+
+    Raises ValueError if the table's regions do not match ``system``'s rows.
+    """
+    if not isinstance(system, RowSystem):
+        system = RowSystem(tuple(system))
+    n = len(system)
+    region = np.asarray(table["region"], int)
+    wave = np.asarray(table["wave"]).astype(str)
+    if sorted(set(region.tolist())) != list(range(n + 1)) or len(region) != 3 * (n + 1):
+        raise ValueError(f"table must hold 3 waves in each of the {n + 1} regions of the system")
+    edges = np.ravel([(r.le_x, r.te_x) for r in system])
+    if not np.allclose(np.asarray(table["x_to"], float)[region < n][::3], edges[0::2][: n]):
+        raise ValueError("table regions do not end at the system's leading edges")
+    amps = np.zeros((n + 1, 3), complex)
+    k = np.zeros(3, complex)
+    for i in range(len(region)):
+        w = _WAVE_NAMES.index(wave[i])
+        amps[region[i], w] = complex(table["amplitude_re"][i], table["amplitude_im"][i])
+        k[w] = complex(table["k_re"][i], table["k_im"][i])
+    cut_on = bool(np.all(np.abs(k[:2].imag) == 0))
+    return WaveField(system, None, None, float(table["m"][0]), k, float(table["omega_abs"][0]), edges, amps,
+                     cut_on)
+
+
+#: The gallery's case: configuration I, rotor torsion at beta_2 = 90 deg, Re(omega_bar_2) = 1.
+GALLERY_CASE = dict(j=1, reduced_frequency=1.0, ibpa_deg=90.0)
+
+
+def gallery_data() -> dict:
+    """Table (:data:`FIELD_COLUMNS`) of the gallery's wave field: :data:`GALLERY_CASE`."""
+    from .configurations import configuration_I
+
+    return field_table(wave_field(configuration_I(), **GALLERY_CASE))
+
+
+def gallery_draw(table, fig=None):
+    """Draw the gallery's wave field from its table (pressure and vorticity, absolute frame).
+
+    The geometry is configuration I's; the waves are read from ``table``.
+    Returns the figure.
+    """
+    from .configurations import configuration_I
+
+    return plot_field(field_from_table(configuration_I(), table), frame="absolute", fig=fig)

@@ -113,3 +113,19 @@ def test_bad_input():
         schematic.draw_system(configuration_I(), axes(), frame=3)
     with pytest.raises(ValueError, match="frame"):
         schematic.frame_speed(configuration_I(), "rotor")
+
+
+def test_gallery_geometry_table_rebuilds_the_configurations():
+    table = schematic.gallery_data()
+    assert tuple(table) == schematic.GEOMETRY_COLUMNS
+    assert schematic.system_from_table(table, "I").gaps.round(12).tolist() == [0.1, 0.9]
+    for label, system in (("I", configuration_I()), ("II", configuration_II())):
+        rebuilt = schematic.system_from_table(table, label)
+        assert [(r.le_x, r.stagger_deg, r.spacing, r.blade_mach) for r in rebuilt] == \
+            [(r.le_x, r.stagger_deg, r.spacing, r.blade_mach) for r in system]
+    fig = Figure()
+    FigureCanvasAgg(fig)
+    schematic.gallery_draw(table, fig)
+    assert len(fig.axes) == 2
+    with pytest.raises(ValueError, match="configuration"):
+        schematic.system_from_table(table, "III")

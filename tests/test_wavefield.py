@@ -262,3 +262,18 @@ def test_static_figure_and_small_animation():
     assert anim.to_jshtml().count("data:image/png;base64") == 4
     html = wf.field_animation_html(field, n_frames=24)
     assert html.count("data:image/jpeg;base64") == 24 and len(html) < 2_000_000
+
+
+def test_gallery_table_round_trip_gives_the_same_field():
+    table = wf.gallery_data()
+    assert tuple(table) == wf.FIELD_COLUMNS and len(table["region"]) == 3 * 4
+    system, cs = solved("I-90")
+    direct = wf.wave_field(system, cs)
+    rebuilt = wf.field_from_table(system, table)
+    x, y = np.meshgrid(np.linspace(-2, 3.5, 23), np.linspace(0, 2, 7))
+    np.testing.assert_array_equal(np.isnan(direct.pressure(x, y)), np.isnan(rebuilt.pressure(x, y)))
+    for q in wf.QUANTITIES:
+        a, b = direct.value(q, x, y, 0.3, 1), rebuilt.value(q, x, y, 0.3, 1)
+        np.testing.assert_allclose(a[np.isfinite(a)], b[np.isfinite(b)], atol=1e-13)
+    with pytest.raises(ValueError, match="regions"):
+        wf.field_from_table(kaji_okazaki_pair(0.5, 0.5), table)
