@@ -158,12 +158,12 @@ def _draw_mode(ax, data, names):
     colours = [schematic.ROW_COLOURS[k % len(schematic.ROW_COLOURS)] for k in range(n)]
     ax.bar(range(n), amp, color=colours, alpha=0.8)
     for k in range(n):
-        text = f"{ph[k]:+.0f}\u00b0" if amp[k] > 1e-9 else "rigid"
+        text = f"{amp[k]:.3g}, {ph[k]:+.0f}\u00b0" if amp[k] > 1e-9 else "rigid"
         ax.text(k, amp[k] + 0.03, text, ha="center", va="bottom", fontsize=plotting.FONT_SIZE)
     ax.set_xticks(range(n))
     ax.set_xticklabels(names, fontsize=plotting.FONT_SIZE)
     ax.set_ylim(0, 1.25)
-    ax.set_ylabel("torsion amplitude (phase above)", fontsize=plotting.FONT_SIZE)
+    ax.set_ylabel("torsion amplitude (amplitude, phase above)", fontsize=plotting.FONT_SIZE)
     ax.tick_params(labelsize=plotting.FONT_SIZE)
 
 

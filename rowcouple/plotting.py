@@ -189,6 +189,18 @@ def _place_labels(ax, items, points):
     r_mark = 3.5 * px
     for x, y in to_disp(np.asarray(points, float).reshape(-1, 2)):
         occupied.append((x - r_mark, y - r_mark, x + r_mark, y + r_mark))
+    # the legend and the texts of the neutral line are taken too
+    try:
+        renderer = fig.canvas.get_renderer()
+    except AttributeError:                    # a canvas without a renderer: markers only
+        renderer = None
+    if renderer is not None:
+        fixed = [t for t in ax.texts if t.get_gid() in ("neutral-text", "unstable-text")]
+        if ax.get_legend() is not None:
+            fixed.append(ax.get_legend())
+        for artist in fixed:
+            e = artist.get_window_extent(renderer)
+            occupied.append((e.x0 - px, e.y0 - px, e.x1 + px, e.y1 + px))
     dirs = [(1, 0.6), (-1, 0.6), (1, -0.6), (-1, -0.6), (0, 1.3), (0, -1.3), (1, 0), (-1, 0)]
     placed = []
     for x, y, text, colour in items:
