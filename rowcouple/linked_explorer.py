@@ -235,8 +235,6 @@ def linked_explorer():
     """
     import ipywidgets as widgets
 
-    from .widgets import _guarded  # noqa: F401 - same guard as the other explorers
-
     style = {"description_width": "initial"}
     configuration = widgets.Dropdown(options=[("I: stator, rotor, stator", "I"), ("II: rotor, stator, rotor", "II")],
                                      value="I", description="configuration", style=style)

@@ -312,7 +312,9 @@ def test_every_figure_draws(fig3, fig4, fig5, fig6, fig7, fig8, fig9, fig10):
 
     for data in (fig3, fig5, fig7):
         ax = plotting.root_locus(data, axes())
-        assert ax.get_xlabel() == plotting.ROOT_XLABEL and len(ax.texts) > 10
+        # every other beta is written (rowcouple.plotting): at least five labels
+        assert ax.get_xlabel() == plotting.ROOT_XLABEL
+        assert len([t for t in ax.texts if t.get_gid() == "beta-label"]) >= 5
     for data in (fig4, fig8):
         ax = plotting.dc_root_locus(data, axes(), row_names=("a", "b", "c"))
         assert any(" (2)" in t.get_text() for t in ax.texts) or data is fig8
