@@ -184,6 +184,9 @@ def draw_system(system, ax=None, n_blades=3, t=0.0, frame="absolute", tangential
                     fontsize=fontsize, color=colour)
     x0 = system[0].le_x
     x_lo, x_hi = x0 - 0.3, system[-1].te_x + 0.3
+    if velocities and abs(speeds[-1]) > 1e-12:       # room for the last row's "U = ..." text
+        last = system[-1]
+        x_hi = max(x_hi, 0.5 * (last.le_x + last.te_x) + 1.1)
     if velocities:
         mx, my = system.mach_axial, system.mach_tangential_absolute - uf
         xs, ys = x0 - 0.5 - max(mx, 0.0), 0.5 * y_hi
