@@ -539,6 +539,15 @@ def noise_amplitude(data, ax=None, title=None):
     g0, m0 = mode(gap), mode(mach)
     panels = [("relative Mach number", mach, gap == g0, f"gap = {g0:g} c"),
               ("axial gap / c", gap, mach == m0, f"M = {m0:g}")]
+    from .noise import resonant_machs
+
+    sweep = mach[gap == g0]
+    if sweep.size > 1:
+        # where a neglected mode cuts on, the single-m model is singular: the peaks sit there
+        res = [M for M in resonant_machs(float(sweep.max())) if M >= sweep.min()]
+        for k, M in enumerate(res):
+            axs[0].axvline(M, color="0.6", lw=0.7, ls=":", zorder=0, gid="resonant-mach",
+                           label="acoustic resonances" if k == 0 else None)
     for a, (xlabel, x, sel, what) in zip(axs, panels):
         for name in dict.fromkeys(sol.tolist()):
             m = sel & (sol == name)

@@ -125,6 +125,15 @@ def test_fig2_axis_states_the_normalisation():
     plotting.draw_figure("fig2", data, axs)
     for ax in axs:
         assert "rho V_2^2" in ax.get_ylabel() and "w/V_2" in ax.get_ylabel()
+    # no resonance inside 0.3..0.5; the first one (r' = -1 cuts on at 1/sqrt 3) is marked once in range
+    assert not [ln for ln in axs[0].lines if ln.get_gid() == "resonant-mach"]
+    data["relative_mach"] = np.array([0.3, 0.6, 0.7, 0.5])
+    fig = Figure(figsize=(10, 4.2))
+    FigureCanvasAgg(fig)
+    axs = [fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)]
+    plotting.draw_figure("fig2", data, axs)
+    marks = [ln.get_xdata()[0] for ln in axs[0].lines if ln.get_gid() == "resonant-mach"]
+    assert marks == pytest.approx([3 ** -0.5])
 
 
 def test_draw_figure_rejects_unknown_names():
