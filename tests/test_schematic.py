@@ -129,3 +129,12 @@ def test_gallery_geometry_table_rebuilds_the_configurations():
     assert len(fig.axes) == 2
     with pytest.raises(ValueError, match="configuration"):
         schematic.system_from_table(table, "III")
+
+
+@pytest.mark.parametrize("module", ["rowcouple.schematic", "rowcouple.wavefield", "rowcouple.linked_explorer"])
+def test_docstring_examples(module):
+    import doctest
+    import importlib
+
+    result = doctest.testmod(importlib.import_module(module), optionflags=doctest.ELLIPSIS, verbose=False)
+    assert result.attempted > 0 and result.failed == 0
