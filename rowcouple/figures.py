@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import importlib
 import multiprocessing
 import os
 import sys
@@ -138,6 +139,11 @@ def _draw(spec, table):
 
     fig = Figure(figsize=spec.size, constrained_layout=True)
     FigureCanvasAgg(fig)
+    if "." in spec.draw:  # a module's own whole-figure drawing, e.g. "schematic.gallery_draw"
+        module, name = spec.draw.split(".")
+        getattr(importlib.import_module(f"rowcouple.{module}"), name)(table, fig, **spec.draw_options)
+        fig.suptitle(spec.title, fontsize=10)
+        return fig
     draw = getattr(plotting, spec.draw)
     if spec.panels > 1:
         draw(table, [fig.add_subplot(1, spec.panels, k + 1) for k in range(spec.panels)], **spec.draw_options)

@@ -64,6 +64,7 @@ from importlib import resources
 import numpy as np
 
 from . import forced as _forced
+from . import plotting, schematic, wavefield
 from .configurations import configuration_I, configuration_II
 from .modes import resonant_ibpa_rad
 from .stability import coupled_sweep, dc_roots, nc_roots, ac_roots, stability_sweep
@@ -317,9 +318,12 @@ class FigureSpec:
         Figures of one group share cached sweeps and are computed in one process,
         in the order of :data:`FIGURES`; groups start longest first.
     draw : str or None
-        Name of the :mod:`rowcouple.plotting` function that draws the table.
+        Name of the :mod:`rowcouple.plotting` function that draws the table on
+        axes, or ``"module.function"`` of a rowcouple module whose function draws
+        the whole figure (``function(table, fig)``, e.g. the schematic).
     draw_options : dict
-        Extra keyword arguments of that function.
+        Extra keyword arguments of that function (the paper's stated values on
+        Figs. 3, 6, 9 and 10).
     size : tuple
         Figure size, [inch].
     panels : int
@@ -354,7 +358,7 @@ _SPECS = (
     FigureSpec("fig6", "Fig. 6 Effect of axial gap on least stable solution, configuration I",
                ("delta_over_c", "solution", "re", "im", "beta_deg"),
                lambda variant=DEFAULT_VARIANT: fig6(variant=variant), "I-gap", "least_stable_vs_gap",
-               caption="Fig. 6 least stable root vs gap"),
+               {"paper_thresholds": True}, caption="Fig. 6 least stable root vs gap"),
     FigureSpec("fig7", "Fig. 7 Configuration II stator stability: AC vs NC",
                ("beta_deg", "solution", "re", "im"), fig7, "II", "root_locus",
                caption="Fig. 7 configuration II, NC vs AC"),
@@ -364,11 +368,11 @@ _SPECS = (
     FigureSpec("fig9", "Fig. 9 Forced response of configuration II stator vs frequency",
                ("frequency_ratio", "solution", "response_ratio"),
                lambda variant=DEFAULT_VARIANT: fig9(variant=variant), "II", "response_ratio",
-               caption="Fig. 9 forced response ratio"),
+               {"paper_levels": True}, caption="Fig. 9 forced response ratio"),
     FigureSpec("fig10", "Fig. 10 Peak stator forced response vs gap and rotor solidity",
                ("rotor_solidity", "gap_over_c", "solution", "peak_response_ratio"),
                lambda variant=DEFAULT_VARIANT: fig10(variant=variant), "II", "peak_ratio_vs_gap",
-               caption="Fig. 10 peak response vs gap"),
+               {"paper_levels": True}, caption="Fig. 10 peak response vs gap"),
     # Fig. 4 first in its group (the claim on the paper's computing time times it);
     # Figs. 3 and 5 reuse its sweep.
     FigureSpec("fig4", "Fig. 4 Configuration I stability: DC solution",
@@ -376,11 +380,19 @@ _SPECS = (
                {"row_names": ("stator 1", "rotor", "stator 2")}, caption="Fig. 4 configuration I, DC"),
     FigureSpec("fig3", "Fig. 3 Configuration I rotor stability: AC vs NC",
                ("beta_deg", "solution", "re", "im"), fig3, "I", "root_locus",
-               caption="Fig. 3 configuration I, NC vs AC"),
+               {"paper_flutter_band": plotting.PAPER_FIG3_FLUTTER_BETA_DEG}, caption="Fig. 3 configuration I, NC vs AC"),
     FigureSpec("fig5", "Fig. 5 Configuration I stability: AC vs DC",
                ("beta_deg", "solution", "re", "im"), fig5, "I", "root_locus",
                caption="Fig. 5 AC vs DC rotor group"),
     FigureSpec("modes4", "mode-shape shares of the Fig. 4 roots", None, fig4_modes, "I"),
+    # Pictures of the model itself (no claim of the paper; the same in every variant).
+    FigureSpec("rows", "Rows to scale: configurations I and II", schematic.GEOMETRY_COLUMNS,
+               lambda variant=DEFAULT_VARIANT: schematic.gallery_data(), "pictures",
+               "schematic.gallery_draw", size=(12.0, 4.8), caption="Rows to scale (Fig. 1)"),
+    FigureSpec("wavefield", "Wave field of configuration I: rotor torsion at β₂ = 90°, absolute frame",
+               wavefield.FIELD_COLUMNS, lambda variant=DEFAULT_VARIANT: wavefield.gallery_data(variant=variant),
+               "pictures", "wavefield.gallery_draw", size=(8.5, 6.6),
+               caption="Wave field between the rows"),
 )
 #: Every figure (and the claims' extra data), in the order the work starts.
 FIGURES = {spec.name: spec for spec in _SPECS}

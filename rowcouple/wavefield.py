@@ -557,11 +557,13 @@ def field_from_table(system, table) -> WaveField:
 GALLERY_CASE = dict(j=1, reduced_frequency=1.0, ibpa_deg=90.0)
 
 
-def gallery_data() -> dict:
-    """Table (:data:`FIELD_COLUMNS`) of the gallery's wave field: :data:`GALLERY_CASE`."""
+def gallery_data(variant="faithful") -> dict:
+    """Table (:data:`FIELD_COLUMNS`) of the gallery's wave field: :data:`GALLERY_CASE`.
+
+    ``variant`` is the coupling bookkeeping (:mod:`rowcouple.variants`)."""
     from .configurations import configuration_I
 
-    return field_table(wave_field(configuration_I(), **GALLERY_CASE))
+    return field_table(wave_field(configuration_I(), **GALLERY_CASE, variant=variant))
 
 
 def gallery_draw(table, fig=None):
