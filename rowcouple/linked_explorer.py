@@ -41,7 +41,7 @@ import numpy as np
 from . import plotting, schematic, wavefield
 from .coupling import couple
 from .stability import dc_roots
-from .widgets import MIDDLE, REDUCED_FREQUENCY, root_locus_data
+from .widgets import MIDDLE, ROOT_LOCUS_REDUCED_FREQUENCY, root_locus_data
 
 __all__ = ["LinkedData", "linked_data", "plot_linked", "linked_explorer", "LINKED_COUPLINGS", "FRAMES"]
 
@@ -129,7 +129,7 @@ def linked_data(configuration="I", gap=None, coupling="AC", beta=90.0, row=None,
         valid = ", ".join(f"{b:g}" for b in np.unique(betas))
         raise ValueError(f"beta must be one of the solved IBPAs of this locus ({valid}) [deg], got {beta:g}")
     system, j = locus.system, MIDDLE
-    cs = couple(system, j, REDUCED_FREQUENCY, ibpa_deg=beta)
+    cs = couple(system, j, ROOT_LOCUS_REDUCED_FREQUENCY, ibpa_deg=beta)
     n = len(system)
     if coupling == "AC":
         k = int(np.flatnonzero(betas == beta)[0])
@@ -138,7 +138,7 @@ def linked_data(configuration="I", gap=None, coupling="AC", beta=90.0, row=None,
         mode[j] = 1.0
         index, dominant = None, j
     else:
-        res = dc_roots(system, j, REDUCED_FREQUENCY, [beta], couplings=[cs])
+        res = dc_roots(system, j, ROOT_LOCUS_REDUCED_FREQUENCY, [beta], couplings=[cs])
         want = j if row is None else int(row)
         if not 0 <= want < n:
             raise ValueError(f"row must be a row index 0..{n - 1}, got {row!r}")
