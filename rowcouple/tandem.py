@@ -141,9 +141,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
-import scipy.linalg
 import scipy.special
 
 from . import _checks
@@ -314,6 +314,16 @@ class TandemSolution:
     coefficients : list of arrays
         Loading coefficients of each component (the reference blade's loading of
         a row is the sum of its components).
+    component_moments : tuple of complex
+        Moment of each component's loading about the elastic axis.
+    upstream_wave, downstream_wave : complex
+        Acoustic pressure (over ρV²) of the excitation's mode m leaving the pair
+        upstream and downstream, :math:`e^{i(k^\mp x + my)}` referred to row A's
+        reference leading edge: the sum of both rows' force-sheet fields
+        (:meth:`~rowcouple.cascade.FlatPlateCascade.waves` of each row, row B's
+        moved by :math:`e^{-i(kX_B + mY_B)}`). Times M² they are the global
+        amplitudes of :mod:`rowcouple.coupling` (``leaving_upstream``,
+        ``leaving_downstream[0]``).
     n_modes : dict
         Acoustic modes kept in each cross sum, keyed (receiver, source).
     """
@@ -324,7 +334,17 @@ class TandemSolution:
     moment_BA: complex
     components: tuple
     coefficients: list = field(repr=False)
-    n_modes: dict = field(repr=False)
+    component_moments: tuple = ()
+    upstream_wave: complex = 0j
+    downstream_wave: complex = 0j
+    n_modes: dict = field(repr=False, default_factory=dict)
+
+
+@lru_cache(maxsize=64)
+def _cascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points):
+    """An isolated row (its influence matrix factorised once; gap sweeps reuse it)."""
+    return FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
+                            n_points=n_points)
 
 
 def _blades(blades):
@@ -406,7 +426,7 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     for row, n_l, s_l in (("A", n_a, s_a), ("B", n_b, s_b)):
         for j in range(n_l):
             base = m + j * step
-            cas = FlatPlateCascade(s_l, xi_deg, M, lam, math.degrees(base * s_l), n_points=N)
+            cas = _cascade(s_l, xi_deg, M, lam, math.degrees(base * s_l), N)
             comps.append((row, j, base, s_l, n_l, cas))
     z = comps[0][5].collocation_points
     nc = len(comps)
@@ -454,9 +474,24 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     coeffs = [c[u * N:(u + 1) * N] for u in range(nc)]
     moment_aa = complex(comps[0][5].loads(coeffs[0], ea)[1])
     iso = complex(comps[0][5].loads(rhs[:N], ea)[1])
-    moment_ba = complex(sum(cm[5].loads(cc, ea)[1] for cm, cc in zip(comps, coeffs) if cm[0] == "B"))
-    return TandemSolution(moment_aa, iso, moment_aa - iso, moment_ba,
-                          tuple((cm[0], cm[1], cm[2] * cm[3]) for cm in comps), coeffs, n_modes)
+    moments = tuple(complex(cm[5].loads(cc, ea)[1]) for cm, cc in zip(comps, coeffs))
+    moment_ba = sum(mo for cm, mo in zip(comps, moments) if cm[0] == "B")
+    # the excitation's mode m (p = 0) lives in component j = 0 of each row
+    up = down = 0j
+    k0 = _modal(np.array([m]), lam, M, xi)
+    for (row, j, base, s_l, n_l, cas), cc in zip(comps, coeffs):
+        if j != 0:
+            continue
+        r = int(reduce_ibpa_deg(math.degrees(m * s_l))[1])
+        _, w_up, w_down = cas.waves(cc, r)
+        if row == "A":
+            up, down = up + w_up, down + w_down
+        else:
+            up = up + w_up * np.exp(-1j * (k0["up"]["k"][0] * X_b + m * Y_b))
+            down = down + w_down * np.exp(-1j * (k0["down"]["k"][0] * X_b + m * Y_b))
+    return TandemSolution(moment_aa, iso, moment_aa - iso, complex(moment_ba),
+                          tuple((cm[0], cm[1], cm[2] * cm[3]) for cm in comps), coeffs, moments,
+                          complex(up), complex(down), n_modes)
 
 
 def delta_moment(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *,
