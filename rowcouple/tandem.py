@@ -129,12 +129,21 @@ matrix. The moment of A's component in the excitation's Bloch phase is
 :math:`C_{AA}` (for :math:`n_A = 1` the reference blade's moment); ΔC is it minus
 the isolated row's moment at the same N.
 
-Notes
------
-The one-mode model keeps only the p = 0 convected wave between rows; the
-others do not decay with the gap, so at large gaps ΔC tends to the one-mode
-value only with ``vortical="mode0"`` (the diagnostic that keeps only that term
-of the convected sum). See ``tests/test_tandem.py``.
+6. What the wave models are, seen from here
+-------------------------------------------
+Keeping in both cross-kernels only a set of tangential modes (``modes=``),
+acoustic and convected, while each row's self-kernel stays complete, is a wave
+model that carries exactly those modes: a row's response to an incident wave is
+its isolated cascade's, and what reaches the other row is its loading's
+transform at that mode's wavenumbers. With ``modes=0`` it is the one-mode model
+of :func:`rowcouple.coupling.couple` with ``include_decaying=True`` (equal to
+rounding at every gap, tested). The full solution differs from it by the other
+modes: the decaying acoustic ones, which vanish as :math:`e^{-|\mathrm{Im}\,k|g}`,
+and the convected ones, which do not decay at all; the latter converge only
+algebraically in the number of kept modes (:math:`V_p \sim 1/p^2`), which is
+why the reference sums them in closed form. ``vortical="mode0"`` keeps every
+acoustic mode but only the p = 0 convected one: at large gaps that, and not
+the full solution, tends to the one-mode model. See ``tests/test_tandem.py``.
 """
 
 from __future__ import annotations
@@ -340,6 +349,32 @@ class TandemSolution:
     n_modes: dict = field(repr=False, default_factory=dict)
 
 
+def _kept_modes(modes, m, step):
+    """Global lattice indices p (m_p = m + p step) kept, or None for all."""
+    if modes is None:
+        return None
+    if np.ndim(modes) == 0:
+        x = _checks.finite("modes", modes)
+        if x != int(x) or x < 0:
+            raise ValueError(f"modes must be None, an integer >= 0 or an array of tangential "
+                             f"wavenumbers, got {modes!r}")
+        return np.arange(-int(x), int(x) + 1)
+    mm = _checks.finite_array("modes", modes).ravel()
+    p = np.round((mm - m) / step)
+    if np.any(np.abs(p * step + m - mm) > 1e-9 * (1.0 + np.abs(mm))):
+        raise ValueError(f"modes must lie on the lattice m + 2 pi p / S = {m!r} + p * {step!r}, "
+                         f"got {modes!r}")
+    return np.unique(p.astype(int))
+
+
+def _select(modal, keep):
+    out = {k: (v[keep] if isinstance(v, np.ndarray) else v) for k, v in modal.items()
+           if k not in ("down", "up")}
+    for side in ("down", "up"):
+        out[side] = {a: b[keep] for a, b in modal[side].items()}
+    return out
+
+
 @lru_cache(maxsize=64)
 def _cascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points):
     """An isolated row (its influence matrix factorised once; gap sweeps reuse it)."""
@@ -361,7 +396,7 @@ def _blades(blades):
 
 def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, blades=(1, 1),
           tangential_offset=0.0, elastic_axis=0.5, excitation="pitch", n_points=None,
-          vortical="all", tol=1e-14) -> TandemSolution:
+          vortical="all", modes=None, tol=1e-14) -> TandemSolution:
     r"""Direct simultaneous solution of two stationary rows (module docstring).
 
     Parameters
@@ -392,6 +427,13 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     vortical : str
         ``"all"`` (the physics) or ``"mode0"`` (keep only the p = 0 convected
         term between the rows, as the one-mode model does: a diagnostic).
+    modes : None, int or array of float
+        Tangential modes kept in the cross-kernels (acoustic and convected), the
+        self-kernels staying complete: ``None`` keeps all (the reference);
+        an int K keeps :math:`m + 2\pi p/S` for |p| <= K; an array keeps exactly
+        those tangential wavenumbers [1/c] (each must lie on that lattice). The
+        truncated solution is what a wave model that carries exactly those
+        modes (with their decaying waves) must reproduce to rounding.
     tol : float
         Truncation of the acoustic cross sums (:func:`acoustic_modes`).
 
@@ -416,6 +458,7 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     S = n_a * s_a
     s_b = S / n_b
     xi = math.radians(xi_deg)
+    kept = _kept_modes(modes, m, 2 * np.pi / S)
     if n_points is None:
         n_points = default_points(M, lam)
     N = int(n_points)
@@ -452,20 +495,25 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
             else:
                 dx0, dy0, side = -X_b, -Y_b, "up"
             modal = acoustic_modes(base, dstep, lam, M, xi_deg, g, side, pre, tol)
+            if kept is not None:
+                keep = np.isin(p0[0] + lcm * modal["p"], kept)
+                modal = _select(modal, keep)
             n_modes[(u, v)] = modal["p"].size
             X = cross_kernel(z, dx0, dy0, modal, side, pre, N)
             if side == "down":
                 T, ls = loading_transform(np.array([-lam]), N)
                 eta = dy0 - dx0 * math.tan(xi)
                 s_sub = S / lcm
-                if vortical == "all":
+                conv = kept if vortical == "all" else np.array([0]) if kept is None \
+                    else np.intersect1d(kept, [0])
+                if conv is None:
                     vs = pre * s_sub * vortical_sum(eta, s_sub, base * s_sub, lam, xi_deg)
-                elif p0[0] == 0:
-                    V0 = lam * lam * math.cos(xi) / ((m + lam * math.sin(xi)) ** 2
-                                                       + (lam * math.cos(xi)) ** 2)
-                    vs = pre * V0 * np.exp(1j * m * eta)
                 else:
-                    vs = 0.0
+                    pc = conv[(conv - p0[0]) % lcm == 0]
+                    mc = m + pc * step
+                    V = lam * lam * math.cos(xi) / ((mc + lam * math.sin(xi)) ** 2
+                                                     + (lam * math.cos(xi)) ** 2)
+                    vs = pre * np.sum(V * np.exp(1j * mc * eta))
                 X = X + vs * np.exp(-1j * lam * (dx0 / math.cos(xi) + z))[:, None] \
                     * (T[0] * np.exp(ls[0]))[None, :]
             # c_u = M_u^{-1}(-(w_u + X c_v))  ->  c_u - solve_upwash(X) c_v = solve_upwash(w_u)

@@ -205,3 +205,39 @@ def test_bad_input_names_the_parameter(kw, match):
     args.update(kw)
     with pytest.raises(ValueError, match=match):
         tandem.solve(**args)
+
+
+@pytest.mark.parametrize("blades", [(1, 1), (1, 2)])
+@pytest.mark.parametrize("lam,beta", CASES + [(1.0, 120.0)])
+def test_one_kept_mode_is_exactly_the_one_mode_model_with_decaying_waves(blades, lam, beta):
+    # Truncating both cross-kernels to the excitation's mode p = 0 (acoustic, cut on or
+    # off, and convected) is the wave model of rowcouple.coupling with include_decaying:
+    # the same isolated rows, the same single mode. Agreement to rounding at every gap,
+    # also the small ones where the full answer differs by tens of percent.
+    for g in (0.25, 0.5):
+        sys_ = tandem.tandem_system(S, XI, M, g, blades=blades)
+        cs = couple(sys_, 0, lam, ibpa_deg=beta, include_decaying=True, tangential_offsets=[0.0, 0.2],
+                    n_points=16)
+        for modes in (0, [math.radians(beta) / S]):
+            r = tandem.solve(S, XI, M, lam, beta, g, blades=blades, tangential_offset=0.2,
+                             modes=modes, n_points=16)
+            d_wave = cs.C[0, 0] - cs.C_isolated[0]
+            assert abs(r.delta - d_wave) < 1e-12 * abs(d_wave)
+            assert abs(r.moment_BA - cs.C[1, 0]) < 1e-12 * abs(cs.C[1, 0])
+            assert abs(M**2 * r.upstream_wave - cs.leaving_upstream[0]) < 1e-14
+
+
+@pytest.mark.parametrize("lam,beta", CASES)
+def test_kept_modes_converge_to_the_full_solution(lam, beta):
+    # The convected terms V_p ~ 1/p^2 make the convergence in the number of kept
+    # modes algebraic: measured at g = 0.25, s_B = s_A (lambda = 1): relative error
+    # 1.3, 0.17, 2.5e-2, 1.2e-3, 5e-5, 1.1e-4, 1.3e-5 for K = 0, 1, 2, 4, 8, 16, 32.
+    ref = tandem.solve(S, XI, M, lam, beta, 0.25, n_points=16)
+    err = {K: abs(tandem.solve(S, XI, M, lam, beta, 0.25, modes=K, n_points=16).delta - ref.delta)
+           / abs(ref.delta) for K in (0, 2, 8, 32)}
+    assert err[0] > err[2] > err[8] > err[32]
+    assert err[32] < 1e-4
+    with pytest.raises(ValueError, match="lattice"):
+        tandem.solve(S, XI, M, lam, beta, 0.25, modes=[0.123], n_points=16)
+    with pytest.raises(ValueError, match="modes"):
+        tandem.solve(S, XI, M, lam, beta, 0.25, modes=-1, n_points=16)

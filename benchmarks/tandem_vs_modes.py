@@ -1,0 +1,77 @@
+"""The wave models of rowcouple.coupling against the direct two-row solution.
+
+Run ``python3 benchmarks/tandem_vs_modes.py [K_max]`` from the repository root
+(``PYTHONPATH=.``). For two stationary rows (s_A/c = 1, stagger 30 deg, M = 0.5;
+row B at s_B = s_A and s_B = s_A/2, gap g) it prints Delta C = C_AA - C_A_isolated
+of :func:`rowcouple.tandem.solve` (the reference) beside
+
+* the one-mode model, ``couple(...)``, and the one mode with its decaying
+  acoustic waves, ``couple(..., include_decaying=True)``;
+* the direct solution with only the p = 0 convected wave between the rows
+  (``vortical="mode0"``, what the one-mode model keeps of row A's wake);
+* when ``couple`` accepts ``modes=``: the coupled-mode model for K = 0..K_max
+  (with decaying waves), and its relative error against the reference.
+
+Relative errors are |Delta C_model - Delta C_direct| / |Delta C_direct|.
+"""
+
+from __future__ import annotations
+
+import inspect
+import sys
+
+import numpy as np
+
+from rowcouple import tandem
+from rowcouple.coupling import couple
+
+SPACE_CHORD, STAGGER, MACH = 1.0, 30.0, 0.5
+#: (reduced frequency, IBPA of row A [deg], what is cut on)
+CASES = [
+    (1.0, 20.0, "r = 0 cut on"),
+    (1.0, 120.0, "all cut off"),
+    (2 * np.pi, 90.0, "r = 0 cut on"),
+]
+GAPS = (0.25, 0.5, 1.0, 2.0)
+OFFSET = 0.0  # tangential position of row B's reference leading edge [c]
+
+
+def _delta(cs):
+    return cs.C[0, 0] - cs.C_isolated[0]
+
+
+def main(k_max=8):
+    has_modes = "modes" in inspect.signature(couple).parameters
+    for blades in ((1, 1), (1, 2)):
+        label = "s_B = s_A" if blades == (1, 1) else "s_B = s_A/2"
+        for lam, beta, what in CASES:
+            print(f"\n{label}, lambda = {lam:.4g}, beta_A = {beta:g} deg ({what})")
+            head = (f"{'gap':>5} {'direct Delta C':>26} {'err 1 mode':>11} {'err +decay':>11}"
+                    f" {'err mode0 wake':>15}")
+            if has_modes:
+                head += "".join(f" {'K=' + str(k):>9}" for k in range(k_max + 1))
+            print(head)
+            for g in GAPS:
+                ref = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
+                                   tangential_offset=OFFSET)
+                one = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
+                                   tangential_offset=OFFSET, vortical="mode0")
+                system = tandem.tandem_system(SPACE_CHORD, STAGGER, MACH, g, blades=blades)
+                kw = dict(ibpa_deg=beta, tangential_offsets=[0.0, OFFSET])
+                d1 = _delta(couple(system, 0, lam, **kw))
+                dd = _delta(couple(system, 0, lam, include_decaying=True, **kw))
+                scale = abs(ref.delta)
+                row = (f"{g:5.2f} {ref.delta.real:12.5e}{ref.delta.imag:+12.5e}j"
+                       f" {abs(d1 - ref.delta) / scale:11.2e} {abs(dd - ref.delta) / scale:11.2e}"
+                       f" {abs(one.delta - ref.delta) / scale:15.2e}")
+                if has_modes:
+                    for k in range(k_max + 1):
+                        dk = _delta(couple(system, 0, lam, modes=k, include_decaying=True, **kw))
+                        row += f" {abs(dk - ref.delta) / scale:9.1e}"
+                print(row)
+    if not has_modes:
+        print("\ncouple() has no 'modes' argument on this branch: coupled-mode columns skipped.")
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 8)
