@@ -9,8 +9,15 @@ of :func:`rowcouple.tandem.solve` (the reference) beside
   acoustic waves, ``couple(..., include_decaying=True)``;
 * the direct solution with only the p = 0 convected wave between the rows
   (``vortical="mode0"``, what the one-mode model keeps of row A's wake);
+* the direct solution with its cross-kernels truncated to the modes
+  m + 2 pi p / s_A, |p| <= K (``modes=K``): what a coupled-mode model that
+  carries exactly those modes, with their decaying waves, must reproduce to
+  rounding (for K = 0 it is ``couple(..., include_decaying=True)``, tested);
 * when ``couple`` accepts ``modes=``: the coupled-mode model for K = 0..K_max
-  (with decaying waves), and its relative error against the reference.
+  (with decaying waves), its relative error against the reference ("ref") and
+  against the truncated direct solution with the same K ("trunc"; near rounding
+  if the coupled-mode lattice at order K is |p| <= K; otherwise the two lattices
+  differ and only "ref" is comparable).
 
 Relative errors are |Delta C_model - Delta C_direct| / |Delta C_direct|.
 """
@@ -33,6 +40,7 @@ CASES = [
     (2 * np.pi, 90.0, "r = 0 cut on"),
 ]
 GAPS = (0.25, 0.5, 1.0, 2.0)
+TRUNCATIONS = (0, 1, 2, 4, 8, 16, 32)
 OFFSET = 0.0  # tangential position of row B's reference leading edge [c]
 
 
@@ -48,8 +56,6 @@ def main(k_max=8):
             print(f"\n{label}, lambda = {lam:.4g}, beta_A = {beta:g} deg ({what})")
             head = (f"{'gap':>5} {'direct Delta C':>26} {'err 1 mode':>11} {'err +decay':>11}"
                     f" {'err mode0 wake':>15}")
-            if has_modes:
-                head += "".join(f" {'K=' + str(k):>9}" for k in range(k_max + 1))
             print(head)
             for g in GAPS:
                 ref = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
@@ -64,11 +70,30 @@ def main(k_max=8):
                 row = (f"{g:5.2f} {ref.delta.real:12.5e}{ref.delta.imag:+12.5e}j"
                        f" {abs(d1 - ref.delta) / scale:11.2e} {abs(dd - ref.delta) / scale:11.2e}"
                        f" {abs(one.delta - ref.delta) / scale:15.2e}")
-                if has_modes:
-                    for k in range(k_max + 1):
-                        dk = _delta(couple(system, 0, lam, modes=k, include_decaying=True, **kw))
-                        row += f" {abs(dk - ref.delta) / scale:9.1e}"
                 print(row)
+            print(f"{'':5} relative error of the direct solution truncated to |p| <= K:")
+            print(f"{'gap':>5}" + "".join(f" {'K=' + str(k):>8}" for k in TRUNCATIONS))
+            for g in GAPS:
+                ref = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
+                                   tangential_offset=OFFSET)
+                errs = [abs(tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
+                                         tangential_offset=OFFSET, modes=k).delta - ref.delta)
+                        / abs(ref.delta) for k in TRUNCATIONS]
+                print(f"{g:5.2f}" + "".join(f" {e:8.1e}" for e in errs))
+            if has_modes:
+                print(f"{'':5} coupled-mode model couple(modes=K, include_decaying=True): ref / trunc")
+                for g in GAPS:
+                    ref = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
+                                       tangential_offset=OFFSET)
+                    system = tandem.tandem_system(SPACE_CHORD, STAGGER, MACH, g, blades=blades)
+                    row = f"{g:5.2f}"
+                    for k in range(k_max + 1):
+                        dk = _delta(couple(system, 0, lam, ibpa_deg=beta, modes=k, include_decaying=True,
+                                           tangential_offsets=[0.0, OFFSET]))
+                        tr = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
+                                          tangential_offset=OFFSET, modes=k).delta
+                        row += f" K={k}: {abs(dk - ref.delta) / abs(ref.delta):.1e}/{abs(dk - tr) / abs(tr):.1e}"
+                    print(row)
     if not has_modes:
         print("\ncouple() has no 'modes' argument on this branch: coupled-mode columns skipped.")
 

@@ -91,8 +91,14 @@ points), and Poisson summation of the Lorentzian back over the blades gives
 
 two geometric series (:func:`vortical_sum`): the wake sheet of each blade, its
 normal velocity decaying as :math:`e^{-\lambda\cos\xi|\eta - ns|}` away from the
-sheet. At η = 0 it is the cascade's ν. The convected upwash on row B is
-therefore exactly :math:`e^{-i\lambda z}` times a constant: rank one.
+sheet. At η = 0 it is the cascade's ν. The same form follows from Biot–Savart
+(the convected part is pressure free): a sheet of strength
+:math:`\propto e^{-i\lambda\zeta}` along the stream induces a normal velocity
+:math:`\propto e^{-\lambda d_\perp}e^{-i\lambda\zeta}`, continuous across it,
+and the point at tangential distance :math:`\eta - ns` from sheet n is
+:math:`d_\perp = |\eta - ns|\cos\xi` from it and :math:`(\eta - ns)\sin\xi`
+along it. The convected upwash on row B is therefore exactly
+:math:`e^{-i\lambda z}` times a constant: rank one.
 
 4. Loading basis and the cross matrices
 ---------------------------------------
@@ -162,7 +168,7 @@ from .modes import axial_wavenumbers, branch_root
 from .rows import BladeRow, RowSystem
 
 __all__ = ["TandemSolution", "solve", "delta_moment", "tandem_system", "acoustic_modes",
-           "vortical_sum", "vortical_tail_bound", "loading_transform", "cross_kernel"]
+           "vortical_sum", "vortical_mode_sum", "vortical_tail_bound", "loading_transform", "cross_kernel"]
 
 _MAX_MODES = 20000
 
@@ -440,6 +446,21 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     Returns
     -------
     TandemSolution
+
+    Examples
+    --------
+    Equal pitches, half a chord apart, row A in torsion at β = 20° (its only
+    cut-on mode); the truncation to that one mode is the one-mode model:
+
+    >>> r = solve(1.0, 30.0, 0.5, 1.0, 20.0, 0.5, n_points=16)
+    >>> complex(round(r.delta.real, 6), round(r.delta.imag, 6))
+    (-0.002732-0.002718j)
+    >>> one = solve(1.0, 30.0, 0.5, 1.0, 20.0, 0.5, n_points=16, modes=0)
+    >>> from rowcouple.coupling import couple
+    >>> cs = couple(tandem_system(1.0, 30.0, 0.5, 0.5), 0, 1.0, ibpa_deg=20.0,
+    ...             include_decaying=True, n_points=16)
+    >>> bool(abs(one.delta - (cs.C[0, 0] - cs.C_isolated[0])) < 1e-12)
+    True
     """
     s_a = _checks.positive("space_chord", space_chord)
     xi_deg = _checks.in_open_interval("stagger_deg", stagger_deg, -90.0, 90.0)
