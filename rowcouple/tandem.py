@@ -314,16 +314,19 @@ class TandemSolution:
 
     Attributes
     ----------
-    moment_AA : complex
-        Moment on row A about its elastic axis over ρV²c² in the excitation's
-        Bloch phase (for one blade of A per period: on its reference blade).
-    isolated_A : complex
-        The isolated row A's moment at the same N (:math:`\hat C_A`).
+    moving : str
+        The vibrating row, ``"A"`` or ``"B"``.
+    moment_A, moment_B : complex
+        Moment on each row about its elastic axis over ρV²c², per unit motion of
+        the moving row. On the moving row: its loading in the excitation's Bloch
+        phase (with one blade per common period, its reference blade); on the
+        other row: its reference blade (leading edge at (0, 0) for A, at
+        :math:`(X_B, y_B)` for B), the sum of its components. With ``moving="A"``
+        they are :math:`C_{AA}` and :math:`C_{BA}` (``couple(...).C[:, 0]``).
+    isolated : complex
+        The isolated moving row's moment at the same N (:math:`\hat C`).
     delta : complex
-        ``moment_AA - isolated_A`` (ΔC).
-    moment_BA : complex
-        Moment on row B's reference blade (leading edge at (X_B, y_B)) about its
-        elastic axis over ρV²c², per unit excitation of row A.
+        The moving row's moment minus ``isolated`` (ΔC).
     components : tuple
         ``(row, j, phase_rad)`` of each Bloch component, row A's first.
     coefficients : list of arrays
@@ -343,10 +346,11 @@ class TandemSolution:
         Acoustic modes kept in each cross sum, keyed (receiver, source).
     """
 
-    moment_AA: complex
-    isolated_A: complex
+    moving: str
+    moment_A: complex
+    moment_B: complex
+    isolated: complex
     delta: complex
-    moment_BA: complex
     components: tuple
     coefficients: list = field(repr=False)
     component_moments: tuple = ()
@@ -402,7 +406,7 @@ def _blades(blades):
 
 def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, blades=(1, 1),
           tangential_offset=0.0, elastic_axis=0.5, excitation="pitch", n_points=None,
-          vortical="all", modes=None, tol=1e-14) -> TandemSolution:
+          vortical="all", modes=None, moving="A", tol=1e-14) -> TandemSolution:
     r"""Direct simultaneous solution of two stationary rows (module docstring).
 
     Parameters
@@ -416,7 +420,8 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     reduced_frequency : float
         λ = ωc/V, [-], > 0.
     ibpa_deg : float
-        IBPA of row A's vibration, [deg] (reduced to (−180, 180]); m = β_A/s_A.
+        IBPA of the moving row's vibration, [deg] (reduced to (−180, 180]);
+        :math:`m = \beta/s` of that row.
     gap : float
         Axial gap between A's trailing edge and B's leading edge, [c], > 0.
     blades : (int, int)
@@ -440,6 +445,8 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
         those tangential wavenumbers [1/c] (each must lie on that lattice). The
         truncated solution is what a wave model that carries exactly those
         modes (with their decaying waves) must reproduce to rounding.
+    moving : str
+        Which row vibrates: ``"A"`` (default) or ``"B"``.
     tol : float
         Truncation of the acoustic cross sums (:func:`acoustic_modes`).
 
@@ -473,11 +480,13 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
         raise ValueError(f"excitation must be 'pitch' or 'plunge', got {excitation!r}")
     if vortical not in ("all", "mode0"):
         raise ValueError(f"vortical must be 'all' or 'mode0', got {vortical!r}")
+    if moving not in ("A", "B"):
+        raise ValueError(f"moving must be 'A' or 'B', got {moving!r}")
     n_a, n_b = _blades(blades)
-    beta_a = math.radians(float(reduce_ibpa_deg(_checks.finite("ibpa_deg", ibpa_deg))[0]))
-    m = beta_a / s_a
     S = n_a * s_a
     s_b = S / n_b
+    beta = math.radians(float(reduce_ibpa_deg(_checks.finite("ibpa_deg", ibpa_deg))[0]))
+    m = beta / (s_a if moving == "A" else s_b)
     xi = math.radians(xi_deg)
     kept = _kept_modes(modes, m, 2 * np.pi / S)
     if n_points is None:
@@ -498,7 +507,8 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     rhs = np.zeros(nc * N, complex)
     n_modes = {}
     for u, (row_u, j_u, base_u, s_u, n_u, cas_u) in enumerate(comps):
-        if row_u == "A" and j_u == 0:
+        if row_u == moving and j_u == 0:
+            u0 = u
             rhs[u * N:(u + 1) * N] = cas_u.solve_upwash(cas_u.upwash(excitation, axis=ea))
         for v, (row_v, j_v, base_v, s_v, n_v, cas_v) in enumerate(comps):
             if row_u == row_v:
@@ -541,10 +551,11 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
             G[u * N:(u + 1) * N, v * N:(v + 1) * N] = cas_u.solve_upwash(X)
     c = np.linalg.solve(np.eye(nc * N) - G, rhs)
     coeffs = [c[u * N:(u + 1) * N] for u in range(nc)]
-    moment_aa = complex(comps[0][5].loads(coeffs[0], ea)[1])
-    iso = complex(comps[0][5].loads(rhs[:N], ea)[1])
     moments = tuple(complex(cm[5].loads(cc, ea)[1]) for cm, cc in zip(comps, coeffs))
-    moment_ba = sum(mo for cm, mo in zip(comps, moments) if cm[0] == "B")
+    iso = complex(comps[u0][5].loads(rhs[u0 * N:(u0 + 1) * N], ea)[1])
+    total = {row: complex(sum(mo for cm, mo in zip(comps, moments) if cm[0] == row))
+             for row in ("A", "B")}
+    total[moving] = moments[u0]
     # the excitation's mode m (p = 0) lives in component j = 0 of each row
     up = down = 0j
     k0 = _modal(np.array([m]), lam, M, xi)
@@ -558,22 +569,28 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
         else:
             up = up + w_up * np.exp(-1j * (k0["up"]["k"][0] * X_b + m * Y_b))
             down = down + w_down * np.exp(-1j * (k0["down"]["k"][0] * X_b + m * Y_b))
-    return TandemSolution(moment_aa, iso, moment_aa - iso, complex(moment_ba),
+    return TandemSolution(moving, total["A"], total["B"], iso, total[moving] - iso,
                           tuple((cm[0], cm[1], cm[2] * cm[3]) for cm in comps), coeffs, moments,
                           complex(up), complex(down), n_modes)
 
 
 def delta_moment(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *,
-                 blades=(1, 1), tangential_offset=0.0, elastic_axis=0.5, n_points=None) -> complex:
+                 blades=(1, 1), tangential_offset=0.0, elastic_axis=0.5, n_points=None,
+                 modes=None, moving="A") -> complex:
     r""":math:`\Delta C = C_{AA} - \hat C_A` of row A in torsion (see :func:`solve`).
 
     The quantity a coupled-mode model must reproduce: compare with
-    ``couple(tandem_system(...), 0, reduced_frequency, ibpa_deg=ibpa_deg,
-    tangential_offsets=[0, tangential_offset], ...)`` as ``C[0, 0] - C_isolated[0]``.
+    ``cs = couple(tandem_system(space_chord, stagger_deg, mach, gap, blades=blades,
+    elastic_axis=elastic_axis), 0, reduced_frequency, ibpa_deg=ibpa_deg,
+    include_decaying=True, tangential_offsets=[0, tangential_offset], ...)`` as
+    ``cs.C[0, 0] - cs.C_isolated[0]`` (``moving="B"``: row index 1 for both). With
+    ``modes`` (int K or an array of tangential wavenumbers [1/c]) the cross-kernels
+    keep only those modes: the exact counterpart of a wave model that carries
+    them; ``modes=None`` is the converged reference.
     """
     return solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, blades=blades,
                  tangential_offset=tangential_offset, elastic_axis=elastic_axis,
-                 n_points=n_points).delta
+                 n_points=n_points, modes=modes, moving=moving).delta
 
 
 def tandem_system(space_chord, stagger_deg, mach, gap, *, blades=(1, 1), elastic_axis=0.5) -> RowSystem:

@@ -91,11 +91,11 @@ def test_large_gap_with_the_one_mode_wake_tends_to_the_one_mode_model(blades, la
         r = tandem.solve(S, XI, M, lam, beta, g, blades=blades, tangential_offset=0.2,
                          vortical="mode0", n_points=16)
         d_wave = cs.C[0, 0] - cs.C_isolated[0]
-        assert r.isolated_A == pytest.approx(cs.C_isolated[0], rel=1e-12)
+        assert r.isolated == pytest.approx(cs.C_isolated[0], rel=1e-12)
         errs.append(abs(r.delta - d_wave) / abs(d_wave))
         if g == 4.0:
             assert errs[-1] < 1e-7
-            assert abs(r.moment_BA - cs.C[1, 0]) < 1e-7 * abs(cs.C[1, 0])
+            assert abs(r.moment_B - cs.C[1, 0]) < 1e-7 * abs(cs.C[1, 0])
             assert abs(M**2 * r.upstream_wave - cs.leaving_upstream[0]) < 1e-7
             assert abs(M**2 * r.downstream_wave - cs.leaving_downstream[0, 0]) < 1e-7
     assert errs[0] > errs[1] > errs[2]
@@ -115,7 +115,7 @@ def test_the_other_convected_modes_do_not_decay_with_the_gap(blades):
         full = tandem.solve(S, XI, M, lam, beta, g, blades=blades, n_points=16)
         one = tandem.solve(S, XI, M, lam, beta, g, blades=blades, n_points=16, vortical="mode0")
         assert abs(full.delta - one.delta) > 5e-3 * abs(one.delta)
-        assert abs(full.moment_BA - one.moment_BA) > 1e-2 * abs(one.moment_BA)
+        assert abs(full.moment_B - one.moment_B) > 1e-2 * abs(one.moment_B)
 
 
 @pytest.mark.parametrize("lam,beta", CASES)
@@ -123,7 +123,7 @@ def test_convergence_in_points_and_modes(lam, beta):
     g = 0.25
     ref = tandem.solve(S, XI, M, lam, beta, g, blades=(1, 2), n_points=32)
     low = tandem.solve(S, XI, M, lam, beta, g, blades=(1, 2), n_points=16)
-    assert abs(low.delta - ref.delta) < 1e-8 * abs(ref.moment_AA)
+    assert abs(low.delta - ref.delta) < 1e-8 * abs(ref.moment_A)
     coarse = tandem.solve(S, XI, M, lam, beta, g, blades=(1, 2), n_points=32, tol=1e-8)
     fine = tandem.solve(S, XI, M, lam, beta, g, blades=(1, 2), n_points=32, tol=1e-16)
     assert abs(fine.delta - ref.delta) < 1e-13
@@ -138,7 +138,7 @@ def test_a_longer_common_period_describes_the_same_rows():
         a = tandem.solve(S, XI, M, 1.0, 20.0, 0.5, blades=base, tangential_offset=0.13, n_points=16)
         b = tandem.solve(S, XI, M, 1.0, 20.0, 0.5, blades=double, tangential_offset=0.13, n_points=16)
         assert b.delta == pytest.approx(a.delta, rel=1e-10)
-        assert b.moment_BA == pytest.approx(a.moment_BA, rel=1e-10)
+        assert b.moment_B == pytest.approx(a.moment_B, rel=1e-10)
 
 
 def test_mirror_symmetry():
@@ -147,7 +147,7 @@ def test_mirror_symmetry():
     a = tandem.solve(S, XI, M, 1.0, 20.0, 0.5, blades=(1, 2), tangential_offset=0.13, n_points=16)
     b = tandem.solve(S, -XI, M, 1.0, -20.0, 0.5, blades=(1, 2), tangential_offset=-0.13, n_points=16)
     assert b.delta == pytest.approx(a.delta, rel=1e-12)
-    assert b.moment_BA == pytest.approx(a.moment_BA, rel=1e-12)
+    assert b.moment_B == pytest.approx(a.moment_B, rel=1e-12)
 
 
 @pytest.mark.parametrize("y0", [0.0, 0.13])
@@ -163,9 +163,9 @@ def test_clocking_by_a_pitch_of_row_b(y0):
     assert b.delta == pytest.approx(a.delta, rel=1e-11)
     even, odd = a.component_moments[1], a.component_moments[2]
     assert abs(odd) > 0.05 * abs(even)
-    assert b.moment_BA == pytest.approx(np.exp(1j * m * s_b) * (even - odd), rel=1e-11)
+    assert b.moment_B == pytest.approx(np.exp(1j * m * s_b) * (even - odd), rel=1e-11)
     assert c.delta == pytest.approx(a.delta, rel=1e-11)
-    assert c.moment_BA == pytest.approx(np.exp(1j * m * S) * a.moment_BA, rel=1e-11)
+    assert c.moment_B == pytest.approx(np.exp(1j * m * S) * a.moment_B, rel=1e-11)
 
 
 def test_delta_depends_on_clocking_between_whole_pitches():
@@ -190,7 +190,7 @@ def test_plunge_excitation_runs_and_differs_from_pitch():
     p = tandem.solve(S, XI, M, 1.0, 20.0, 0.5, excitation="plunge", n_points=16)
     t = tandem.solve(S, XI, M, 1.0, 20.0, 0.5, excitation="pitch", n_points=16)
     iso = FlatPlateCascade(S, XI, M, 1.0, 20.0, n_points=16).response("plunge").moment(0.5)
-    assert p.isolated_A == pytest.approx(iso, rel=1e-12)
+    assert p.isolated == pytest.approx(iso, rel=1e-12)
     assert abs(p.delta - t.delta) > 1e-3 * abs(t.delta)
 
 
@@ -199,6 +199,7 @@ def test_plunge_excitation_runs_and_differs_from_pitch():
     (dict(reduced_frequency=0.0), "reduced_frequency"), (dict(blades=(1, 0)), "blades"),
     (dict(blades=(1, 1.5)), "blades"), (dict(excitation="gust"), "excitation"),
     (dict(vortical="none"), "vortical"), (dict(stagger_deg=90.0), "stagger_deg"),
+    (dict(moving="C"), "moving"),
 ])
 def test_bad_input_names_the_parameter(kw, match):
     args = dict(space_chord=S, stagger_deg=XI, mach=M, reduced_frequency=1.0, ibpa_deg=20.0, gap=0.5)
@@ -223,7 +224,7 @@ def test_one_kept_mode_is_exactly_the_one_mode_model_with_decaying_waves(blades,
                              modes=modes, n_points=16)
             d_wave = cs.C[0, 0] - cs.C_isolated[0]
             assert abs(r.delta - d_wave) < 1e-12 * abs(d_wave)
-            assert abs(r.moment_BA - cs.C[1, 0]) < 1e-12 * abs(cs.C[1, 0])
+            assert abs(r.moment_B - cs.C[1, 0]) < 1e-12 * abs(cs.C[1, 0])
             assert abs(M**2 * r.upstream_wave - cs.leaving_upstream[0]) < 1e-14
 
 
@@ -241,3 +242,22 @@ def test_kept_modes_converge_to_the_full_solution(lam, beta):
         tandem.solve(S, XI, M, lam, beta, 0.25, modes=[0.123], n_points=16)
     with pytest.raises(ValueError, match="modes"):
         tandem.solve(S, XI, M, lam, beta, 0.25, modes=-1, n_points=16)
+
+
+@pytest.mark.parametrize("blades", [(1, 1), (1, 2)])
+def test_row_b_moving_one_mode_is_the_wave_model_column_j_1(blades):
+    # Row B vibrates (IBPA of row B, m = beta_B / s_B); truncated to that one mode
+    # the direct solution is couple(system, 1, ...) with decaying waves.
+    lam, beta_b = 1.0, 10.0
+    for g in (0.25, 1.0):
+        sys_ = tandem.tandem_system(S, XI, M, g, blades=blades)
+        cs = couple(sys_, 1, lam, ibpa_deg=beta_b, include_decaying=True, tangential_offsets=[0.0, 0.2],
+                    n_points=16)
+        r = tandem.solve(S, XI, M, lam, beta_b, g, blades=blades, tangential_offset=0.2, modes=0,
+                         moving="B", n_points=16)
+        assert r.isolated == pytest.approx(cs.C_isolated[1], rel=1e-12)
+        assert abs(r.delta - (cs.C[1, 1] - cs.C_isolated[1])) < 1e-12 * abs(r.delta)
+        assert abs(r.moment_A - cs.C[0, 1]) < 1e-12 * abs(cs.C[0, 1])
+        full = tandem.solve(S, XI, M, lam, beta_b, g, blades=blades, tangential_offset=0.2,
+                            moving="B", n_points=16)
+        assert abs(full.delta - r.delta) > 1e-3 * abs(full.delta)
