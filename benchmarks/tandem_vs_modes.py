@@ -15,9 +15,9 @@ of :func:`rowcouple.tandem.solve` (the reference) beside
   rounding (for K = 0 it is ``couple(..., include_decaying=True)``, tested);
 * when ``couple`` accepts ``modes=``: the coupled-mode model for K = 0..K_max
   (with decaying waves), its relative error against the reference ("ref") and
-  against the truncated direct solution with the same K ("trunc"; near rounding
-  if the coupled-mode lattice at order K is |p| <= K; otherwise the two lattices
-  differ and only "ref" is comparable).
+  against the direct solution truncated to the same kept tangential wavenumbers
+  ("trunc", read from ``wave_kinematics.m`` of the coupled solution when it has
+  one, else |p| <= K): the two must agree to rounding.
 
 Relative errors are |Delta C_model - Delta C_direct| / |Delta C_direct|.
 """
@@ -46,6 +46,12 @@ OFFSET = 0.0  # tangential position of row B's reference leading edge [c]
 
 def _delta(cs):
     return cs.C[0, 0] - cs.C_isolated[0]
+
+
+def _kept_wavenumbers(cs, k):
+    """The tangential wavenumbers the coupled-mode solution kept, if it says; else K."""
+    m = getattr(getattr(cs, "wave_kinematics", None), "m", None)
+    return k if m is None else np.unique(np.ravel(m))
 
 
 def main(k_max=8):
@@ -88,10 +94,12 @@ def main(k_max=8):
                     system = tandem.tandem_system(SPACE_CHORD, STAGGER, MACH, g, blades=blades)
                     row = f"{g:5.2f}"
                     for k in range(k_max + 1):
-                        dk = _delta(couple(system, 0, lam, ibpa_deg=beta, modes=k, include_decaying=True,
-                                           tangential_offsets=[0.0, OFFSET]))
+                        kept = _kept_wavenumbers(cs_k := couple(system, 0, lam, ibpa_deg=beta, modes=k,
+                                                                include_decaying=True,
+                                                                tangential_offsets=[0.0, OFFSET]), k)
+                        dk = _delta(cs_k)
                         tr = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
-                                          tangential_offset=OFFSET, modes=k).delta
+                                          tangential_offset=OFFSET, modes=kept).delta
                         row += f" K={k}: {abs(dk - ref.delta) / abs(ref.delta):.1e}/{abs(dk - tr) / abs(tr):.1e}"
                     print(row)
     if not has_modes:
