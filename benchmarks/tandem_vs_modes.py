@@ -13,6 +13,8 @@ of :func:`rowcouple.tandem.solve` (the reference) beside
   m + 2 pi p / s_A, |p| <= K (``modes=K``): what a coupled-mode model that
   carries exactly those modes, with their decaying waves, must reproduce to
   rounding (for K = 0 it is ``couple(..., include_decaying=True)``, tested);
+* the same truncation of the acoustic modes only, the convected ones complete
+  in closed form (``vortical="all"``): exponential convergence in K;
 * when ``couple`` accepts ``modes=``: the coupled-mode model for K = 0..K_max
   (with decaying waves), its relative error against the reference ("ref") and
   against the direct solution truncated to the same kept tangential wavenumbers
@@ -85,6 +87,14 @@ def main(k_max=8):
                 errs = [abs(tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
                                          tangential_offset=OFFSET, modes=k).delta - ref.delta)
                         / abs(ref.delta) for k in TRUNCATIONS]
+                print(f"{g:5.2f}" + "".join(f" {e:8.1e}" for e in errs))
+            print(f"{'':5} the same with the convected modes complete (vortical='all'):")
+            for g in GAPS:
+                ref = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
+                                   tangential_offset=OFFSET)
+                errs = [abs(tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
+                                         tangential_offset=OFFSET, modes=k, vortical="all").delta
+                            - ref.delta) / abs(ref.delta) for k in TRUNCATIONS]
                 print(f"{g:5.2f}" + "".join(f" {e:8.1e}" for e in errs))
             if has_modes:
                 print(f"{'':5} coupled-mode model couple(modes=K, include_decaying=True): ref / trunc")

@@ -149,7 +149,10 @@ and the convected ones, which do not decay at all; the latter converge only
 algebraically in the number of kept modes (:math:`V_p \sim 1/p^2`), which is
 why the reference sums them in closed form. ``vortical="mode0"`` keeps every
 acoustic mode but only the p = 0 convected one: at large gaps that, and not
-the full solution, tends to the one-mode model. See ``tests/test_tandem.py``.
+the full solution, tends to the one-mode model. ``vortical="all"`` with
+``modes=K`` keeps the convected modes complete and truncates only the acoustic
+ones: that converges exponentially in K (a wave model could add the convected
+remainder in closed form the same way). See ``tests/test_tandem.py``.
 """
 
 from __future__ import annotations
@@ -406,7 +409,7 @@ def _blades(blades):
 
 def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, blades=(1, 1),
           tangential_offset=0.0, elastic_axis=0.5, excitation="pitch", n_points=None,
-          vortical="all", modes=None, moving="A", tol=1e-14) -> TandemSolution:
+          vortical="modes", modes=None, moving="A", tol=1e-14) -> TandemSolution:
     r"""Direct simultaneous solution of two stationary rows (module docstring).
 
     Parameters
@@ -436,8 +439,10 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     n_points : int, optional
         Collocation points per row (default :func:`~rowcouple.cascade.default_points`).
     vortical : str
-        ``"all"`` (the physics) or ``"mode0"`` (keep only the p = 0 convected
-        term between the rows, as the one-mode model does: a diagnostic).
+        Convected terms of the cross-kernel: ``"modes"`` (default) the modes kept
+        by ``modes`` (all of them, in closed form, when ``modes=None``);
+        ``"all"`` every mode in closed form whatever ``modes`` keeps of the
+        acoustic ones; ``"mode0"`` only p = 0, as the one-mode model (diagnostics).
     modes : None, int or array of float
         Tangential modes kept in the cross-kernels (acoustic and convected), the
         self-kernels staying complete: ``None`` keeps all (the reference);
@@ -478,8 +483,8 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     ea = _checks.finite("elastic_axis", elastic_axis)
     if excitation not in ("pitch", "plunge"):
         raise ValueError(f"excitation must be 'pitch' or 'plunge', got {excitation!r}")
-    if vortical not in ("all", "mode0"):
-        raise ValueError(f"vortical must be 'all' or 'mode0', got {vortical!r}")
+    if vortical not in ("modes", "all", "mode0"):
+        raise ValueError(f"vortical must be 'modes', 'all' or 'mode0', got {vortical!r}")
     if moving not in ("A", "B"):
         raise ValueError(f"moving must be 'A' or 'B', got {moving!r}")
     n_a, n_b = _blades(blades)
@@ -535,8 +540,12 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
                 T, ls = loading_transform(np.array([-lam]), N)
                 eta = dy0 - dx0 * math.tan(xi)
                 s_sub = S / lcm
-                conv = kept if vortical == "all" else np.array([0]) if kept is None \
-                    else np.intersect1d(kept, [0])
+                if vortical == "modes":
+                    conv = kept
+                elif vortical == "all":
+                    conv = None
+                else:
+                    conv = np.array([0]) if kept is None else np.intersect1d(kept, [0])
                 if conv is None:
                     vs = pre * s_sub * vortical_sum(eta, s_sub, base * s_sub, lam, xi_deg)
                 else:

@@ -261,3 +261,19 @@ def test_row_b_moving_one_mode_is_the_wave_model_column_j_1(blades):
         full = tandem.solve(S, XI, M, lam, beta_b, g, blades=blades, tangential_offset=0.2,
                             moving="B", n_points=16)
         assert abs(full.delta - r.delta) > 1e-3 * abs(full.delta)
+
+
+@pytest.mark.parametrize("blades", [(1, 1), (1, 2)])
+def test_with_the_convected_modes_complete_the_acoustic_truncation_converges_exponentially(blades):
+    # vortical="all": convected terms in closed form, acoustic ones only |p| <= K. The
+    # slow convergence of the plain truncation is then gone: measured (lambda = 1,
+    # beta = 20 deg, s_B = s_A) at g = 0.25: 1.3, 0.17, 2.0e-2, 2.5e-3, 3.0e-4, 2.6e-6,
+    # 8.9e-8 for K = 0, 1, 2, 3, 4, 6, 8; at g = 1: 1.6e-2, 3.4e-6, 9.7e-9, 1.3e-11.
+    lam, beta = CASES[0]
+    for g, K, bound in ((0.25, 6, 1e-5), (0.5, 4, 1e-6), (1.0, 3, 1e-9)):
+        ref = tandem.solve(S, XI, M, lam, beta, g, blades=blades, n_points=16)
+        errs = [abs(tandem.solve(S, XI, M, lam, beta, g, blades=blades, n_points=16, modes=k,
+                                 vortical="all").delta - ref.delta) / abs(ref.delta)
+                for k in range(1, K + 1)]
+        assert errs[-1] < bound
+        assert all(b < a for a, b in zip(errs, errs[1:]))
