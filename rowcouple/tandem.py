@@ -511,11 +511,11 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     G = np.zeros((nc * N, nc * N), complex)
     rhs = np.zeros(nc * N, complex)
     n_modes = {}
-    for u, (row_u, j_u, base_u, s_u, n_u, cas_u) in enumerate(comps):
+    for u, (row_u, j_u, _, _, n_u, cas_u) in enumerate(comps):
         if row_u == moving and j_u == 0:
             u0 = u
             rhs[u * N:(u + 1) * N] = cas_u.solve_upwash(cas_u.upwash(excitation, axis=ea))
-        for v, (row_v, j_v, base_v, s_v, n_v, cas_v) in enumerate(comps):
+        for v, (row_v, j_v, _, s_v, n_v, _) in enumerate(comps):
             if row_u == row_v:
                 continue
             # shared modes p = j_u (mod n_u) = j_v (mod n_v): p = p0 + lcm q
