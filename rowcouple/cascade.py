@@ -85,6 +85,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from collections import OrderedDict
 from functools import lru_cache
 
 import numpy as np
@@ -252,6 +253,56 @@ def _ssqrt(a):
     return out
 
 
+@lru_cache(maxsize=256)
+def _asymptotic_series(lam, M, xi, side, sigma):
+    """Series in u = 1/m of A(u) and kappa(u) = K/m for m -> sigma*inf (read-only;
+    they depend on lambda, M and the stagger only, not on the IBPA or the spacing)."""
+    cs, sn = np.cos(xi), np.sin(xi)
+    mx, my = M * cs, M * sn
+    n = _TAIL_ORDER + 2
+    u = np.zeros(n, complex)
+    u[1] = 1.0
+    one = np.zeros(n, complex)
+    one[0] = 1.0
+    # Q^2 = (1 - M^2) - 2 lam M my u - lam^2 M^2 u^2
+    q2 = np.zeros(n, complex)
+    q2[0], q2[1], q2[2] = 1 - M * M, -2 * lam * M * my, -(lam * M) ** 2
+    Q = _ssqrt(q2)
+    sgn = 1.0 if side == "down" else -1.0
+    kq = (mx * (my * one + lam * M * u) + sgn * 1j * sigma * Q) / (1 - mx * mx)  # k/m
+    kappa = cs * kq + sn * one
+    ell = -sn * kq + cs * one
+    om = lam * u + kappa
+    rs = -1j * sigma * Q
+    A = _smul(_smul(ell, ell), _sinv(2.0 * _smul(rs, om)))
+    A.setflags(write=False)
+    kappa.setflags(write=False)
+    return A, kappa
+
+
+@lru_cache(maxsize=256)
+def _tail_products(lam, M, xi, side, sigma):
+    """A(u) E(u; d) as a table AE[k, q] (u^k d^q), E = exp(i d sum_{k>=1} kappa_{k+1} u^k),
+    and kappa(u); independent of the IBPA and the spacing (read-only)."""
+    P = _TAIL_ORDER
+    A, kap = _asymptotic_series(lam, M, xi, side, sigma)
+    # E(u; d) = exp(i d S(u)), S(u) = sum_{k>=1} kap[k+1] u^k; table E[k, q] (u^k d^q)
+    S = np.zeros(P + 1, complex)
+    S[1:] = kap[2:P + 2]
+    E = np.zeros((P + 1, P + 1), complex)
+    Sj = np.zeros(P + 1, complex)
+    Sj[0] = 1.0
+    fact = 1.0
+    for q in range(P + 1):
+        if q > 0:
+            Sj = _smul(Sj, S)
+            fact *= q
+        E[:, q] = (1j**q / fact) * Sj
+    AE = np.column_stack([np.convolve(A[:P + 1], E[:, q])[:P + 1] for q in range(P + 1)])
+    AE.setflags(write=False)
+    return AE, kap
+
+
 @dataclass(frozen=True)
 class OutgoingWave:
     """One outgoing wave of a cascade response.
@@ -398,7 +449,7 @@ class FlatPlateCascade:
     """
 
     def __init__(self, space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
-                 n_points=None, n_modes=None):
+                 n_points=None, n_modes=None, kernel="product", *, _defer_build=False):
         self.space_chord = _checks.positive("space_chord", space_chord)
         self.stagger_deg = _checks.in_open_interval("stagger_deg", stagger_deg, -90.0, 90.0)
         self.mach = _checks.mach("mach", mach)
@@ -413,9 +464,29 @@ class FlatPlateCascade:
             s, lam, M = self.space_chord, self.reduced_frequency, self.mach
             n_modes = 8 + int(np.ceil(4.0 * lam * s * (1 + M) / (2 * np.pi * (1 - M * M))))
         self.n_modes = _whole("n_modes", n_modes, 0)
+        self.kernel_method = _kernel_method(kernel)
         self._check_resonance()
         self._setup_modes()
-        self._build()
+        if not _defer_build:
+            _build_many([self])
+
+    @classmethod
+    def batch(cls, space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
+              n_points=None, n_modes=None, kernel="product"):
+        """One cascade per IBPA of ``ibpa_deg`` (array, [deg]), built in one batched pass.
+
+        Same geometry, Mach number, reduced frequency and resolution for all; with the
+        product kernel the tail sums (which do not depend on the IBPA) are evaluated
+        once and the influence matrices are formed and factorised together. Returns a
+        list, one :class:`FlatPlateCascade` per IBPA, equal to building them one by one.
+        """
+        ibpas = np.atleast_1d(np.asarray(ibpa_deg, dtype=float))
+        if ibpas.ndim != 1:
+            raise ValueError(f"ibpa_deg must be a scalar or a 1-D array, got shape {ibpas.shape}")
+        out = [cls(space_chord, stagger_deg, mach, reduced_frequency, float(b), n_points=n_points,
+                   n_modes=n_modes, kernel=kernel, _defer_build=True) for b in ibpas]
+        _build_many(out)
+        return out
 
     # ------------------------------------------------------------------
     def _check_resonance(self):
@@ -476,26 +547,7 @@ class FlatPlateCascade:
 
     def _asymptotic(self, side, sigma):
         """Series in u = 1/m of A(u) and kappa(u) = K/m for m -> sigma*inf."""
-        lam, M, xi = self.reduced_frequency, self.mach, self.stagger
-        cs, sn = np.cos(xi), np.sin(xi)
-        mx, my = M * cs, M * sn
-        n = _TAIL_ORDER + 2
-        u = np.zeros(n, complex)
-        u[1] = 1.0
-        one = np.zeros(n, complex)
-        one[0] = 1.0
-        # Q^2 = (1 - M^2) - 2 lam M my u - lam^2 M^2 u^2
-        q2 = np.zeros(n, complex)
-        q2[0], q2[1], q2[2] = 1 - M * M, -2 * lam * M * my, -(lam * M) ** 2
-        Q = _ssqrt(q2)
-        sgn = 1.0 if side == "down" else -1.0
-        kq = (mx * (my * one + lam * M * u) + sgn * 1j * sigma * Q) / (1 - mx * mx)  # k/m
-        kappa = cs * kq + sn * one
-        ell = -sn * kq + cs * one
-        om = lam * u + kappa
-        rs = -1j * sigma * Q
-        A = _smul(_smul(ell, ell), _sinv(2.0 * _smul(rs, om)))
-        return A, kappa
+        return _asymptotic_series(self.reduced_frequency, self.mach, self.stagger, side, sigma)
 
     def _setup_modes(self):
         s, beta = self.space_chord, self.beta
@@ -551,23 +603,16 @@ class FlatPlateCascade:
         cache[side] = tab
         return tab
 
+    def _tail_coefficients(self, side, sigma):
+        cache = self.__dict__.setdefault("_tail_c", {})
+        if (side, sigma) not in cache:
+            cache[side, sigma] = self._tail_series(side, sigma)[0]
+        return cache[side, sigma]
+
     def _tail_series(self, side, sigma):
         """Coefficients C[p, q] of the term ~ exp(i(kappa0 m + kappa1) d) sum C[p,q] d^q n^-p."""
         P = _TAIL_ORDER
-        A, kap = self._asymptotic(side, sigma)
-        # E(u; d) = exp(i d S(u)), S(u) = sum_{k>=1} kap[k+1] u^k; table E[k, q] (u^k d^q)
-        S = np.zeros(P + 1, complex)
-        S[1:] = kap[2:P + 2]
-        E = np.zeros((P + 1, P + 1), complex)
-        Sj = np.zeros(P + 1, complex)
-        Sj[0] = 1.0
-        fact = 1.0
-        for q in range(P + 1):
-            if q > 0:
-                Sj = _smul(Sj, S)
-                fact *= q
-            E[:, q] = (1j**q / fact) * Sj
-        AE = np.column_stack([np.convolve(A[:P + 1], E[:, q])[:P + 1] for q in range(P + 1)])
+        AE, kap = _tail_products(self.reduced_frequency, self.mach, self.stagger, side, sigma)
         h = sigma * self.space_chord / (2 * np.pi)
         b = sigma * self.beta / (2 * np.pi)
         C = np.zeros((P + 1, P + 1), complex)
@@ -612,8 +657,9 @@ class FlatPlateCascade:
 
     # ------------------------------------------------------------------
     def _build(self):
+        """Reference kernel: the graded Gauss-Legendre quadrature (module docstring)."""
         N = self.n_points
-        theta, t, wq, side_down = _quadrature(N)
+        theta, t, wq, side_down = _quadrature(N, getattr(self, "_reference_nodes", None))
         z_i = 0.5 * (1 - np.cos(theta))
         # z_i - z0 = (cos t - cos theta)/2, formed without cancellation
         delta = np.sin(0.5 * (theta[:, None] + t)) * np.sin(0.5 * (theta[:, None] - t))
@@ -710,10 +756,12 @@ class FlatPlateCascade:
 
 
 @lru_cache(maxsize=32)
-def _quadrature(N):
-    """Collocation angles and graded Gauss-Legendre nodes on both sides of each."""
+def _quadrature(N, Q=None):
+    """Collocation angles and graded Gauss-Legendre nodes on both sides of each
+    (``Q`` per side, default ``max(40, N // 2 + 24)``: the reference kernel's rule)."""
     theta = (2 * np.arange(1, N + 1) - 1) * np.pi / (2 * N)
-    Q = max(40, N // 2 + 24)  # measured: < 1e-8 change against Q = 120 (tests)
+    if Q is None:
+        Q = max(40, N // 2 + 24)  # measured: < 1e-8 change against Q = 120 (tests)
     v, wv = np.polynomial.legendre.leggauss(Q)
     v = 0.5 * (v + 1)
     wv = 0.5 * wv
@@ -730,3 +778,222 @@ def _quadrature(N):
     for a in (theta, t, w, side_down):
         a.setflags(write=False)
     return theta, t, w, side_down
+
+
+# --------------------------------------------------------------------------
+# Product-integration kernel (the default; see the module docstring)
+# --------------------------------------------------------------------------
+
+_KERNELS = ("product", "reference")
+#: Chebyshev sizes tried per side, smallest first, until the coefficients have decayed.
+_CHEB_SIZES = (32, 48, 64, 96, 128, 192, 256, 384)
+_CHEB_TOL = 1e-14  # last coefficients of R and g, relative to their largest value
+#: Largest ratio max|g log|Delta|| / max|K - P/Delta| accepted by the product kernel.
+_SPLIT_COND_MAX = 1e4
+#: Size limit of the per-(N, Q) tensor cache (least recently used entries go first).
+TENSOR_CACHE_BYTES = 256 * 2**20
+_TENSORS: "OrderedDict[tuple[int, int], np.ndarray]" = OrderedDict()
+
+
+def _kernel_method(kernel):
+    if kernel not in _KERNELS:
+        raise ValueError(f"kernel must be one of {_KERNELS}, got {kernel!r}")
+    return kernel
+
+
+def _build_many(cascades):
+    """Build the influence matrices of cascades that share geometry, M, lambda, N and R."""
+    for c in cascades:
+        if c.kernel_method == "reference":
+            c.kernel_used = "reference"
+            c._build()
+    prod = [c for c in cascades if c.kernel_method == "product"]
+    if prod:
+        _build_product(prod)
+
+
+@lru_cache(maxsize=None)
+def _cheb(Q):
+    """First-kind Chebyshev nodes of |Delta| on (0, 1), barycentric weights, values -> coefficients."""
+    ang = (2 * np.arange(Q) + 1) * np.pi / (2 * Q)
+    d = np.cos(0.5 * ang) ** 2          # (1 + cos ang)/2 without cancellation near 0
+    bw = (-1.0) ** np.arange(Q) * np.sin(ang)
+    v2c = (2.0 / Q) * np.cos(np.outer(np.arange(Q), ang))
+    v2c[0] *= 0.5
+    for a in (d, bw, v2c):
+        a.setflags(write=False)
+    return d, bw, v2c
+
+
+@lru_cache(maxsize=None)
+def _log_gauss(Q):
+    """Gauss-Legendre nodes v, weights w on [0, 1], and product weights for the weight log v.
+
+    ``sum(wlog * f(v))`` is ``int_0^1 f(v) log v dv`` exactly for polynomials f of
+    degree < Q: f is expanded in shifted Legendre polynomials (exact by the Gauss
+    rule) and each is integrated against log v in closed form,
+    ``int_0^1 P_k(2v - 1) log v dv = -1`` (k = 0), ``(-1)^(k+1)/(k(k+1))`` (k >= 1).
+    """
+    v, w = np.polynomial.legendre.leggauss(Q)
+    v, w = 0.5 * (v + 1.0), 0.5 * w
+    P = np.empty((Q, Q))
+    P[0] = 1.0
+    if Q > 1:
+        P[1] = 2 * v - 1
+    for k in range(1, Q - 1):
+        P[k + 1] = ((2 * k + 1) * (2 * v - 1) * P[k] - k * P[k - 1]) / (k + 1)
+    k = np.arange(Q)
+    mu = np.where(k == 0, -1.0, (-1.0) ** (k + 1) / np.maximum(k * (k + 1), 1))
+    wlog = w * (((2 * k + 1) * mu) @ P)
+    return v, w, wlog
+
+
+def _tensor_nodes(N, Q):
+    """Gauss nodes per side and collocation point for the tensor integrals (measured: the
+    tensors change by < 1e-14 of their largest entry against 1.5 times as many)."""
+    return int(0.75 * (N + Q)) + 24
+
+
+def _product_tensor(N, Q):
+    r"""W with ``mat = W @ [R_down, g_down, R_up, g_up]`` (the kernel's smooth and log parts
+    at the Chebyshev nodes of each side), shape (N*N, 4Q), real; cached per (N, Q).
+
+    Entry (i, n; q) of each block: :math:`\int_{\rm side} \ell_q(|\Delta_i(t)|)
+    [1 \text{ or } \log|\Delta_i(t)|]\, b_n(t)\,dt`, :math:`\ell_q` the Lagrange
+    polynomial of Chebyshev node q, :math:`b_n = \cos nt\,(1+\cos t)/2`.
+    """
+    key = (N, Q)
+    W = _TENSORS.get(key)
+    if W is not None:
+        _TENSORS.move_to_end(key)
+        return W
+    theta = (2 * np.arange(1, N + 1) - 1) * np.pi / (2 * N)
+    th = theta[:, None]
+    v, w, wlog = _log_gauss(_tensor_nodes(N, Q))
+    d, bw, _ = _cheb(Q)
+    n = np.arange(N)
+    blocks = []
+    for down in (True, False):
+        L = th if down else np.pi - th                   # side length in t, (N, 1)
+        t = th - L * v if down else th + L * v           # v = 0 at the collocation point
+        a = np.abs(np.sin(0.5 * (th + t)) * np.sin(0.5 * (th - t)))   # |Delta|
+        # log|Delta| = log(L v) + log(|Delta| / (L v)); the second is smooth in v
+        w_plain = L * w
+        w_log = L * (w * (np.log(L) + np.log(a / (L * v))) + wlog)
+        diff = a[..., None] - d
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r = bw / diff
+            lag = r / r.sum(axis=-1, keepdims=True)
+        hit = diff == 0.0
+        if np.any(hit):  # a node of the rule on a Chebyshev node: the Lagrange row is one-hot
+            rows = hit.any(axis=-1)
+            lag[rows] = hit[rows].astype(float)
+        basis = np.cos(t[..., None] * n) * (0.5 * (1.0 + np.cos(t)))[..., None]   # (N, Qt, N)
+        both = np.concatenate([lag * w_plain[..., None], lag * w_log[..., None]], axis=-1)
+        blocks.append(np.matmul(basis.transpose(0, 2, 1), both))                  # (N, N, 2Q)
+    W = np.ascontiguousarray(np.concatenate(blocks, axis=-1).reshape(N * N, 4 * Q))
+    W.setflags(write=False)
+    _TENSORS[key] = W
+    while sum(x.nbytes for x in _TENSORS.values()) > TENSOR_CACHE_BYTES and len(_TENSORS) > 1:
+        _TENSORS.popitem(last=False)
+    return W
+
+
+@lru_cache(maxsize=64)
+def _cauchy_matrix(N):
+    """pi (sin n th + (sin (n+1) th + sin |n-1| th)/2) / sin th: the exact principal value
+    of int (1 + cos t) cos nt / (cos t - cos th) dt, and the collocation points z_i."""
+    theta = (2 * np.arange(1, N + 1) - 1) * np.pi / (2 * N)
+    th = theta[:, None]
+    n = np.arange(N)
+    cau = np.sin(n * th) + 0.5 * np.sin((n + 1) * th) + 0.5 * np.sin(np.abs(n - 1) * th)
+    out = np.pi * cau / np.sin(th)
+    z = 0.5 * (1 - np.cos(theta))
+    out.setflags(write=False)
+    z.setflags(write=False)
+    return out, z
+
+
+def _product_values(cascades, Q):
+    """[R_down, g_down, R_up, g_up] at the Chebyshev nodes for each cascade, (nb, 4Q), and
+    whether their Chebyshev coefficients have decayed to :data:`_CHEB_TOL`.
+
+    The kernel of one side is ``P/Delta + g(Delta) log|Delta| + R(Delta)``. The tail sums
+    are evaluated once for all the cascades (they do not depend on the IBPA).
+    """
+    c0 = cascades[0]
+    s, lam, Rm = c0.space_chord, c0.reduced_frequency, c0.n_modes
+    Pt = _TAIL_ORDER
+    d, _, v2c = _cheb(Q)
+    nb = len(cascades)
+    betas = np.array([c.beta for c in cascades])
+    orders = np.arange(Pt + 1)[:, None]
+    fact = scipy.special.factorial(np.arange(Pt))[:, None]
+    kern, g = np.zeros((2, nb, Q), complex), np.zeros((2, nb, Q), complex)
+    mus, logs, parts = [], [], []
+    for si, (side, sgn) in enumerate((("down", 1.0), ("up", -1.0))):
+        D = sgn * d
+        K = np.array([c._modes[side]["K"] for c in cascades])
+        A = np.array([c._modes[side]["A"] for c in cascades])
+        kern[si] = np.einsum("bqr,br->bq", np.exp(1j * D[None, :, None] * K[:, None, :]), A)
+        Dq = D[None, :] ** orders
+        for sigma in (1.0, -1.0):
+            kap = _tail_products(lam, c0.mach, c0.stagger, side, sigma)[1]
+            C = np.array([c._tail_coefficients(side, sigma) for c in cascades])  # (nb, P+1, P+1)
+            mu = sigma * 2j * np.pi * kap[0] * D / s
+            pre = np.exp(1j * (kap[0] * betas[:, None] / s + kap[1]) * D[None, :])
+            w = C @ Dq                                                          # (nb, P+1, Q)
+            mus.append(mu)
+            logs.append(np.log((np.abs(pre) * np.abs(w).sum(axis=1)).max(axis=0) + 1e-300))
+            parts.append((si, pre, w))
+            # log|Delta| coefficient of Li_p(e^mu), p >= 1: -mu^(p-1)/(p-1)!
+            g[si] -= pre * np.sum(w[:, 1:, :] * (mu[None, :] ** orders[:-1] / fact)[None], axis=1)
+    T = _tail_sums(np.concatenate(mus), Rm, Pt, np.concatenate(logs))
+    for k, (si, pre, w) in enumerate(parts):
+        kern[si] += pre * np.sum(w * T[None, :, k * Q:(k + 1) * Q], axis=1)
+    kern /= s
+    g /= s
+    nu = np.array([c._nu for c in cascades])
+    kern[0] += nu[:, None] * np.exp(-1j * lam * d)[None, :]
+    Pc = np.array([c._P for c in cascades])[:, None]
+    logd = np.log(d)
+    R_down = kern[0] - Pc / d - g[0] * logd
+    R_up = kern[1] + Pc / d - g[1] * logd
+    V = np.concatenate([R_down, g[0], R_up, g[1]], axis=1)
+    coef = np.abs(V.reshape(nb * 4, Q) @ v2c.T)
+    scale = np.maximum(coef.max(axis=1).reshape(nb, 4).max(axis=1), 1e-300).repeat(4)
+    decay = float((coef[:, -3:].max(axis=1) / scale).max())
+    # conditioning of the split: how much larger the log part is than the kernel itself
+    glog = max(np.abs(g[0] * logd).max(), np.abs(g[1] * logd).max())
+    size = max(np.abs(R_down + g[0] * logd).max(), np.abs(R_up + g[1] * logd).max(), 1e-300)
+    return V, decay, float(glog / size)
+
+
+def _build_product(cascades):
+    """Product-integration build; falls back to the reference kernel where the split
+    K = P/Delta + g log|Delta| + R is ill-conditioned (see the module docstring)."""
+    N = cascades[0].n_points
+    Q = _CHEB_SIZES[1]
+    V, decay, cond = _product_values(cascades, Q)
+    if cond > _SPLIT_COND_MAX:
+        for c in cascades:
+            c.kernel_used = "reference"
+            c._build()
+        return
+    if decay > _CHEB_TOL:
+        # geometric decay of the coefficients: predict the size that reaches the tolerance
+        need = Q * np.log(_CHEB_TOL) / np.log(min(decay, 0.5)) if decay > 0 else Q
+        for Q in (q for q in _CHEB_SIZES if q > Q and q >= 0.9 * need):
+            V, decay, cond = _product_values(cascades, Q)
+            if decay <= _CHEB_TOL or Q == _CHEB_SIZES[-1]:
+                break
+    W = _product_tensor(N, Q)
+    nb = len(cascades)
+    M = W @ np.concatenate([V.real.T, V.imag.T], axis=1)      # (N*N, 2 nb)
+    mats = (M[:, :nb] + 1j * M[:, nb:]).T.reshape(nb, N, N)
+    cau, z = _cauchy_matrix(N)
+    for c, m in zip(cascades, mats):
+        c._z = z
+        c._cheb_nodes = Q
+        c.kernel_used = "product"
+        c._lu = scipy.linalg.lu_factor(m + c._P * cau)
