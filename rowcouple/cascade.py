@@ -280,6 +280,23 @@ def _asymptotic_series(lam, M, xi, side, sigma):
     return A, kappa
 
 
+def _tail_mix(P, h, b):
+    """Matrix Mx (P x (P+1)) with C[1:] = Mx @ AE: Mx[p-1, k] = h^k (-b)^(p-k) binom(p-1, p-k)."""
+    k, jj, binom, valid = _tail_mix_static(P)
+    return np.where(valid, binom * h ** k * (-b) ** jj, 0.0)
+
+
+@lru_cache(maxsize=None)
+def _tail_mix_static(P):
+    p = np.arange(1, P + 1)[:, None]
+    k = np.arange(P + 1)[None, :]
+    j = p - k
+    valid = (k >= 1) & (j >= 0)
+    jj = np.where(valid, j, 0)
+    binom = scipy.special.comb(np.where(valid, p - 1, 0), jj)
+    return k, jj, binom, valid
+
+
 @lru_cache(maxsize=256)
 def _tail_products(lam, M, xi, side, sigma):
     """A(u) E(u; d) as a table AE[k, q] (u^k d^q), E = exp(i d sum_{k>=1} kappa_{k+1} u^k),
@@ -301,6 +318,17 @@ def _tail_products(lam, M, xi, side, sigma):
     AE = np.column_stack([np.convolve(A[:P + 1], E[:, q])[:P + 1] for q in range(P + 1)])
     AE.setflags(write=False)
     return AE, kap
+
+
+def _mode_dict(m, d):
+    """The public dict of :meth:`FlatPlateCascade.mode` from one-element mode arrays."""
+    return {
+        "m": float(m),
+        "rs": complex(d["rs"][0]),
+        "cut_on": bool(d["cut_on"][0]),
+        "down": {k: complex(v[0]) for k, v in d["down"].items()},
+        "up": {k: complex(v[0]) for k, v in d["up"].items()},
+    }
 
 
 @dataclass(frozen=True)
@@ -536,14 +564,11 @@ class FlatPlateCascade:
     def mode(self, r: int) -> dict:
         """Wavenumbers and branch of mode r (see module conventions)."""
         m = (self.beta + 2 * np.pi * r) / self.space_chord
-        d = self._mode_arrays(np.array([m]))
-        return {
-            "m": float(m),
-            "rs": complex(d["rs"][0]),
-            "cut_on": bool(d["cut_on"][0]),
-            "down": {k: complex(v[0]) for k, v in d["down"].items()},
-            "up": {k: complex(v[0]) for k, v in d["up"].items()},
-        }
+        cache = self.__dict__.setdefault("_mode_cache", {})
+        d = cache.get(m)
+        if d is None:
+            d = cache[m] = self._mode_arrays(np.array([m]))
+        return _mode_dict(m, d)
 
     def _asymptotic(self, side, sigma):
         """Series in u = 1/m of A(u) and kappa(u) = K/m for m -> sigma*inf."""
@@ -554,6 +579,11 @@ class FlatPlateCascade:
         R = self.n_modes
         r = np.arange(-R, R + 1)
         self._modes = self._mode_arrays((beta + 2 * np.pi * r) / s)
+        md = self._modes  # mode(0) served from the same arrays (index R)
+        self._mode_cache = {beta / s: {
+            "m": md["m"][R:R + 1], "rs": md["rs"][R:R + 1], "cut_on": md["cut_on"][R:R + 1],
+            "down": {k: v[R:R + 1] for k, v in md["down"].items()},
+            "up": {k: v[R:R + 1] for k, v in md["up"].items()}}}
         lam, xi = self.reduced_frequency, self.stagger
         a = lam * s * np.cos(xi)
         b = lam * s * np.sin(xi) + beta
@@ -617,10 +647,8 @@ class FlatPlateCascade:
         b = sigma * self.beta / (2 * np.pi)
         C = np.zeros((P + 1, P + 1), complex)
         C[0] = AE[0]
-        for p in range(1, P + 1):
-            for k in range(1, p + 1):
-                j = p - k
-                C[p] += AE[k] * h**k * (-1) ** j * math.comb(k + j - 1, j) * b**j
+        # C[p] = sum_{k=1..p} AE[k] h^k (-b)^(p-k) binom(p-1, p-k)
+        C[1:] = _tail_mix(P, h, b) @ AE
         return C, kap
 
     def _kernel_side(self, d, side):
@@ -785,6 +813,7 @@ def _quadrature(N, Q=None):
 # --------------------------------------------------------------------------
 
 _KERNELS = ("product", "reference")
+_FACTORIALS = np.array([float(math.factorial(k)) for k in range(_TAIL_ORDER + 1)])
 #: Chebyshev sizes tried per side, smallest first, until the coefficients have decayed.
 _CHEB_SIZES = (32, 48, 64, 96, 128, 192, 256, 384)
 _CHEB_TOL = 1e-14  # last coefficients of R and g, relative to their largest value
@@ -849,9 +878,14 @@ def _log_gauss(Q):
 
 
 def _tensor_nodes(N, Q):
-    """Gauss nodes per side and collocation point for the tensor integrals (measured: the
-    tensors change by < 1e-14 of their largest entry against 1.5 times as many)."""
-    return int(0.75 * (N + Q)) + 24
+    """Gauss nodes per side and collocation point for the tensor integrals.
+
+    The tables change by < 1e-13 of their largest entry against 1.5 times as many
+    (``tests/test_cascade_product.py``). The tensors themselves converge more slowly in
+    their highest-degree Lagrange components, which the kernel's smooth part does not
+    excite (its Chebyshev coefficients have decayed there).
+    """
+    return N + Q + 24
 
 
 def _product_tensor(N, Q):
@@ -928,7 +962,7 @@ def _product_values(cascades, Q):
     nb = len(cascades)
     betas = np.array([c.beta for c in cascades])
     orders = np.arange(Pt + 1)[:, None]
-    fact = scipy.special.factorial(np.arange(Pt))[:, None]
+    fact = _FACTORIALS[:Pt, None]
     kern, g = np.zeros((2, nb, Q), complex), np.zeros((2, nb, Q), complex)
     mus, logs, parts = [], [], []
     for si, (side, sgn) in enumerate((("down", 1.0), ("up", -1.0))):
@@ -938,8 +972,10 @@ def _product_values(cascades, Q):
         kern[si] = np.einsum("bqr,br->bq", np.exp(1j * D[None, :, None] * K[:, None, :]), A)
         Dq = D[None, :] ** orders
         for sigma in (1.0, -1.0):
-            kap = _tail_products(lam, c0.mach, c0.stagger, side, sigma)[1]
-            C = np.array([c._tail_coefficients(side, sigma) for c in cascades])  # (nb, P+1, P+1)
+            AE, kap = _tail_products(lam, c0.mach, c0.stagger, side, sigma)
+            C = np.empty((nb, Pt + 1, Pt + 1), complex)                        # _tail_series, batched
+            C[:, 0] = AE[0]
+            C[:, 1:] = _tail_mix(Pt, sigma * s / (2 * np.pi), sigma * betas[:, None, None] / (2 * np.pi)) @ AE
             mu = sigma * 2j * np.pi * kap[0] * D / s
             pre = np.exp(1j * (kap[0] * betas[:, None] / s + kap[1]) * D[None, :])
             w = C @ Dq                                                          # (nb, P+1, Q)
@@ -969,11 +1005,33 @@ def _product_values(cascades, Q):
     return V, decay, float(glog / size)
 
 
+def _predicted_size(cas):
+    r"""Chebyshev size predicted from the nearest singularities of R and the oscillation.
+
+    R's nearest singularities are the images of the neighbouring blades, at
+    :math:`\Delta^* = k s\sin\xi \pm i k s\cos\xi\sqrt{1-M^2}` (k = ±1, ±2, the
+    Prandtl-Glauert stretched offsets); interpolation on a side converges like
+    :math:`\rho^{-Q}` with :math:`\rho` the Bernstein ellipse through the nearest one.
+    The kernel also oscillates with wavenumbers up to about :math:`\lambda/(1-M)`.
+    """
+    s, xi, M = cas.space_chord, cas.stagger, cas.mach
+    k = np.array([1.0, 2.0, -1.0, -2.0])
+    img = k * s * np.sin(xi) + 1j * np.abs(k) * s * np.cos(xi) * np.sqrt(1.0 - M * M)
+    rho = np.inf
+    for x in np.concatenate([2 * img - 1, -2 * img - 1]):
+        r = x + np.sqrt(x * x - 1 + 0j)
+        rho = min(rho, max(abs(r), 1.0 / abs(r)))
+    q_image = np.log(1.0 / _CHEB_TOL) / np.log(rho) if rho > 1.0 else np.inf
+    q_wave = 0.6 * cas.reduced_frequency / (1.0 - M) + 16.0
+    return max(q_image, q_wave)
+
+
 def _build_product(cascades):
     """Product-integration build; falls back to the reference kernel where the split
     K = P/Delta + g log|Delta| + R is ill-conditioned (see the module docstring)."""
     N = cascades[0].n_points
-    Q = _CHEB_SIZES[1]
+    need = _predicted_size(cascades[0])
+    Q = next((q for q in _CHEB_SIZES if q >= 1.2 * need), _CHEB_SIZES[-1])
     V, decay, cond = _product_values(cascades, Q)
     if cond > _SPLIT_COND_MAX:
         for c in cascades:

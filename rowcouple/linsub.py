@@ -54,7 +54,8 @@ def resonant_ibpa_deg(space_chord, stagger_deg, mach, reduced_frequency):
     return float(np.degrees(b1)), float(np.degrees(b2))
 
 
-def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points=None):
+def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points=None,
+                 kernel="product"):
     """LINSUB's 5 x 5 table of isolated-cascade coefficients (complex).
 
     Parameters
@@ -67,15 +68,19 @@ def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_
         Relative inlet Mach number, 0 <= M < 1, [-].
     reduced_frequency : float
         Chord-based λ = ωc/V >= 0, [-].
-    ibpa_deg : float
-        Interblade phase angle, [deg] (reduced to (-180, 180]).
+    ibpa_deg : float or 1-D array
+        Interblade phase angle, [deg] (reduced to (-180, 180]). An array gives one
+        table per IBPA from one batched pass (:meth:`FlatPlateCascade.batch`).
     n_points : int, optional
         Collocation points (default chosen from λ and M for six digits).
+    kernel : {"product", "reference"}, optional
+        Influence-matrix quadrature (see :mod:`rowcouple.cascade`).
 
     Returns
     -------
     numpy.ndarray
-        Shape (5, 5), complex; see the module docstring for the order.
+        Shape (5, 5) for a scalar IBPA, (n, 5, 5) for n IBPAs; complex; see the
+        module docstring for the order.
         Force per ρV²c, moment per ρV²c² about the leading edge, wake per V,
         acoustic pressures per ρV², each referred to the reference blade's
         leading edge.
@@ -85,22 +90,64 @@ def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_
     >>> t = linsub_table(1 / 1.4, 60.0, 0.8, 1.0, 90.0)
     >>> t.shape, bool(np.isfinite(t).all())
     ((5, 5), True)
+    >>> linsub_table(1 / 1.4, 60.0, 0.8, 1.0, [0.0, 90.0, 180.0]).shape
+    (3, 5, 5)
     """
-    cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
-                           n_points=n_points)
-    return table_from_cascade(cas)
+    if np.ndim(ibpa_deg) == 0:
+        cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
+                               n_points=n_points, kernel=kernel)
+        return table_from_cascade(cas)
+    cascades = FlatPlateCascade.batch(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
+                                      n_points=n_points, kernel=kernel)
+    return tables_from_cascades(cascades)
 
 
 def table_from_cascade(cas: FlatPlateCascade) -> np.ndarray:
     """The LINSUB table of an already-built :class:`FlatPlateCascade`."""
-    cut_on = cas.mode(0)["cut_on"]
-    ncol = 5 if cut_on else 3
-    w = np.column_stack([cas.upwash(e) for e in _EXCITATIONS[:ncol]])
-    coeffs = cas.solve_upwash(w)
-    table = np.full((5, 5), np.nan + 0j)
-    table[0, :ncol], table[1, :ncol] = cas.loads(coeffs)
-    wake, up, down = cas.waves(coeffs)
-    table[2, :ncol] = wake
-    if cut_on:
-        table[3, :], table[4, :] = up, down
-    return table
+    return tables_from_cascades([cas])[0]
+
+
+def tables_from_cascades(cascades) -> np.ndarray:
+    """LINSUB tables, shape (n, 5, 5), of built cascades that share geometry, M, λ and N
+    (e.g. from :meth:`FlatPlateCascade.batch`); the upwash, the outgoing-wave transforms
+    and the loads are formed for all of them at once."""
+    nb = len(cascades)
+    tables = np.full((nb, 5, 5), np.nan + 0j)
+    if nb == 0:
+        return tables
+    for c in cascades[1:]:
+        if (c.space_chord, c.stagger_deg, c.mach, c.reduced_frequency, c.n_points) != \
+                (cascades[0].space_chord, cascades[0].stagger_deg, cascades[0].mach,
+                 cascades[0].reduced_frequency, cascades[0].n_points):
+            return np.stack([tables_from_cascades([c])[0] for c in cascades])
+    c0 = cascades[0]
+    lam, s, z = c0.reduced_frequency, c0.space_chord, c0.collocation_points
+    modes = [c.mode(0) for c in cascades]
+    cut = np.array([m["cut_on"] for m in modes])
+    w = np.empty((nb, len(z), 5), complex)
+    w[:, :, 0] = 1.0
+    w[:, :, 1] = 1.0 + 1j * lam * z
+    w[:, :, 2] = -np.exp(-1j * lam * z)
+    for j, side in ((3, "up"), (4, "down")):
+        K = np.array([m[side]["K"] for m in modes])
+        L = np.array([m[side]["L"] for m in modes])
+        om = lam + K
+        with np.errstate(divide="ignore", invalid="ignore"):
+            amp = np.where(om == 0, 0.0, L / np.where(om == 0, 1.0, om))
+        w[:, :, j] = amp[:, None] * np.exp(1j * K[:, None] * z[None, :])
+    coeffs = np.stack([c.solve_upwash(w[b]) for b, c in enumerate(cascades)])   # (nb, N, 5)
+    lift, moment = c0.loads(np.moveaxis(coeffs, 1, 0))
+    Ks = np.array([[-lam, m["up"]["K"], m["down"]["K"]] for m in modes])          # (nb, 3)
+    T = c0._transform(Ks.ravel()).reshape(nb, 3, -1)                              # (nb, 3, N)
+    TC = np.einsum("bkn,bne->bke", T, coeffs)                                     # (nb, 3, 5)
+    rs = np.array([m["rs"] for m in modes])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = np.where(rs == 0, 0.0, 1.0 / (2.0 * np.where(rs == 0, 1.0, rs) * s))
+    up = np.array([m["up"]["L"] for m in modes])[:, None] * scale[:, None] * TC[:, 1]
+    down = np.array([m["down"]["L"] for m in modes])[:, None] * scale[:, None] * TC[:, 2]
+    tables[:, 0], tables[:, 1], tables[:, 2] = lift, moment, 1j * lam * TC[:, 0]
+    tables[:, 3], tables[:, 4] = up, down
+    # modes that are cut off: rows and columns 4-5 do not exist (NaN)
+    tables[~cut, 3:, :] = np.nan
+    tables[~cut, :, 3:] = np.nan
+    return tables

@@ -6,34 +6,34 @@ from N = 320) at the default R, and R = 128 at the default N
 (its own error is below 1e-13, from R = 256).
 Run with ``-s`` to print the tables.
 
-Measured at commit 6ec70fe (errors; "digits" = log10 of the ratio to the row's
-previous column):
+Measured with the product-integration kernel (the default; errors; "digits" = log10 of
+the ratio to the row's previous column):
 
     n_points            N=8      16       32       64       128    | default N  err
-    config-I rotor     4.2e-4   2.8e-7   6.8e-8   2.0e-10  2.8e-12 |   24     7.2e-8
-      (1/1.4, 60, 0.8, lam 1, beta 90)   digits   3.2     0.6      2.5      1.9
-    config-II stator   6.2e-3   3.3e-8   3.2e-8   1.2e-9   5.3e-11 |   48     3.1e-9
-      (1/1.3, 0, 0.4, lam 16.32, beta 55.4)       5.3     0.0      1.4      1.4
-    s/c 2, -45 deg     3.3e-4   7.9e-9   7.9e-9   1.0e-9   4.6e-11 |   40     4.5e-9
-      (2, -45, 0.5, lam 10, beta 100)             4.6     0.0      0.9      1.4
-    steady rotor       6.1e-4   5.1e-7   1.1e-7   2.9e-10  6.3e-15 |   16     5.1e-7
-      (1/1.4, 60, 0.8, lam 0, beta 90)            3.1     0.7      2.6      4.7
+    config-I rotor     4.2e-4   2.8e-7   2.1e-13  4.5e-14  2.9e-15 |   24     2.6e-10
+      (1/1.4, 60, 0.8, lam 1, beta 90)   digits   3.2     6.1      0.7      1.2
+    config-II stator   6.2e-3   3.4e-12  3.8e-12  3.7e-12  1.1e-12 |   48     3.0e-12
+      (1/1.3, 0, 0.4, lam 16.32, beta 55.4)       9.3    -0.1      0.0      0.5
+    s/c 2, -45 deg     3.3e-4   6.7e-12  1.8e-13  1.1e-13  4.9e-14 |   40     4.0e-13
+      (2, -45, 0.5, lam 10, beta 100)             7.7     1.6      0.2      0.4
+    steady rotor       6.1e-4   4.2e-7   2.0e-13  6.3e-15  6.3e-16 |   16     4.2e-7
+      (1/1.4, 60, 0.8, lam 0, beta 90)            3.2     6.3      1.5      1.0
 
     n_modes   R=0     2        4        8        16       32       64   | default R  err
-    config-I  2.3e-4  2.6e-8   5.0e-10  6.3e-12  6.2e-14  8e-16    8e-16  |   11   7.7e-13
-    config-II 6.7e-1  1.7e-2   4.0e-4   5.7e-6   5.8e-8   5.2e-10  4.2e-12 |  22   6.7e-9
+    config-I  2.3e-4  2.6e-8   5.0e-10  6.3e-12  6.2e-14  8e-16    7e-16  |   11   7.7e-13
+    config-II 1.4e+0  1.7e-2   4.0e-4   5.7e-6   5.8e-8   5.2e-10  4.5e-12 |  22   6.7e-9
     s/c 2     9.8e-1  1.2e-1   1.5e-3   4.5e-5   5.3e-7   4.8e-9   4.0e-11 |  34   3.2e-9
-    steady    < 5e-16 for every R (the steady modal terms are exactly their large-|m| form)
+    steady    < 6e-16 for every R (the steady modal terms are exactly their large-|m| form)
 
-The N = 16 -> 32 plateau (3e-8, 8e-9) is not the collocation: N <= 32 share the
-quadrature rule with Q = 40 nodes per side (Q = max(40, N//2 + 24)). Measured with
-that rule replaced by Q = 200 (a scratch experiment, not a test): config-I
-2.8e-7, 2.6e-10, 2.1e-13 at N = 16, 24, 32; config-II stator 5.2e-12 at N = 16;
-so from N = 24 on, the defaults' accuracy (1e-7 .. 1e-9) is set by the quadrature,
-comfortably below the 1e-6 target. The exception is the steady rotor at its default
-N = 16: 5.1e-7 there is collocation error (4.2e-7 with Q = 200), within a factor 2
-of the target. In R the error falls like R^-7 (ratio ~120 per doubling at large R):
-the closed-form tail carries the terms up to O(m^-6).
+The influence matrix is now integrated to rounding (see ``tests/test_cascade_product.py``),
+so the error falls spectrally with N until it reaches the table's rounding floor. That
+floor is set by the split of the kernel into P/Delta + g log|Delta| + R: where the log
+part is much larger than the kernel (the stator: max|g log| / max|K - P/Delta| = 3e2)
+the subtraction costs that factor, and the stator's floor is 1e-12..4e-12. The
+graded-quadrature reference kernel (``kernel="reference"``) gave a plateau of 3e-8 and
+8e-9 from N = 16 to 32 instead (its fixed 40-node rule). In R the error falls like
+R^-7 (ratio ~120 per doubling at large R): the closed-form tail carries the terms up
+to O(m^-6). The steady rotor's default N = 16 (4.2e-7) is collocation error.
 """
 
 from functools import lru_cache
@@ -54,7 +54,7 @@ N_LIST = (8, 16, 32, 64, 128)
 N_REF = 160
 R_LIST = (0, 1, 2, 4, 8, 16, 32, 64)
 R_REF = 128
-FLOOR = 1e-13  # roundoff level of the table, relative
+FLOOR = 1e-11  # rounding floor of the table, relative (the stator's is 4e-12, see above)
 
 
 def _table(args, **kw):
@@ -95,7 +95,7 @@ def test_error_decreases_with_n_points(name):
         # and where the collocation error dominates, one doubling gains a digit or more
         if e > 1e-6:
             assert e_next < 0.1 * e
-    assert errs[-1] < 1e-9  # N = 128: measured <= 7.1e-11
+    assert errs[-1] < 1e-9  # N = 128: measured <= 1.1e-12
     assert errs[-1] < errs[0] * 1e-5
 
 
@@ -112,7 +112,7 @@ def test_convergence_in_n_modes(name):
     if CASES[name][3] == 0.0:
         # steady: each modal term is exactly its large-|m| expansion, so the
         # closed-form tail is exact whatever R is
-        assert max(errs) < FLOOR
+        assert max(errs) < 1e-13  # measured < 6e-16
         return
     for R, e, e_next in zip(R_LIST, errs, errs[1:]):
         if R < 4 or e_next < FLOOR:
@@ -122,8 +122,7 @@ def test_convergence_in_n_modes(name):
 
 
 def test_defaults_against_fully_refined():
-    """Both resolutions at once: defaults against (2 x default N, 4 x default R).
-    Measured 7.0e-8 (config-I), 4.1e-9, 9.1e-10, 4.2e-7 (steady rotor)."""
+    """Both resolutions at once: defaults against (2 x default N, 4 x default R)."""
     for name, args in CASES.items():
         cas = FlatPlateCascade(*args)
         ref = _table(args, n_points=2 * cas.n_points, n_modes=4 * cas.n_modes)
