@@ -93,6 +93,7 @@ import scipy.linalg
 import scipy.special
 
 from . import _checks
+from ._threads import one_blas_thread
 from .modes import branch_root, resonant_ibpa_rad
 
 __all__ = [
@@ -476,6 +477,7 @@ class FlatPlateCascade:
     -0.9568
     """
 
+    @one_blas_thread
     def __init__(self, space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
                  n_points=None, n_modes=None, kernel="product", *, _defer_build=False):
         self.space_chord = _checks.positive("space_chord", space_chord)
@@ -499,6 +501,7 @@ class FlatPlateCascade:
             _build_many([self])
 
     @classmethod
+    @one_blas_thread
     def batch(cls, space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
               n_points=None, n_modes=None, kernel="product"):
         """One cascade per IBPA of ``ibpa_deg`` (array, [deg]), built in one batched pass.
@@ -776,6 +779,7 @@ class FlatPlateCascade:
         return (1j * lam * (T[0] @ c), mode["up"]["L"] * scale * (T[1] @ c),
                 mode["down"]["L"] * scale * (T[2] @ c))
 
+    @one_blas_thread
     def response(self, excitation: str, axis: float = 0.0, r: int = 0) -> CascadeResponse:
         """Solve for one excitation: 'plunge', 'pitch' (about ``axis``), 'gust',
         'acoustic_up' or 'acoustic_down' (incident mode ``r``)."""

@@ -71,6 +71,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
+from ._threads import one_blas_thread
 from . import _checks
 from . import aeroelastic as ae
 from .coupling import CoupledSystem, couple
@@ -127,6 +128,7 @@ class WakeExcitation:
     coupled: CoupledSystem
 
 
+@one_blas_thread
 def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = ROTOR,
                     stator: int = STATOR, **couple_options) -> WakeExcitation:
     r"""Wake harmonic ``harmonic`` of row ``source`` forcing row ``stator``.
@@ -236,6 +238,7 @@ def _dc_problem(system, exc, upwash, stator):
     return c, b * scale, lam, d, r, mu, g, nu
 
 
+@one_blas_thread
 def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitation=None,
                     stator: int = STATOR, **couple_options) -> ForcedResponse:
     r"""Isolated, AC and DC response of the stator over :math:`\omega_2/\omega_{u2}`.
@@ -294,6 +297,7 @@ def _dc_peak(system, exc, stator, guess, upwash=1.0):
     return max(float(-res.fun), float(ys[k])), float(res.x)
 
 
+@one_blas_thread
 def peak_ratio(system: RowSystem, *, stator: int = STATOR, excitation=None, **couple_options):
     r"""Peak stator response over the natural-frequency sweep, coupled over isolated.
 
@@ -315,6 +319,7 @@ def peak_ratio(system: RowSystem, *, stator: int = STATOR, excitation=None, **co
     return {"AC": ac[0] / nc[0], "DC": dc[0] / nc[0], "NC_peak": nc, "AC_peak": ac, "DC_peak": dc}
 
 
+@one_blas_thread
 def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, **couple_options):
     r"""Fig. 10: peak ratio (AC and DC) against the rotor-1/stator gap of configuration II.
 

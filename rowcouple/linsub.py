@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _checks
+from ._threads import one_blas_thread
 from .cascade import FlatPlateCascade
 from .modes import resonant_ibpa_rad
 
@@ -54,6 +55,7 @@ def resonant_ibpa_deg(space_chord, stagger_deg, mach, reduced_frequency):
     return float(np.degrees(b1)), float(np.degrees(b2))
 
 
+@one_blas_thread
 def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points=None,
                  kernel="product"):
     """LINSUB's 5 x 5 table of isolated-cascade coefficients (complex).
@@ -107,6 +109,7 @@ def table_from_cascade(cas: FlatPlateCascade) -> np.ndarray:
     return tables_from_cascades([cas])[0]
 
 
+@one_blas_thread
 def tables_from_cascades(cascades) -> np.ndarray:
     """LINSUB tables, shape (n, 5, 5), of built cascades that share geometry, M, λ and N
     (e.g. from :meth:`FlatPlateCascade.batch`); the upwash, the outgoing-wave transforms

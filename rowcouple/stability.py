@@ -83,6 +83,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._threads import one_blas_thread
 from . import _checks
 from . import aeroelastic as ae
 from .coupling import couple
@@ -143,6 +144,7 @@ def row_structure(system: RowSystem):
     return r, mu, g, nu
 
 
+@one_blas_thread
 def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_options):
     r"""One :class:`~rowcouple.coupling.CoupledSystem` per IBPA of row j.
 
@@ -237,6 +239,7 @@ def _single_row(solution, system, j, reduced_frequency, betas, couplings, couple
                           res.root, res.stable, res.frequency_ratio)
 
 
+@one_blas_thread
 def nc_roots(system, j, reduced_frequency, betas, *, couplings=None, **couple_options):
     r"""Isolated-row (NC) roots of row j, Eq. (24): :math:`S_j + \hat C_j = 0`.
 
@@ -264,6 +267,7 @@ def nc_roots(system, j, reduced_frequency, betas, *, couplings=None, **couple_op
     return _single_row("NC", system, j, reduced_frequency, betas, couplings, couple_options)
 
 
+@one_blas_thread
 def ac_roots(system, j, reduced_frequency, betas, *, couplings=None, **couple_options):
     r"""Aerodynamic-coupling (AC) roots of row j, Eq. (23): :math:`S_j + C_{jj} = 0`.
 
@@ -481,6 +485,7 @@ def signed_hysteresis(coefficients, reduced_frequency, radius_of_gyration, mass_
     return c, scale
 
 
+@one_blas_thread
 def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis="signed",
              tol=1e-10, max_iter=100, **couple_options) -> DCRoots:
     r"""Dynamic-coupling (DC) roots of the whole system, Eq. (9), over row j's IBPAs.
@@ -599,6 +604,7 @@ def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis=
         row_gammas=_freeze(rg), iterations=_freeze(iters))
 
 
+@one_blas_thread
 def stability_sweep(system, j, reduced_frequency, betas, *, hysteresis="signed", dc=True,
                     **couple_options):
     """NC, AC and (optionally) DC roots from one :func:`coupled_sweep`.
