@@ -278,7 +278,57 @@ def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitatio
 
 
 def _dc_peak(system, exc, stator, guess, upwash=1.0):
-    """Maximum of |alpha_stator| (DC) near ``guess``: grid, then bounded refinement."""
+    r"""Maximum of :math:`|\alpha_{\rm stator}|` (DC) near ``guess``, in closed form.
+
+    The excitation frequency is fixed, so only :math:`\gamma = (\omega_{u}/\omega)^2`
+    of the stator varies and every row's structural term is linear in it
+    (:math:`S_l = P_l(1 - (1 + 2ig_l)\nu_l^2 r_l^2\gamma)`, Eq. (12)): the DC matrix is
+    :math:`A_0 - \gamma D` with D diagonal. With :math:`D^{-1}A_0 = V\Lambda V^{-1}`,
+
+    .. math:: \alpha_s(\gamma) = \sum_k \frac{u_k w_k}{\lambda_k - \gamma}
+              = \frac{p(\gamma)}{q(\gamma)},\qquad u = e_s^T V,\quad
+              w = V^{-1} D^{-1} B,
+
+    and the stationary points of :math:`|p|^2/|q|^2` on the real axis are the real roots
+    of the real polynomial :math:`(|p|^2)'|q|^2 - |p|^2(|q|^2)'`. The peak is the
+    largest :math:`|\alpha_s|` among those roots and the ends of the window
+    ``guess * (1 +- 20 max(g, 1e-3))`` (the window of :func:`_dc_peak_search`, the
+    grid-and-minimiser version this replaces, kept to check it).
+    """
+    c, b, lam, d, r, mu, g, nu = _dc_problem(system, exc, upwash, stator)
+    n = len(lam)
+    p_in = np.asarray(ae.inertia_parameter(lam, r, mu), dtype=complex)
+    ratio2 = np.asarray(nu, dtype=float) ** 2 / (1.0 + d) ** 2
+    A0 = np.asarray(c, dtype=complex) + np.diag(p_in)
+    Dg = p_in * (1.0 + 2j * np.asarray(g)) * ratio2
+    lam_k, V = np.linalg.eig(A0 / Dg[:, None])
+    u = V[stator]
+    w = np.linalg.solve(V, np.asarray(b, dtype=complex) / Dg)
+    # p/q with q = prod (lambda_k - gamma), coefficients highest power first
+    q = np.poly(lam_k) * (-1.0) ** n
+    pnum = np.zeros(n, complex)
+    for k in range(n):
+        others = np.delete(lam_k, k)
+        pnum = pnum + u[k] * w[k] * np.poly(others) * (-1.0) ** (n - 1)
+    pp = np.polymul(pnum, np.conj(pnum)).real
+    qq = np.polymul(q, np.conj(q)).real
+    crit = np.polysub(np.polymul(np.polyder(pp), qq), np.polymul(pp, np.polyder(qq)))
+    width = 20.0 * max(system[stator].damping, 1e-3)
+    x_lo, x_hi = guess * (1.0 - width), guess * (1.0 + width)
+    g_lo, g_hi = 1.0 / x_hi**2, 1.0 / x_lo**2
+    roots = np.roots(crit)
+    real = roots[np.abs(roots.imag) <= 1e-9 * np.maximum(np.abs(roots), 1.0)].real
+    cand_g = np.concatenate([real[(real >= g_lo) & (real <= g_hi)], [g_lo, g_hi]])
+    xs = 1.0 / np.sqrt(cand_g)
+    amp = np.abs(ae.dynamic_coupling_response(xs, c, b, lam, r, mu, g, reference_row=stator,
+                                              frequency_shift=d, natural_frequency=nu)[:, stator])
+    k = int(np.argmax(amp))
+    return float(amp[k]), float(xs[k])
+
+
+def _dc_peak_search(system, exc, stator, guess, upwash=1.0):
+    """Maximum of |alpha_stator| (DC) near ``guess``: grid, then bounded refinement
+    (the former method, kept as the check of :func:`_dc_peak`)."""
     c, b, lam, d, r, mu, g, nu = _dc_problem(system, exc, upwash, stator)
 
     def amp(x):
