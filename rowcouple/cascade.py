@@ -72,13 +72,85 @@ everywhere loses digits at high Mach number.
 The loading is :math:`f = \cot(\theta/2)\sum_{n<N} c_n\cos n\theta`,
 :math:`z = (1-\cos\theta)/2` (square-root edge singularity, Kutta condition at
 the trailing edge built in). Equations are collocated at the Chebyshev points
-:math:`\theta_i = (2i-1)\pi/2N`. The Cauchy part :math:`P/\Delta` is integrated
-exactly (Glauert's integral); the rest, which holds the logarithmic singularity
-and the jump at :math:`\Delta = 0`, with Gauss-Legendre rules graded towards
-the collocation point on each side. Outgoing waves follow from the Fourier
-transform of the loading, exact in Bessel functions. This is a spectral method
-of equal or better accuracy than LINSUB's discrete vortices; see
-``tests/test_cascade_convergence.py`` for the digits gained as N doubles.
+:math:`\theta_i = (2i-1)\pi/2N`. With :math:`z_0 = (1-\cos t)/2`,
+:math:`f\,dz_0 = b_n(t)\,dt`, :math:`b_n = \cos nt\,(1+\cos t)/2`, and
+:math:`\Delta_i(t) = z_i - z_0 = (\cos t - \cos\theta_i)/2`, the influence matrix is
+:math:`\int_0^\pi \mathcal K(\Delta_i(t))\,b_n(t)\,dt`; :math:`t < \theta_i` is the
+downstream side (Δ > 0). Outgoing waves follow from the Fourier transform of the
+loading, exact in Bessel functions. This is a spectral method of equal or better
+accuracy than LINSUB's discrete vortices; see ``tests/test_cascade_convergence.py``
+for the digits gained as N doubles.
+
+Product integration (the default kernel)
+----------------------------------------
+*The split.* Near :math:`\mu = 0` (:math:`z = e^\mu`, :math:`\mu = \sigma 2\pi i
+\kappa_0\Delta/s` for the tail of sign σ) the closed forms behave as
+:math:`z/(1-z) = -1/\mu + \text{regular}` and, for p ≥ 1,
+:math:`\mathrm{Li}_p(e^\mu) = -\frac{\mu^{p-1}}{(p-1)!}\log(-\mu) + \text{regular}`,
+the regular parts being power series that converge for :math:`|\mu| < 2\pi`; the
+subtracted first R terms, the exact modes and the wake term are entire. Writing the
+tail of one side as :math:`e^{i(\kappa_0\beta/s + \kappa_1)\Delta}\sum_p w_p(\Delta)
+T_p`, :math:`w_p = \sum_q C_{pq}\Delta^q`, the kernel on each side is therefore
+
+.. math::
+    \mathcal K(\Delta) = \frac{P}{\Delta} + g_\pm(\Delta)\log|\Delta| + R_\pm(\Delta),
+    \qquad g_\pm(\Delta) = -\frac1s\sum_{\sigma=\pm1} e^{i(\kappa_0\beta/s+\kappa_1)\Delta}
+    \sum_{p=1}^{6} w_p(\Delta)\frac{\mu^{p-1}}{(p-1)!},
+
+where the two 1/μ poles add to the Cauchy coefficient
+:math:`P = \sqrt{1-M^2}/2\pi` (the same from both sides), :math:`g_\pm` is entire,
+and :math:`R_\pm` (defined by the equation, computed as
+:math:`\mathcal K - P/\Delta - g\log|\Delta|`) is analytic on its side up to and
+including Δ = 0: its nearest singularities are the images of the neighbouring blades,
+near :math:`\Delta^* = k s\sin\xi \pm i k s\cos\xi\sqrt{1-M^2}`.
+
+*The rule.* :math:`R_\pm` and :math:`g_\pm` are sampled at Q first-kind Chebyshev
+points :math:`|\Delta|_q` of (0, 1) on each side and replaced by their interpolants
+:math:`\sum_q \ell_q(|\Delta|)\,(\cdot)_q`. The matrix becomes
+
+.. math::
+    A_{in} = P\,\mathrm{PV}\!\!\int_0^\pi\frac{b_n\,dt}{\Delta_i(t)} + \sum_\pm\sum_q
+    \Big[W^{R}_{\pm,inq} R_\pm(\pm|\Delta|_q) + W^{g}_{\pm,inq}\, g_\pm(\pm|\Delta|_q)\Big],
+    \qquad
+    W^{R,g}_{\pm,inq} = \int_{\pm\text{ side}} \ell_q(|\Delta_i(t)|)\,
+    \{1, \log|\Delta_i(t)|\}\, b_n(t)\,dt .
+
+The Cauchy part is Glauert's integral, exact; the tensors :math:`W` depend only on
+N and Q, not on the flow: they are computed once and cached (least recently used
+first out beyond :data:`TENSOR_CACHE_BYTES`). Each of their integrals is taken on its
+side with :math:`t = \theta_i \mp L v` (L the side's length, v ∈ [0, 1]) and
+:math:`\log|\Delta| = \log(Lv) + \log(|\Delta|/(Lv))`, the second term analytic: a
+Gauss-Legendre rule in v whose weights for the factor log v are product weights
+(the integrand expanded in shifted Legendre polynomials, each integrated against
+log v exactly: −1 for k = 0, :math:`(-1)^{k+1}/(k(k+1))` for k ≥ 1). So the kernel is
+evaluated at 2Q points per table instead of at N × 2Q graded nodes, and the
+singular parts are integrated exactly against the basis.
+
+*The size Q* is predicted from the Bernstein ellipse through the nearest blade image
+and from the oscillation (wavenumbers up to about λ/(1 − M)), then checked: the last
+Chebyshev coefficients of every :math:`R_\pm, g_\pm` must be below 1e-14 of the
+largest, else Q grows.
+
+*Conditioning.* The log coefficient of the truncated tail series grows along the
+chord when :math:`\lambda M/(1-M^2)` is large (its u-series coefficients grow like
+that power), and :math:`R_\pm` then cancels :math:`g_\pm\log|\Delta|`: the split
+costs the ratio :math:`\max|g\log|\Delta|| / \max|\mathcal K - P/\Delta|` in digits
+(3e2 for the configuration-II stator at λ = 16.32, which keeps 1e-12; 1e20 at
+M = 0.95, λ = 2π). Above 1e4 the cascade uses the reference kernel instead
+(``kernel_used`` says which).
+
+*IBPA batches.* The tail sums depend on μ (κ0 from the λ, M, ξ series) and on R,
+not on β; the Chebyshev points are shared by all collocation points and all IBPAs,
+so :meth:`FlatPlateCascade.batch` evaluates them once for a batch, and per IBPA only
+the 2R + 1 exact modes, the :math:`C_{pq}` and the prefactors.
+
+*The reference kernel* (``kernel="reference"``): the Cauchy part is subtracted and
+integrated exactly as above; the rest, which holds the logarithmic singularity and
+the jump at Δ = 0, with Gauss-Legendre rules graded towards the collocation point
+on each side (:math:`\max(40, N/2 + 24)` nodes per side, at N × 2Q distinct points).
+Its quadrature error is 1e-7 to 1e-9 of the largest table entry at the default N;
+with 200 nodes per side it agrees with the product kernel to 2e-12 or better
+(``tests/test_cascade_product.py``).
 """
 
 from __future__ import annotations
@@ -464,11 +536,17 @@ class FlatPlateCascade:
     n_modes : int, optional
         Modes |r| <= R summed exactly before the asymptotic tail (default
         grows with λ M s).
+    kernel : {"product", "reference"}, optional
+        How the influence matrix is integrated: product integration with cached
+        per-N tensors (default), or the graded Gauss-Legendre quadrature kept as
+        the reference (module docstring). Where the product split is
+        ill-conditioned the default uses the reference; ``kernel_used`` records it.
 
     Notes
     -----
     The influence matrix is built and LU-factorised once; every excitation is
     one back-substitution. See the module docstring for every convention.
+    :meth:`batch` builds one cascade per IBPA in one pass.
 
     Examples
     --------
