@@ -208,9 +208,7 @@ def _polylogs_exp(mu, P):
         m = m - 2j * np.pi * np.round(m.imag / (2 * np.pi))
         kmax = 44  # |mu| <= ~3.3 < 2 pi: terms fall like (|mu|/2 pi)^k
         c = _series_coefficients(P, kmax)
-        acc = np.repeat(c[:, kmax:kmax + 1], m.size, axis=1).astype(complex)
-        for k in range(kmax - 1, -1, -1):  # Horner in mu
-            acc = acc * m + c[:, k:k + 1]
+        acc = c @ _powers(m, kmax + 1)  # sum_k c_k mu^k
         logm = np.log(-m)
         fk = scipy.special.factorial(orders[:, 0] - 1)
         harm = np.array([_harmonic(p - 1) for p in range(2, P + 1)])[:, None]
@@ -233,20 +231,33 @@ def _tail_sums(mu, R, P, log_weight=0.0):
     far = live & (np.abs(z) < 0.5)
     if np.any(far):
         zf = z[far]
-        acc = np.zeros((P + 1, zf.size), complex)
-        # Horner: sum_j z^j (R+1+j)^-p over j < J with max|z|^J < 1e-17 (J <= 57)
+        # sum_j z^j (R+1+j)^-p over j < J with max|z|^J < 1e-17 (J <= 57)
         J = int(np.ceil(-39.2 / np.log(np.abs(zf).max()))) + 1
-        for j in range(J - 1, -1, -1):
-            acc = acc * zf + float(R + 1 + j) ** -orders
+        acc = _inverse_powers(R + 1, J, P) @ _powers(zf, J)
         out[:, far] = acc * np.exp((R + 1) * mu[far])
     near = live & ~far
     if np.any(near):
         zn = z[near]
         li = _polylogs_exp(mu[near], P)
-        part = np.zeros((P + 1, zn.size), complex)
-        for n in range(R, 0, -1):  # Horner: sum_{n=1}^R z^n n^-p
-            part = (part + float(n) ** -orders) * zn
+        part = (_inverse_powers(1, R, P) @ _powers(zn, R)) * zn if R > 0 else 0.0  # sum_{n=1}^R z^n n^-p
         out[:, near] = li - part
+    return out
+
+
+def _powers(x, n):
+    """x^0 .. x^(n-1) as rows, shape (n,) + x.shape."""
+    out = np.empty((n,) + x.shape, complex)
+    out[0] = 1.0
+    if n > 1:
+        out[1:] = np.cumprod(np.broadcast_to(x, (n - 1,) + x.shape), axis=0)
+    return out
+
+
+@lru_cache(maxsize=256)
+def _inverse_powers(start, n, P):
+    """(start + j)^-p for p = 0..P (rows), j = 0..n-1 (columns)."""
+    out = (start + np.arange(n, dtype=float))[None, :] ** -np.arange(P + 1, dtype=float)[:, None]
+    out.setflags(write=False)
     return out
 
 
@@ -897,7 +908,7 @@ def _quadrature(N, Q=None):
 _KERNELS = ("product", "reference")
 _FACTORIALS = np.array([float(math.factorial(k)) for k in range(_TAIL_ORDER + 1)])
 #: Chebyshev sizes tried per side, smallest first, until the coefficients have decayed.
-_CHEB_SIZES = (32, 48, 64, 96, 128, 192, 256, 384)
+_CHEB_SIZES = (32, 48, 64, 80, 96, 128, 160, 192, 256, 384)
 _CHEB_TOL = 1e-14  # last coefficients of R and g, relative to their largest value
 #: Largest ratio max|g log|Delta|| / max|K - P/Delta| accepted by the product kernel.
 _SPLIT_COND_MAX = 1e4
@@ -1051,7 +1062,7 @@ def _product_values(cascades, Q):
         D = sgn * d
         K = np.array([c._modes[side]["K"] for c in cascades])
         A = np.array([c._modes[side]["A"] for c in cascades])
-        kern[si] = np.einsum("bqr,br->bq", np.exp(1j * D[None, :, None] * K[:, None, :]), A)
+        kern[si] = np.matmul(np.exp(1j * D[None, :, None] * K[:, None, :]), A[:, :, None])[:, :, 0]
         Dq = D[None, :] ** orders
         for sigma in (1.0, -1.0):
             AE, kap = _tail_products(lam, c0.mach, c0.stagger, side, sigma)
@@ -1113,7 +1124,7 @@ def _build_product(cascades):
     K = P/Delta + g log|Delta| + R is ill-conditioned (see the module docstring)."""
     N = cascades[0].n_points
     need = _predicted_size(cascades[0])
-    Q = next((q for q in _CHEB_SIZES if q >= 1.2 * need), _CHEB_SIZES[-1])
+    Q = next((q for q in _CHEB_SIZES if q >= 1.05 * need), _CHEB_SIZES[-1])
     V, decay, cond = _product_values(cascades, Q)
     if cond > _SPLIT_COND_MAX:
         for c in cascades:
