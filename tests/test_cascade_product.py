@@ -6,8 +6,8 @@ error of up to 1e-7 (``tests/test_cascade_convergence.py``), so the comparison i
 with the reference refined to 200 nodes per side, which agrees with 300 nodes to 3e-14.
 Error measure: max |T - T_ref| over the finite table entries over max |T_ref|.
 
-Measured (max table error / max entry): config-I rotor 5.2e-14, config-II stator at
-lambda = 16.32 1.8e-12, s/c = 2 2.3e-13, Kaji-Okazaki stator 9.5e-13. At M = 0.95
+Measured (max table error / max entry): config-I rotor 5.1e-14, config-II stator at
+lambda = 16.32 2.0e-12, s/c = 2 4.3e-13, Kaji-Okazaki stator 5.0e-13. At M = 0.95
 (N = 160) the split is ill-conditioned and the default falls back to the reference
 (whose default rule is then 3.9e-8 from the refined one).
 """
