@@ -913,7 +913,7 @@ _CHEB_TOL = 1e-14  # last coefficients of R and g, relative to their largest val
 #: Largest ratio max|g log|Delta|| / max|K - P/Delta| accepted by the product kernel.
 _SPLIT_COND_MAX = 1e4
 #: Size limit of the per-(N, Q) tensor cache (least recently used entries go first).
-TENSOR_CACHE_BYTES = 256 * 2**20
+TENSOR_CACHE_BYTES = 128 * 2**20
 _TENSORS: "OrderedDict[tuple[int, int], np.ndarray]" = OrderedDict()
 
 
