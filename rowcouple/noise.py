@@ -132,7 +132,7 @@ propagates too, and this model drops what it carries.
 
 References
 ----------
-H. Kaji and T. Okazaki, Generation of sound by rotor-stator interaction,
+S. Kaji and T. Okazaki, Generation of sound by rotor-stator interaction,
 J. Sound Vib. 13 (1970). D. H. Buffum, Blade row interaction effects on flutter and
 forced response, J. Propulsion and Power (1995), Fig. 2.
 

@@ -300,7 +300,7 @@ def test_prandtl_glauert_cascade(s, xi, M, beta):
 
 
 # ---------------------------------------------------------------------------
-# 8. The traps of READING_GUIDE sec. 6: terms that vanish exactly
+# 8. The numerical traps of docs/paper-notes.md (note 10): terms that vanish exactly
 # ---------------------------------------------------------------------------
 
 def assert_converged_at_defaults(args, tol=1e-6):
@@ -316,7 +316,7 @@ def assert_converged_at_defaults(args, tol=1e-6):
 
 def assert_smooth_in_beta(args, T, h_deg=1e-4, tol=1e-8):
     """A series stopped early at the special beta would make the table jump there
-    (by tens of percent, READING_GUIDE sec. 6). The second difference of a smooth
+    (by tens of percent, docs/paper-notes.md note 10). The second difference of a smooth
     table is h^2 T'' and scales as h^2 (checked from h = 1e-2 to 1e-5 deg); at
     h = 1e-4 deg it is 3e-12 .. 2e-10 of max |T| (largest for the configuration-I
     case 4.6 deg from a resonance, where T'' is large), so 1e-8 leaves a margin of

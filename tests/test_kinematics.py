@@ -18,7 +18,7 @@ U_ROTOR = 0.8 * math.sin(math.radians(60.0))  # |U|/a of the paper's rotors
 
 
 def hand_window_deg(space_chord, stagger_deg, mach, lam):
-    """r = 0 cut-on window from R_s^2 = 0 (READING_GUIDE sec. 2), written out independently."""
+    """r = 0 cut-on window from R_s^2 = 0 (docs/paper-notes.md, note 6), written out independently."""
     xi = math.radians(stagger_deg)
     root = math.sqrt(1.0 - (mach * math.cos(xi)) ** 2)
     scale = mach * lam * space_chord / (1.0 - mach**2)
