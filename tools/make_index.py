@@ -4,9 +4,12 @@
 Reads every ``notebooks/NN_*.ipynb`` (NN two digits; ``00`` is the index) and
 
 * takes each notebook's title (its first markdown heading) and the entry
-  ``rowcouple`` of its notebook metadata, ``{"equations": "1–9", "figures": "—"}``;
+  ``rowcouple`` of its notebook metadata, ``{"equations": "1–9", "figures": "—"}``
+  (optionally ``"path"``: core/optional and ``"time"``, else from ``STUDY_PLAN``);
 * rewrites ``notebooks/00_Index.ipynb`` from them (what the package teaches, the
-  reading order, the table of notebooks with the paper's equations and figures,
+  reading order and the core path, the table of notebooks with core/optional, the
+  time on task and the paper's equations and figures, the nomenclature table of
+  ``docs/nomenclature.md``,
   how to run a notebook as a test, a link to the README);
 * rewrites in every notebook a final markdown cell tagged ``navigation`` with the
   previous / index / next links (creating it if missing, moving it to the end);
@@ -45,6 +48,27 @@ METADATA_KEY = "rowcouple"
 METADATA_FIELDS = ("equations", "figures")
 KERNELSPEC = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
 INDEX_METADATA = {"equations": "—", "figures": "—"}
+NOMENCLATURE = ROOT / "docs" / "nomenclature.md"
+TABLE_START, TABLE_END = "<!-- nomenclature-table", "<!-- end-nomenclature-table -->"
+
+#: The core path and the time a student needs for each notebook (reading, running,
+#: the exercises), by notebook number. A notebook may override its entry with the
+#: optional metadata fields ``"path"`` (``"core"`` or ``"optional"``) and ``"time"``.
+#: Estimates: about 40 words of derivation a minute, plus the cells and exercises.
+STUDY_PLAN = {
+    "01": ("core", "2 h"),
+    "02": ("core", "2 h"),
+    "03": ("core", "2.5 h (core sections), +1.5 h optional appendix"),
+    "04": ("core", "2.5 h"),
+    "05": ("optional", "1.5 h"),
+    "06": ("core", "2 h"),
+    "07": ("core", "2 h (the hysteresis section is optional)"),
+    "08": ("core", "2 h"),
+    "09": ("optional", "3 h"),
+    "10": ("optional", "45 min"),
+    "11": ("optional", "2 h"),
+}
+DEFAULT_PLAN = ("optional", "—")
 
 
 class NotebookError(Exception):
@@ -112,7 +136,24 @@ def paper_metadata(nb: dict, name: str) -> dict:
             f"{name}: notebook metadata needs {METADATA_KEY!r} with string entries "
             f"{', '.join(repr(f) for f in METADATA_FIELDS)} (missing: {', '.join(missing)}); "
             f'e.g. "{METADATA_KEY}": {{"equations": "10, 11, 14, 15", "figures": "—"}}')
-    return {f: meta[f].strip() for f in METADATA_FIELDS}
+    out = {f: meta[f].strip() for f in METADATA_FIELDS}
+    path, time = STUDY_PLAN.get(name[:2], DEFAULT_PLAN)
+    path, time = meta.get("path", path), meta.get("time", time)
+    if path not in ("core", "optional"):
+        raise NotebookError(f"{name}: metadata 'path' must be 'core' or 'optional', got {path!r}")
+    out.update(study=path, time=time)
+    return out
+
+
+def nomenclature_table(path: Path = NOMENCLATURE) -> str:
+    """The symbol table of ``docs/nomenclature.md`` (the rows between its markers)."""
+    if not path.exists():
+        return "*(docs/nomenclature.md is missing)*"
+    text = path.read_text(encoding="utf-8")
+    if TABLE_START not in text or TABLE_END not in text:
+        raise NotebookError(f"{path.name}: no nomenclature table between its markers")
+    body = text.split(TABLE_START, 1)[1].split("-->", 1)[1].split(TABLE_END, 1)[0]
+    return body.strip()
 
 
 # -------------------------------------------------------------------------- writing
@@ -159,8 +200,11 @@ def index_notebook(entries: list[dict]) -> dict:
     order = "\n".join(f"{k}. [{e['title']}]({e['name']})" for k, e in enumerate(lessons, 1))
     rows = "\n".join(
         f"| {e['number']} | [{_table_cell(e['title'])}]({e['name']}) "
+        f"| {'**core**' if e['study'] == 'core' else 'optional'} | {_table_cell(e['time'])} "
         f"| {_table_cell(e['equations'])} | {_table_cell(e['figures'])} |"
         for e in lessons)
+    core = [e for e in lessons if e["study"] == "core"]
+    core_path = " → ".join(f"[{e['number']}]({e['name']})" for e in core)
     first = lessons[0]["name"] if lessons else "NN_Title.ipynb"
     cells = [
         ("index-title",
@@ -187,12 +231,25 @@ def index_notebook(entries: list[dict]) -> dict:
         ("index-order",
          "## Reading order\n\n"
          "Read the notebooks in their numbered order; each one says in *What you'll need* which "
-         "earlier notebooks it builds on.\n\n" + order),
+         "earlier notebooks it builds on.\n\n" + order + "\n\n"
+         "**The core path** reads straight through the model: " + core_path + ". The optional "
+         "notebooks, and the sections headed *Optional* inside the core ones, are detours: "
+         "verification in depth, the validation against Kaji & Okazaki, the model's "
+         "assumptions relaxed, and why the published figures differ. Nothing on the core path "
+         "depends on them. A course plan, learning outcomes and the graded assignments are in "
+         "[docs/teaching.md](../docs/teaching.md)."),
         ("index-table",
          "## Notebooks, equations and figures\n\n"
-         "Equation and figure numbers are those of the paper (Buffum 1995); \"—\" means none.\n\n"
-         "| # | Notebook | Equations | Figures |\n"
-         "|---|---|---|---|\n" + rows),
+         "Equation and figure numbers are those of the paper (Buffum 1995); \"—\" means none. "
+         "*Time* is an estimate of a student's time on task: reading, running and the exercises.\n\n"
+         "| # | Notebook | Path | Time | Equations | Figures |\n"
+         "|---|---|---|---|---|---|\n" + rows),
+        ("index-nomenclature",
+         "## Nomenclature\n\n"
+         "One symbol, one meaning, in every notebook (from "
+         "[docs/nomenclature.md](../docs/nomenclature.md), which also states the conventions). "
+         "Errata of the printed paper that the notebooks rely on are collected in "
+         "[docs/paper-notes.md](../docs/paper-notes.md).\n\n" + nomenclature_table()),
         ("index-testing",
          "## Running a notebook as a test\n\n"
          "Every notebook is also a test: its numerical claims are `assert` statements, and "
