@@ -32,7 +32,8 @@ from numbers import Number
 
 import numpy as np
 
-__all__ = ["draw_parameters", "parameter_ranges", "diagnose", "check"]
+__all__ = ["draw_parameters", "parameter_ranges", "diagnose", "check", "check_exercise", "exercise_keys",
+           "exercise_hint", "exercise_reference"]
 
 # Ranges per assignment: name -> (low, high, decimals). Values are drawn uniformly
 # and rounded, so a student can type them into a hand calculation.
@@ -197,3 +198,311 @@ def check(name, value, reference, rtol=1e-6, atol=1e-12):
     if msg != "correct":
         raise AssertionError(f"{name}: {msg}")
     return True
+
+
+# ------------------------------------------------------------ notebook exercises
+# Each exercise of notebooks 01-05 and 10 has a checker here. The checker computes
+# the reference itself with the package, so the student notebook holds neither the
+# solution nor the reference computation (worked solutions: docs/solutions/).
+# A hint gives the idea, not the call; a failed check says what kind of error it is
+# (units, sign, magnitude, shape) and never prints the reference.
+
+class _Exercise:
+    def __init__(self, hint, reference, names, rtol=1e-6, atol=1e-12, kind="number", done=""):
+        self.hint, self.reference, self.names = hint, reference, names
+        self.rtol, self.atol, self.kind, self.done = rtol, atol, kind, done
+
+
+_EXERCISES: dict = {}
+
+
+def _exercise(key, hint, names, rtol=1e-6, atol=1e-12, kind="number", done=""):
+    def deco(fn):
+        _EXERCISES[key] = _Exercise(hint, fn, names, rtol, atol, kind, done)
+        return fn
+    return deco
+
+
+def exercise_keys():
+    """Keys ``"NN.k"`` (notebook, exercise) of every checked exercise."""
+    return sorted(_EXERCISES)
+
+
+def exercise_hint(key):
+    return _EXERCISES[key].hint
+
+
+def exercise_reference(key):
+    """The reference answer(s), as a tuple (for tests and for the solutions pages)."""
+    ex = _EXERCISES[key]
+    ref = ex.reference()
+    return ref if len(ex.names) > 1 else (ref,)
+
+
+def _compare(ex, name, value, ref):
+    if ex.kind == "set":
+        try:
+            got = set(value) if not isinstance(value, (int, float, complex)) else None
+        except TypeError:
+            got = None
+        if got is None:
+            return f"{name}: a set (or list) is expected"
+        got = {tuple(v) if isinstance(v, (list, tuple)) else v for v in got}
+        want = set(ref)
+        if got == want:
+            return None
+        if len(got) != len(want):
+            return f"{name}: {len(got)} entries given, {'more' if len(want) > len(got) else 'fewer'} expected"
+        return f"{name}: right number of entries, but {len(got - want)} of them are wrong"
+    if ex.kind == "bools":
+        if not isinstance(value, (bool, np.bool_)):
+            return f"{name}: True or False is expected"
+        return None if bool(value) == bool(ref) else f"{name}: wrong: is the ratio above or below 1 there?"
+    if ex.kind == "list":
+        try:
+            got = sorted(int(v) for v in value)
+        except (TypeError, ValueError):
+            return f"{name}: a list of integers is expected"
+        want = sorted(ref)
+        if got == want:
+            return None
+        missing, extra = len(set(want) - set(got)), len(set(got) - set(want))
+        return (f"{name}: {missing} value(s) missing and {extra} wrong: check the sign convention "
+                f"of the mode index and the cut-on test")
+    msg = diagnose(value, ref, rtol=ex.rtol, atol=ex.atol)
+    return None if msg == "correct" else f"{name}: {msg}"
+
+
+def check_exercise(key, *answers):
+    """Check a notebook exercise; print a hint, what is wrong, or that it is right.
+
+    Returns True when every answer matches. Never prints the reference while the
+    answer is wrong, and never raises for a wrong answer (the notebook runs on).
+    """
+    ex = _EXERCISES[key]
+    if len(answers) != len(ex.names):
+        raise TypeError(f"exercise {key} takes {len(ex.names)} answer(s): {', '.join(ex.names)}")
+    if any(a is None or a is Ellipsis for a in answers):
+        print(f"Not answered yet. Hint: {ex.hint}")
+        return False
+    refs = exercise_reference(key)
+    for name, value, ref in zip(ex.names, answers, refs):
+        if ex.kind in ("number", "pair") and isinstance(ref, tuple):
+            msg = diagnose(np.asarray(value, dtype=complex) if np.ndim(value) else value, np.asarray(ref),
+                           rtol=ex.rtol, atol=ex.atol) if np.shape(value) == np.shape(ref) else \
+                f"two values are expected, in the order given in the exercise"
+            msg = None if msg == "correct" else f"{name}: {msg}"
+        else:
+            msg = _compare(ex, name, value, ref)
+        if msg:
+            print(f"Not yet. {msg}.")
+            return False
+    print("Correct." + (f" {ex.done}" if ex.done else ""))
+    return True
+
+
+def _ae():
+    from . import aeroelastic
+    return aeroelastic
+
+
+@_exercise("01.1", "the root is neutral when the growth rate Im(C)/(2P) is exactly balanced by the "
+           "structural damping; Section 10 gives the exact balance, including Re(C).", ["g_neutral"], rtol=1e-4,
+           done="The row sits on the neutral line: aerodynamic work per cycle equals the structural loss.")
+def _ex_01_1():
+    C, P = -1.1 + 0.05j, float(_ae().inertia_parameter(1.0, 0.4, 200.0))
+    return C.imag / (2 * (P + C.real))
+
+
+@_exercise("01.2", "P grows in proportion to the mass ratio, and to first order the growth rate is "
+           "Im(C)/(2P) - g.", ["mass_ratio_factor"], rtol=1e-2,
+           done="The aerodynamic damping scales with 1/mu: heavy blades feel the air less.")
+def _ex_01_2():
+    re = [complex(_ae().aerodynamic_coupling_roots(0.05j, 1.0, 0.4, m, 0.0).root).real for m in (200.0, 400.0)]
+    return re[1] / re[0]
+
+
+@_exercise("01.3", "insert omega_uj^2/omega_uj^2 and omega_j^2/omega_j^2 into gamma_l = omega_ul^2/omega_l^2; "
+           "all three factors are squared ratios.", ["gamma_l"], rtol=1e-9)
+def _ex_01_3():
+    return complex(_ae().row_gammas(0.98 + 0.01j, [0.5 - 0.01j], [1.2])[0])
+
+
+# the synthetic three-row case of notebook 01, Section 11
+_SYN_D = np.array([1.90, 0.0, 1.90])
+_SYN_LAM = 1.0 * (0.8 / np.array([0.4, 0.8, 0.4])) * (1 + _SYN_D)
+_SYN_C = np.array([-1.5 - 0.5j, -1.1 + 0.08j, -0.8 - 0.9j])
+_SYN_OFF = np.array([[0.0, 0.04 + 0.02j, 0.01 - 0.01j],
+                     [0.03 - 0.02j, 0.0, 0.02 + 0.03j],
+                     [0.01 + 0.01j, 0.05 - 0.01j, 0.0]])
+
+
+@_exercise("01.4", "the determinant changes through products of off-diagonal entries; compare the shift "
+           "of the rotor's root for the two values of epsilon on a log scale.", ["coupling_exponent"],
+           rtol=0.0, atol=0.1, done="The shift is of second order in the coupling.")
+def _ex_01_4():
+    ae = _ae()
+    kw = dict(radius_of_gyration=0.4, mass_ratio=200.0, damping=0.005, reference_row=1, frequency_shift=_SYN_D)
+    base = next(rt.root for rt in ae.dynamic_coupling_roots(np.diag(_SYN_C), _SYN_LAM, **kw) if rt.dominant_row == 1)
+
+    def shift(eps):
+        roots = ae.dynamic_coupling_roots(np.diag(_SYN_C) + eps * _SYN_OFF, _SYN_LAM, **kw)
+        return abs(next(rt.root for rt in roots if rt.dominant_row == 1) - base)
+    return float(np.log(shift(0.5) / shift(0.25)) / np.log(2.0))
+
+
+@_exercise("02.1", "replacing m by -m in the dispersion relation reflects the window about beta = 0: "
+           "what happens to the lower and the upper end?", ["mirrored_window"], rtol=0.0, atol=0.051,
+           kind="pair", done="A sign convention becomes a physical statement once numbers are compared.")
+def _ex_02_1():
+    from .linsub import resonant_ibpa_deg
+    b1, b2 = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)
+    return (round(-b2, 1), round(-b1, 1))
+
+
+@_exercise("02.2", "both ends of the window are proportional to the reduced frequency: scale the window "
+           "you know at reduced frequency 1.", ["lam_onset"], rtol=5e-3,
+           done="Far below the forcing frequency 16.32: at forced response the coupling mode propagates.")
+def _ex_02_2():
+    from .linsub import resonant_ibpa_deg
+    return 55.4 / resonant_ibpa_deg(1 / 1.3, 0.0, 0.4, 1.0)[1]
+
+
+@_exercise("02.3", "the rotor's frequency is its reduced frequency times V/c; the wave keeps m = beta/s_rotor "
+           "and Eq. (10) shifts the frequency by m times the difference of frame speeds; the stator's blade "
+           "phase is m s_stator.", ["omega_stator_1", "ibpa_stator_1"], rtol=1e-3)
+def _ex_02_3():
+    from .configurations import configuration_I
+    from .kinematics import wave_kinematics
+    k = wave_kinematics(configuration_I(), 1, 1.0, ibpa_deg_j=90.0)
+    return (float(np.ravel(k.omega)[0]), float(np.ravel(k.ibpa_deg)[0]))
+
+
+@_exercise("02.4", "the frequency doubles and so does the width of the cut-on window; list the blade phases "
+           "of the modes 2 m_g - 2 pi r'/s_stator and keep those inside the window.", ["cut_on_r_prime"],
+           kind="list", done="Several propagating modes, where the paper's model keeps one.")
+def _ex_02_4():
+    from .configurations import configuration_II
+    from .kinematics import wave_kinematics
+    sysII = configuration_II()
+    rotor, stator = sysII[0], sysII[1]
+    m_g = 2 * np.pi / rotor.spacing
+    lam_s = m_g * abs(rotor.blade_mach - stator.blade_mach) * stator.chord / stator.relative_speed
+    rp = np.arange(-3, 9)
+    kin = wave_kinematics(sysII, 1, 2 * lam_s, m=2 * m_g - 2 * np.pi * rp / stator.spacing)
+    return [int(v) for v in rp[np.ravel(kin.cut_on[1])]]
+
+
+@_exercise("03.1", "R_s^2 = 0 is a quadratic in m; solve it, then multiply by s to get beta, and convert to "
+           "degrees.", ["my_window"], rtol=1e-5, kind="pair",
+           done="Just inside the window the r = 0 mode propagates, just outside it decays.")
+def _ex_03_1():
+    from .linsub import resonant_ibpa_deg
+    return tuple(resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0))
+
+
+@_exercise("03.2", "at zero frequency the pitch upwash equals the plunge upwash and the shed wake vanishes; "
+           "the table is continuous, so the difference is of the order of the reduced frequency.",
+           ["steady_gap"], rtol=0.1,
+           done="The table is continuous at zero frequency; torsion equals bending and the wake vanishes there.")
+def _ex_03_2():
+    from .linsub import linsub_table
+    g = (1 / 1.4, 60.0, 0.8)
+    T0, T1 = linsub_table(*g, 0.0, 90.0), linsub_table(*g, 1e-3, 90.0)
+    return float(np.max(np.abs(T1[:3, :3] - T0[:3, :3])) / np.max(np.abs(T0[:3, :3])))
+
+
+@_exercise("03.3", "in the dense limit the flow leaves along the plates, so the row turns it fully: "
+           "what does momentum say about the force per unit tangential length, and so per blade?",
+           ["dense_lift"], rtol=1e-5, done="A full turning: the lift per blade tends to -s/c.")
+def _ex_03_3():
+    from .cascade import FlatPlateCascade
+    return complex(FlatPlateCascade(0.05, 0.0, 0.0, 0.0, 0.0).response("plunge").lift)
+
+
+def _rotor_stator_60():
+    import dataclasses as _dc
+    from .configurations import configuration_I
+    from .kinematics import wave_kinematics
+    from .rows import RowSystem
+    sysI = configuration_I()
+    rotor, stator_2 = sysI[1], sysI[2]
+    pair = RowSystem.of(rotor, _dc.replace(stator_2, le_x=rotor.te_x + 0.9))
+    k = wave_kinematics(pair, 0, 1.0, ibpa_deg_j=60.0)
+    return tuple(float(np.real(np.ravel(v)[0])) for v in (k.k_down, k.k_up, k.k_vort))
+
+
+@_exercise("04.1", "a round trip to the other row and back multiplies by exp(i (k_out - k_back) g): the "
+           "period is one full turn of that phase.", ["gap_periods"], rtol=1e-3, kind="pair",
+           done="The Fourier analysis of Section 6.2 finds both periods.")
+def _ex_04_1():
+    kd, ku, kv = _rotor_stator_60()
+    return (2 * np.pi / abs(ku - kd), 2 * np.pi / abs(ku - kv))
+
+
+@_exercise("04.2", "below resonance only the vorticity wave is kept, and it is carried downstream: row k "
+           "feels row j's motion only if a wave can get from j to k.", ["zero_entries"], kind="set",
+           done="C_31 is not zero: stator 1's wake passes through the rotor and reaches stator 2.")
+def _ex_04_2():
+    from .configurations import configuration_I
+    from .coupling import couple
+    C = couple(configuration_I(), 1, 1.0, ibpa_deg=-60.0).C
+    return {(k + 1, j + 1) for k in range(3) for j in range(3) if C[k, j] == 0}
+
+
+@_exercise("04.3", "a tangential shift y of a row multiplies what it receives and what it sends by "
+           "exp(+-i m y), with m = beta_2 / s_rotor.", ["clock_factors"], rtol=1e-6, kind="pair",
+           done="The two factors are inverse to each other; a row's own coefficient is unchanged.")
+def _ex_04_3():
+    from .configurations import configuration_I
+    from .coupling import couple
+    base = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0)
+    moved = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0, tangential_offsets=[0.0, 0.0, 0.25])
+    return (complex(moved.C[2, 1] / base.C[2, 1]), complex(moved.C[1, 2] / base.C[1, 2]))
+
+
+@_exercise("05.1", "the stator's frequency doubles with the harmonic; generalise the discriminant of "
+           "Section 3 to the new frequency and keep the modes where it is positive.", ["cut_on_second"],
+           kind="list", done="At the second harmonic the pair already exchanges more than one propagating mode.")
+def _ex_05_1():
+    from .configurations import kaji_okazaki_pair
+    from .modes import acoustic_discriminant
+    st = kaji_okazaki_pair(0.5, 0.5)[1]
+    rp = np.arange(-6, 7)
+    R2 = acoustic_discriminant(2 * 2 * np.pi * 0.5, 2 * np.pi * rp, st.mach_axial, st.mach_tangential_relative)
+    return [int(v) for v in rp[R2 > 0]]
+
+
+@_exercise("05.2", "the period is 2 pi over the difference of the two acoustic axial wavenumbers of the "
+           "plane wave; Section 4 gives both in closed form.", ["L_a_03"], rtol=1e-3,
+           done="The frequency grows with M while the upstream wave slows, so the wavelengths shrink.")
+def _ex_05_2():
+    from . import noise
+    return noise.gap_period(0.3)["acoustic"]
+
+
+@_exercise("05.3", "set the discriminant of the mode to zero and solve for the Mach number.", ["M_r2"],
+           rtol=1e-4)
+def _ex_05_3():
+    from . import noise
+    return noise.mode_cut_on_mach(-2)
+
+
+@_exercise("10.1", "move the Mach slider up one step at a time and watch the rightmost AC root; the answer "
+           "is the first grid value at which it crosses the neutral line.", ["flutter_mach_10"], rtol=1e-9,
+           done="Compare the cut-on window at that Mach number with the one at M = 0.8.")
+def _ex_10_1():
+    from .widgets import root_locus_data
+    for M in (0.6, 0.65, 0.7, 0.75, 0.8, 0.85):
+        root, _ = root_locus_data("I", 0.1, 1.4, M, "AC").least_stable()
+        if root.real > 0:
+            return M
+    return float("nan")
+
+
+@_exercise("10.2", "read the peak response ratio off the forced-response explorer at the two gaps and "
+           "compare each with 1.", ["ratio_above_1_at_gap_0", "ratio_above_1_at_gap_1"], kind="bools")
+def _ex_10_2():
+    from .forced import peak_ratio
+    from .configurations import configuration_II
+    return tuple(bool(peak_ratio(configuration_II(upstream_gap=g))["AC"] > 1.0) for g in (0.0, 1.0))

@@ -172,3 +172,59 @@ def test_checker_messages_never_show_the_reference():
     with pytest.raises(AssertionError, match="P: the sign is wrong"):
         check("P", -ref, ref)
     assert check("P", ref, ref)
+
+
+# ------------------------------------------------------------ notebook exercises
+NOTEBOOK_EXERCISES = ["01.1", "01.2", "01.3", "01.4", "02.1", "02.2", "02.3", "02.4", "03.1", "03.2",
+                      "03.3", "04.1", "04.2", "04.3", "05.1", "05.2", "05.3", "10.1", "10.2"]
+SLOW = {"10.1"}   # six root loci (about 30 s): checked by its notebook's own run when answered
+
+
+def _wrong(r):
+    import numpy as np
+    if isinstance(r, bool):
+        return not r
+    if isinstance(r, set):
+        return set(list(r)[1:]) | {(9, 9)}
+    if isinstance(r, list):
+        return r + [99]
+    if isinstance(r, tuple):
+        return tuple(-np.asarray(r))
+    return -r
+
+
+@pytest.mark.parametrize("key", [k for k in NOTEBOOK_EXERCISES if k not in SLOW])
+def test_notebook_exercise_checkers(key, capsys):
+    """Each checker accepts its reference, rejects a wrong answer without showing the reference,
+    and gives a hint (an idea, not a call) when unanswered."""
+    from rowcouple.exercises import check_exercise, exercise_hint, exercise_keys, exercise_reference
+    assert set(NOTEBOOK_EXERCISES) == set(exercise_keys())
+    refs = exercise_reference(key)
+    assert check_exercise(key, *refs)
+    capsys.readouterr()
+    assert not check_exercise(key, *[_wrong(r) for r in refs])
+    out = capsys.readouterr().out
+    assert out.startswith("Not yet."), out
+    for r in refs:
+        for x in (r if isinstance(r, (tuple, list, set)) else [r]):
+            for part in (x if isinstance(x, tuple) else [x]):
+                if isinstance(part, (float, complex)) and part != 0:
+                    digits = f"{abs(complex(part).real or complex(part).imag):.4g}".replace("e", "")[:5]
+                    assert digits not in out, f"{key}: the message shows the reference ({digits}): {out}"
+    assert not check_exercise(key, *[None] * len(refs))
+    hint = capsys.readouterr().out
+    assert hint.startswith("Not answered yet. Hint:")
+    calls = r"`|\b(rowcouple|ae|np|noise|couple|wave_kinematics|resonant_ibpa_deg|linsub_table|" \
+            r"FlatPlateCascade|root_locus_data|peak_ratio|acoustic_discriminant)\b"
+    assert not re.search(calls, exercise_hint(key)), f"{key}: the hint names a call"
+
+
+def test_notebooks_hold_no_exercise_solution():
+    """No notebook defines a checker of its own (with its reference computation) any more,
+    and no checker message says 'expected'."""
+    for nb_path in sorted((ROOT / "notebooks").glob("0[1-5]_*.ipynb")) + sorted((ROOT / "notebooks").glob("10_*.ipynb")):
+        nb = nbformat.read(nb_path, as_version=4)
+        code = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
+        assert not re.search(r"^def check_exercise", code, re.M), f"{nb_path.name}: a checker with its solution"
+        assert "expected {" not in code and "expected about" not in code, nb_path.name
+        assert "check_exercise(" in code, f"{nb_path.name}: its exercises have no checker"
