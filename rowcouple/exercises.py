@@ -254,6 +254,18 @@ def _compare(ex, name, value, ref):
         if len(got) != len(want):
             return f"{name}: {len(got)} entries given, {'more' if len(want) > len(got) else 'fewer'} expected"
         return f"{name}: right number of entries, but {len(got - want)} of them are wrong"
+    if ex.kind == "angle":
+        try:
+            d = float(np.angle(np.exp(1j * (float(value) - float(ref)))))
+        except (TypeError, ValueError):
+            return f"{name}: an angle in radians is expected"
+        if abs(d) <= ex.atol:
+            return None
+        if abs(float(np.angle(np.exp(1j * (float(value) + float(ref)))))) <= ex.atol:
+            return f"{name}: the sign is wrong"
+        if abs(float(value) - np.degrees(float(ref))) < 1e-3 * abs(np.degrees(float(ref))) + 1e-9:
+            return f"{name}: degrees were given, radians are expected"
+        return f"{name}: wrong: check which factor exp(+-i m y) carries the shift"
     if ex.kind == "bools":
         if not isinstance(value, (bool, np.bool_)):
             return f"{name}: True or False is expected"
@@ -506,3 +518,173 @@ def _ex_10_2():
     from .forced import peak_ratio
     from .configurations import configuration_II
     return tuple(bool(peak_ratio(configuration_II(upstream_gap=g))["AC"] > 1.0) for g in (0.0, 1.0))
+
+
+# notebooks 06-09 ------------------------------------------------------------------
+@_exercise("06.1", "only C changes between NC and AC, and to first order the real part of the root is "
+           "Im(C)/(2P) - g: the shift follows from the change of Im(C) alone.", ["my_shift_60"], rtol=0.05,
+           done="The first-order formula drops the change of Re(C), which shifts the frequency and, at "
+                "second order, the damping.")
+def _ex_06_1():
+    from .configurations import configuration_I
+    from .coupling import couple
+    cs = couple(configuration_I(), 1, 1.0, ibpa_deg=60.0)
+    rotor = configuration_I()[1]
+    P2 = float(_ae().inertia_parameter(1.0, rotor.radius_gyration, rotor.mass_ratio))
+    return float((cs.C[1, 1] - cs.C_isolated[1]).imag / (2 * P2))
+
+
+@_exercise("06.2", "a stator vibrating at its own natural frequency is seen by the rotor shifted by Eq. (10); "
+           "the ratio is one over one plus the relative frequency shift d_l.", ["my_stator_ratio_45"],
+           rtol=0.0, atol=2e-3, done="A faster rotor raises d_l, so the stator group moves down.")
+def _ex_06_2():
+    from .configurations import configuration_I
+    rotor = configuration_I()[1]
+    m45 = np.radians(45.0) / rotor.spacing
+    return float(1.0 / (1.0 + m45 * (0.0 - rotor.blade_mach) / (1.0 * rotor.relative_speed)))
+
+
+@_exercise("06.3", "raise the Mach number one slider step at a time and watch the least stable AC root; "
+           "note the IBPA where it first crosses the neutral line.", ["my_flutter_mach", "my_flutter_beta"],
+           rtol=1e-9, done="The cut-on window has widened: the coupling that stabilises at M = 0.8 "
+                           "destabilises here.")
+def _ex_06_3():
+    from .widgets import root_locus_data
+    for M in (0.6, 0.65, 0.7, 0.75, 0.8, 0.85):
+        root, b = root_locus_data("I", 0.1, 1.4, M, "AC").least_stable()
+        if root.real > 0:
+            return (M, float(b))
+    return (float("nan"), float("nan"))
+
+
+@_exercise("07.1", "the rotors' frame frequency is the stator's plus m times the difference of frame speeds "
+           "(Eq. (10)); set it to zero and convert m to the stator's blade phase.", ["beta_frozen"], rtol=1e-3,
+           done="Both the frozen-pattern IBPA and the window grow in proportion to the frequency.")
+def _ex_07_1():
+    from .configurations import configuration_II
+    system = configuration_II()
+    rotor, stator = system[0], system[1]
+    omega_s = 2.0 * stator.relative_speed / stator.chord
+    m = -omega_s / (rotor.blade_mach - stator.blade_mach)
+    return float(np.degrees(m * stator.spacing))
+
+
+@_exercise("07.2", "the aerodynamic coefficients do not change with the rotors' natural frequency, only "
+           "their structural terms do; solve the DC problem at 15 deg and pick the stator-dominated root.",
+           ["stator_re_detuned"], rtol=0.0, atol=2e-4, done="Detuning helps the stator, not the rotors.")
+def _ex_07_2():
+    from .configurations import configuration_II
+    from .stability import dc_roots
+    detuned = configuration_II().replace_row(0, frequency_ratio=1.5).replace_row(2, frequency_ratio=1.5)
+    res = dc_roots(detuned, 1, 1.0, [15.0])
+    st = np.asarray(res.root[0])[np.asarray(res.dominant_row[0]) == 1]
+    return float(st[0].real)
+
+
+@_exercise("07.3", "only rows at negative frame frequency can change; match every root of one solution "
+           "to the nearest root of the other, IBPA by IBPA, and take the largest distance.", ["formal_shift"],
+           rtol=0.05, done="The shift is about 2g: the sign flips the structural damping term.")
+def _ex_07_3():
+    from .configurations import configuration_II
+    from . import paper
+    from .stability import dc_roots, stability_sweep
+    system = configuration_II()
+    sweep = stability_sweep(system, 1, paper.LAMBDA, paper.FIG7_BETAS)
+    beta, dc = sweep["NC"].beta_deg, sweep["DC"]
+    formal = dc_roots(system, 1, paper.LAMBDA, beta, couplings=sweep["couplings"], hysteresis="formal")
+    return float(max(np.min(np.abs(np.asarray(formal.root[k])[:, None] - np.asarray(dc.root[k])[None, :]),
+                            axis=1).max() for k in range(len(beta))))
+
+
+def _stator_II():
+    from .configurations import configuration_II
+    from .forced import wake_excitation
+    system = configuration_II()
+    exc = wake_excitation(system)
+    return system, exc
+
+
+@_exercise("08.1", "away from resonance the structure dominates the response, so the ratio is set by the "
+           "gust coefficients alone (Section 6).", ["far_ratio_155"], rtol=0.0, atol=1e-3,
+           done="The gust coefficient alone sets the ratio far from resonance.")
+def _ex_08_1():
+    from .configurations import configuration_II
+    from .forced import forced_response
+    return float(forced_response(configuration_II(0.5, 1.55), [0.3]).ratio_ac[0])
+
+
+@_exercise("08.2", "the peak of a single-row response depends on Im(C) through the aerodynamic damping; "
+           "find the shift of Im(C_22) that makes the peak ratio 1.45 (one unknown, one equation).",
+           ["delta_im_c"], rtol=0.01,
+           done="The reflections would have to make the stator aerodynamically unstable.")
+def _ex_08_2():
+    import scipy.optimize
+    from .forced import single_row_peak
+    system, exc = _stator_II()
+    cs, st = exc.coupled, system[1]
+    args = (exc.reduced_frequency, st.radius_gyration, st.mass_ratio, st.damping)
+    nc_peak = single_row_peak(cs.C_isolated[1], cs.CG_isolated[1], *args)[0]
+    f = lambda d: single_row_peak(cs.C[1, 1] + 1j * d, cs.CG[1, 1], *args)[0] / nc_peak - 1.45
+    grid = np.linspace(0.0, 20.0, 401)
+    vals = np.array([f(d) for d in grid])
+    k = int(np.flatnonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))[0])
+    return float(scipy.optimize.brentq(f, grid[k], grid[k + 1], xtol=1e-10))
+
+
+@_exercise("08.3", "less structural damping makes the aerodynamic damping count for more; here the rigid "
+           "rotors add aerodynamic damping.", ["peak_ratio_low_g"], rtol=0.0, atol=1e-3,
+           done="Further from the paper's 1.45 than with g = 0.005.")
+def _ex_08_3():
+    from .configurations import configuration_II
+    from .forced import peak_ratio
+    return float(peak_ratio(configuration_II().replace_row(1, damping=0.001))["AC"])
+
+
+def _k_down_rotor_I(beta):
+    from .configurations import configuration_I
+    from .kinematics import wave_kinematics
+    return complex(np.ravel(wave_kinematics(configuration_I(), 1, 1.0, ibpa_deg_j=beta).k_down)[0])
+
+
+@_exercise("09.1", "a cut-off wave decays as exp(-|Im k| g); set that to 0.1 and solve for g.",
+           ["gap_10_percent"], rtol=1e-3, done="About twice the downstream gap of configuration I.")
+def _ex_09_1():
+    return float(np.log(10.0) / abs(_k_down_rotor_I(170.0).imag))
+
+
+@_exercise("09.2", "the surviving fraction exp(-0.9 |Im k(beta)|) falls from 1 at the resonance as beta "
+           "grows: find where it equals one half (one equation in one unknown).", ["beta_half"],
+           rtol=0.0, atol=0.05, done="Close to a resonance the decaying pair reaches the neighbours almost "
+                                     "undiminished.")
+def _ex_09_2():
+    import scipy.optimize
+    from .linsub import resonant_ibpa_deg
+    upper = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)[1]
+    f = lambda b: float(np.exp(-0.9 * abs(_k_down_rotor_I(b).imag))) - 0.5
+    return float(scipy.optimize.brentq(f, upper + 1e-6, 180.0, xtol=1e-10))
+
+
+@_exercise("09.3", "a wave arriving at a row is read with exp(+i m y) of that row, and a wave leaving a row "
+           "is written with exp(-i m y) of that row: which of the two factors carries stator 1's shift?",
+           ["clocking_phase"], kind="angle", atol=1e-6,
+           done="C_22 collects the phase once on the way out and once, reversed, on the way back.")
+def _ex_09_3():
+    from .configurations import configuration_I
+    from .coupling import couple
+    base = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0)
+    shifted = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0, tangential_offsets=[0.25, 0.0, 0.0])
+    return float(np.angle(shifted.C[0, 1] / base.C[0, 1]))
+
+
+@_exercise("09.4", "to first order the neutral line is Im(C) = 2g(P + Re C); for the exact value solve "
+           "Re(root) = 0 for Im(C) with Re(C) held.", ["im_c_neutral"], rtol=0.0, atol=2e-3)
+def _ex_09_4():
+    import scipy.optimize
+    from .configurations import configuration_I
+    from .coupling import couple
+    rotor = configuration_I()[1]
+    c22 = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0).C[1, 1]
+    ae = _ae()
+    root = lambda x: complex(ae.eigen_root(ae.single_row_gamma(c22.real + 1j * x, 1.0, rotor.radius_gyration,
+                                                               rotor.mass_ratio, rotor.damping))).real
+    return float(scipy.optimize.brentq(root, -1.0, 1.0, xtol=1e-12))

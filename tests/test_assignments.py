@@ -176,8 +176,12 @@ def test_checker_messages_never_show_the_reference():
 
 # ------------------------------------------------------------ notebook exercises
 NOTEBOOK_EXERCISES = ["01.1", "01.2", "01.3", "01.4", "02.1", "02.2", "02.3", "02.4", "03.1", "03.2",
-                      "03.3", "04.1", "04.2", "04.3", "05.1", "05.2", "05.3", "10.1", "10.2"]
-SLOW = {"10.1"}   # six root loci (about 30 s): checked by its notebook's own run when answered
+                      "03.3", "04.1", "04.2", "04.3", "05.1", "05.2", "05.3", "06.1", "06.2", "06.3",
+                      "07.1", "07.2", "07.3", "08.1", "08.2", "08.3", "09.1", "09.2", "09.3", "09.4",
+                      "10.1", "10.2"]
+# six root loci, or a 73-IBPA DC sweep (25-30 s each): their references are what notebooks 06, 07 and
+# 10 compute and assert themselves; the checkers are exercised here on everything else.
+SLOW = {"06.3", "07.3", "10.1"}
 
 
 def _wrong(r):
@@ -222,7 +226,7 @@ def test_notebook_exercise_checkers(key, capsys):
 def test_notebooks_hold_no_exercise_solution():
     """No notebook defines a checker of its own (with its reference computation) any more,
     and no checker message says 'expected'."""
-    for nb_path in sorted((ROOT / "notebooks").glob("0[1-5]_*.ipynb")) + sorted((ROOT / "notebooks").glob("10_*.ipynb")):
+    for nb_path in sorted((ROOT / "notebooks").glob("0[1-9]_*.ipynb")) + sorted((ROOT / "notebooks").glob("10_*.ipynb")):
         nb = nbformat.read(nb_path, as_version=4)
         code = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
         assert not re.search(r"^def check_exercise", code, re.M), f"{nb_path.name}: a checker with its solution"
