@@ -341,7 +341,8 @@ A2 += question("q1", 2, r"""
     test_q1_public(beta_window)
     """, """
     # HIDDEN
-    def test_q1_edges_are_resonances(beta_window, params):
+    def test_q1_edges_are_resonances(beta_window, params, STUDENT_ID):
+        assert params == draw_parameters(STUDENT_ID, 2), "params must be the ones drawn for your STUDENT_ID"
         from rowcouple.modes import acoustic_discriminant
         from rowcouple.linsub import resonant_ibpa_deg
         M, xi = params["mach"], np.radians(params["stagger_deg"])
@@ -352,7 +353,7 @@ A2 += question("q1", 2, r"""
             assert abs(d) < 1e-9 * (omega**2 + m**2), "at each bound the axial wavenumber must be a double root"
         check("beta_window", np.array(beta_window, float),
               np.array(resonant_ibpa_deg(s, params["stagger_deg"], M, params["reduced_frequency"])), rtol=1e-9)
-    test_q1_edges_are_resonances(beta_window, params)
+    test_q1_edges_are_resonances(beta_window, params, STUDENT_ID)
     """])
 
 A2 += question("q2", 2, r"""
@@ -536,14 +537,15 @@ A3 += question("q1", 2, r"""
     test_q1_public(k_down, k_up, k_vort)
     """, """
     # HIDDEN
-    def test_q1_dispersion(k_down, k_up, k_vort, omega, M_x, M_y, params):
+    def test_q1_dispersion(k_down, k_up, k_vort, omega, M_x, M_y, params, STUDENT_ID):
+        assert params == draw_parameters(STUDENT_ID, 3), "params must be the ones drawn for your STUDENT_ID"
         for name, k in (("k_down", k_down), ("k_up", k_up)):
             res = (omega + M_x * k) ** 2 - k**2
             assert abs(res) < 1e-9 * omega**2, f"{name} does not satisfy the convected wave equation"
         assert abs(omega + M_x * k_vort) < 1e-9 * omega, "the vorticity wave must be frozen in the flow"
         ref = noise.interaction_wavenumbers(params["mach"])
         check("(k_down, k_up, k_vort)", np.array([k_down, k_up, k_vort], float), np.array(ref), rtol=1e-9)
-    test_q1_dispersion(k_down, k_up, k_vort, omega, M_x, M_y, params)
+    test_q1_dispersion(k_down, k_up, k_vort, omega, M_x, M_y, params, STUDENT_ID)
     """])
 
 A3 += question("q2", 2, r"""
@@ -683,7 +685,10 @@ A4 += question("q1", 2, r"""
     test_q1_public(nc_root, ac_root, betas)
     """, """
     # HIDDEN
-    def test_q1_physics(nc_root, ac_root, system, betas):
+    def test_q1_physics(nc_root, ac_root, system, betas, params, STUDENT_ID):
+        from rowcouple.configurations import configuration_I
+        assert params == draw_parameters(STUDENT_ID, 4), "params must be the ones drawn for your STUDENT_ID"
+        assert system == configuration_I(delta=params["delta"]), "system must be configuration I at your delta"
         from rowcouple.kinematics import wave_kinematics
         cut = np.array([bool(np.ravel(wave_kinematics(system, 1, 1.0, b).cut_on[1])[0]) for b in betas])
         # outside the cut-on window no wave reaches the neighbours: AC must equal NC
@@ -693,7 +698,7 @@ A4 += question("q1", 2, r"""
         cs = stability.coupled_sweep(system, 1, 1.0, betas)
         check("nc_root", nc_root, stability.nc_roots(system, 1, 1.0, betas, couplings=cs).root, rtol=1e-8)
         check("ac_root", ac_root, stability.ac_roots(system, 1, 1.0, betas, couplings=cs).root, rtol=1e-8)
-    test_q1_physics(nc_root, ac_root, system, betas)
+    test_q1_physics(nc_root, ac_root, system, betas, params, STUDENT_ID)
     """])
 
 A4 += question("q2", 2, r"""

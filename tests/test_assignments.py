@@ -113,6 +113,8 @@ def test_masters_are_generated_from_the_script():
         [str(m.relative_to(ROOT / "assignments")) for m in MASTERS]
     for (folder, name, cells), master in zip(mod.ASSIGNMENTS, MASTERS):
         committed = nbformat.read(master, as_version=4)
+        assert not any(c.get("outputs") for c in committed.cells if c.cell_type == "code"), \
+            f"{master.name}: a master must not carry outputs (they would show the answers)"
         assert [c.source for c in committed.cells] == [c.source for c in cells], (
             f"{master.name} differs from make_masters.py: run python3 assignments/make_masters.py")
 
@@ -141,6 +143,9 @@ def test_student_notebooks_hold_no_solution(built):
         assert "Rubric" not in student, f"{master.name}: the rubric reached the student notebook"
         assert "hidden=True" not in public, f"{master.name}: a hidden test reached the student's tests/"
         assert "# BEGIN SOLUTION" not in student and "# END SOLUTION" not in student
+        nb = nbformat.reads(student, as_version=4)
+        assert not any(c.get("outputs") for c in nb.cells if c.cell_type == "code"), \
+            f"{master.name}: the student notebook carries outputs (answer values)"
         hidden = "\n".join(p.read_text() for p in (dist / "autograder" / "tests").glob("*.py"))
         assert "hidden=True" in hidden, f"{master.name}: no hidden test in the autograder"
 
