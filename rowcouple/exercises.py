@@ -1,20 +1,702 @@
-"""Checkers for notebook exercises: they say what is wrong, never what the answer is.
+r"""Helpers for the exercises of the notebooks and the graded assignments.
 
-Each checker takes the student's answer (None if not answered yet) and returns a
-short message: ``"Not answered yet ..."``, ``"Correct ..."`` or what to look at
-again. The expected values are computed from the package, so they follow it.
+Two kinds of helper live here, and neither ever prints a reference value:
+
+* :func:`draw_parameters` gives every student their own case (solidity, gap, Mach
+  number, structural parameters) from a seed, so two students' answers differ and
+  cannot be copied. The draw is deterministic: the same ``(student_id, assignment)``
+  always gives the same parameters, on any machine.
+* :func:`diagnose` compares an answer with a reference that the caller computes
+  with the package, and returns a short message that says *what kind* of error it
+  is (not a number, the wrong sign, the complex conjugate, off by a factor such as
+  2, 4, pi or 180/pi, a few percent off, an order of magnitude off) without
+  revealing the reference. :func:`check` raises ``AssertionError`` with that
+  message, which is what the notebooks' checker cells and the otter tests call.
+
+Example
+-------
+>>> p = draw_parameters("student-7", 1)
+>>> p == draw_parameters("student-7", 1)
+True
+>>> diagnose(2.0, 2.0)
+'correct'
+>>> diagnose(-2.0, 2.0)
+'the sign is wrong'
 """
 
 from __future__ import annotations
 
+import hashlib
+import math
+from numbers import Number
+
 import numpy as np
 
-from . import reconstruction as _rc
-from .configurations import configuration_I
-from .kinematics import wave_kinematics
-from .variants import resolve_variant
+__all__ = ["draw_parameters", "parameter_ranges", "diagnose", "check", "check_exercise", "exercise_keys",
+           "exercise_hint", "exercise_reference", "check_scan_row", "check_trailing_edge_phases"]
 
-__all__ = ["check_scan_row", "check_trailing_edge_phases"]
+# Ranges per assignment: name -> (low, high, decimals). Values are drawn uniformly
+# and rounded, so a student can type them into a hand calculation.
+_RANGES = {
+    1: {
+        "solidity": (1.2, 1.6, 2),
+        "stagger_deg": (0.0, 60.0, 0),
+        "mach": (0.3, 0.8, 2),
+        "reduced_frequency": (0.6, 1.4, 2),
+        "mass_ratio": (120.0, 300.0, 0),
+        "radius_of_gyration": (0.3, 0.5, 2),
+        "damping": (0.002, 0.01, 3),
+        "elastic_axis": (0.3, 0.5, 2),
+    },
+    2: {
+        "solidity": (1.2, 1.6, 2),
+        "stagger_deg": (10.0, 60.0, 0),
+        "mach": (0.4, 0.85, 2),
+        "reduced_frequency": (0.6, 1.6, 2),
+        "stator_solidity": (1.3, 1.7, 2),
+    },
+    3: {
+        "mach": (0.3, 0.7, 3),
+        "gap": (0.1, 1.0, 2),
+    },
+    4: {
+        "delta": (0.0, 0.9, 3),
+    },
+}
+
+
+def parameter_ranges(assignment: int) -> dict:
+    """The ``{name: (low, high)}`` ranges that :func:`draw_parameters` draws from."""
+    if assignment not in _RANGES:
+        raise ValueError(f"assignment must be one of {sorted(_RANGES)}, got {assignment!r}")
+    return {k: (lo, hi) for k, (lo, hi, _) in _RANGES[assignment].items()}
+
+
+def _seed(student_id, assignment):
+    text = f"rowcouple-assignment-{assignment}:{str(student_id).strip().lower()}"
+    return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "little")
+
+
+def _kaji_okazaki_resonant(mach, margin_deg=3.0):
+    """True when ``mach`` lies within ``margin_deg`` of an acoustic resonance of Fig. 2's case."""
+    from .noise import is_resonant
+    return bool(is_resonant(mach, tol_deg=margin_deg))
+
+
+def draw_parameters(student_id, assignment: int) -> dict:
+    """Parameters of one student's case, drawn from a seed made of the id.
+
+    Parameters
+    ----------
+    student_id : str or int
+        Anything that identifies the student (case and surrounding blanks ignored).
+    assignment : int
+        1 to 4, see ``assignments/README.md``.
+
+    Returns
+    -------
+    dict
+        Floats keyed by parameter name; ranges in :func:`parameter_ranges`.
+        For assignment 3 the Mach number is redrawn until it is at least 3 deg of
+        interblade phase away from an acoustic resonance of the stator (where the
+        linear theory is singular).
+    """
+    if str(student_id).strip() == "":
+        raise ValueError("student_id must be a non-empty string (your student number)")
+    ranges = _RANGES.get(assignment)
+    if ranges is None:
+        raise ValueError(f"assignment must be one of {sorted(_RANGES)}, got {assignment!r}")
+    rng = np.random.default_rng(_seed(student_id, assignment))
+    for _ in range(100):
+        out = {}
+        for name, (lo, hi, dec) in ranges.items():
+            out[name] = float(round(rng.uniform(lo, hi), dec))
+        if assignment != 3 or not _kaji_okazaki_resonant(out["mach"]):
+            return out
+    raise RuntimeError("could not draw a non-resonant case")  # pragma: no cover
+
+
+# ----------------------------------------------------------------------- diagnose
+_FACTORS = [(2.0, "2"), (4.0, "4"), (math.pi, "pi"), (2 * math.pi, "2 pi"), (180 / math.pi, "180/pi"),
+            (16.0, "16"), (8.0, "8")]
+
+
+def _one(value, ref, rtol, atol):
+    value = complex(value)
+    ref = complex(ref)
+    if not (math.isfinite(value.real) and math.isfinite(value.imag)):
+        return "not a finite number"
+    err = abs(value - ref)
+    if err <= atol + rtol * abs(ref):
+        return "correct"
+    if abs(ref) <= atol:
+        return "should be (close to) zero"
+    if abs(value + ref) <= atol + rtol * abs(ref):
+        return "the sign is wrong"
+    if ref.imag != 0 and abs(value - ref.conjugate()) <= atol + rtol * abs(ref):
+        return "it is the complex conjugate of the answer (check the time convention exp(+i omega t))"
+    if ref.imag != 0 and abs(value.imag) <= 1e-12 * abs(value) + 1e-300 and abs(value.real - ref.real) <= atol + rtol * abs(ref):
+        return "the imaginary part is missing"
+    if value != 0:
+        ratio = abs(value) / abs(ref)
+        for f, name in _FACTORS:
+            for r, word in ((f, "too large"), (1 / f, "too small")):
+                if abs(ratio - r) <= 10 * rtol * r + 1e-6:
+                    return f"off by a factor {name} ({word}): check units (degrees or radians) and normalisation (chord or half chord)"
+        if ratio > 8 or ratio < 1 / 8:
+            return f"the magnitude is far off ({'too large' if ratio > 1 else 'too small'} by more than a factor 8)"
+        if abs(ratio - 1) < 0.1:
+            return "close, but not within the tolerance (a few percent off): check the formula term by term"
+    return "wrong: check the formula and its inputs"
+
+
+def diagnose(value, reference, rtol=1e-6, atol=1e-12) -> str:
+    """Classify the difference between ``value`` and ``reference`` without revealing it.
+
+    Arrays are compared element by element; the message names the first wrong
+    element's index and kind of error. Returns ``"correct"`` when every element
+    agrees within ``atol + rtol * |reference|``.
+    """
+    if value is Ellipsis or value is None:
+        return "no answer yet (replace the ... with your code)"
+    if isinstance(value, (bool, np.bool_)) and not isinstance(reference, (bool, np.bool_)):
+        return "a number is expected, not True/False"
+    try:
+        v = np.asarray(value, dtype=complex)
+    except (TypeError, ValueError):
+        return f"a number or an array of numbers is expected, got {type(value).__name__}"
+    r = np.asarray(reference, dtype=complex)
+    if v.shape != r.shape:
+        return f"the shape is {v.shape}, but {r.shape} is expected"
+    if r.ndim == 0:
+        return _one(v, r, rtol, atol)
+    for idx in np.ndindex(r.shape):
+        msg = _one(v[idx], r[idx], rtol, atol)
+        if msg != "correct":
+            return f"element {idx[0] if len(idx) == 1 else idx}: {msg}"
+    return "correct"
+
+
+def check(name, value, reference, rtol=1e-6, atol=1e-12):
+    """Raise ``AssertionError("<name>: <diagnosis>")`` unless ``value`` matches.
+
+    The message never contains ``reference``. Returns ``True`` when it matches so that
+    a notebook cell can end with it.
+    """
+    if isinstance(reference, (bool, np.bool_)) or (
+            isinstance(reference, np.ndarray) and reference.dtype == bool):
+        v = np.asarray(value)
+        if value is Ellipsis or v.dtype != bool or v.shape != np.shape(reference):
+            raise AssertionError(f"{name}: True/False (an array of them, shape {np.shape(reference)}) is expected")
+        wrong = np.flatnonzero(np.ravel(v) != np.ravel(reference))
+        if wrong.size:
+            raise AssertionError(f"{name}: {wrong.size} of {v.size} entries are wrong (first at index {wrong[0]})")
+        return True
+    if not isinstance(reference, (Number, np.ndarray, np.number, list, tuple)):
+        raise TypeError("reference must be a number or an array")
+    msg = diagnose(value, reference, rtol=rtol, atol=atol)
+    if msg != "correct":
+        raise AssertionError(f"{name}: {msg}")
+    return True
+
+
+# ------------------------------------------------------------ notebook exercises
+# Each exercise of notebooks 01-05 and 10 has a checker here. The checker computes
+# the reference itself with the package, so the student notebook holds neither the
+# solution nor the reference computation (worked solutions: docs/solutions/).
+# A hint gives the idea, not the call; a failed check says what kind of error it is
+# (units, sign, magnitude, shape) and never prints the reference.
+
+class _Exercise:
+    def __init__(self, hint, reference, names, rtol=1e-6, atol=1e-12, kind="number", done=""):
+        self.hint, self.reference, self.names = hint, reference, names
+        self.rtol, self.atol, self.kind, self.done = rtol, atol, kind, done
+
+
+_EXERCISES: dict = {}
+
+
+def _exercise(key, hint, names, rtol=1e-6, atol=1e-12, kind="number", done=""):
+    def deco(fn):
+        _EXERCISES[key] = _Exercise(hint, fn, names, rtol, atol, kind, done)
+        return fn
+    return deco
+
+
+def exercise_keys():
+    """Keys ``"NN.k"`` (notebook, exercise) of every checked exercise."""
+    return sorted(_EXERCISES)
+
+
+def exercise_hint(key):
+    return _EXERCISES[key].hint
+
+
+def exercise_reference(key):
+    """The reference answer(s), as a tuple (for tests and for the solutions pages)."""
+    ex = _EXERCISES[key]
+    ref = ex.reference()
+    return ref if len(ex.names) > 1 else (ref,)
+
+
+def _compare(ex, name, value, ref):
+    if ex.kind == "set":
+        try:
+            got = set(value) if not isinstance(value, (int, float, complex)) else None
+        except TypeError:
+            got = None
+        if got is None:
+            return f"{name}: a set (or list) is expected"
+        got = {tuple(v) if isinstance(v, (list, tuple)) else v for v in got}
+        want = set(ref)
+        if got == want:
+            return None
+        if len(got) != len(want):
+            return f"{name}: {len(got)} entries given, {'more' if len(want) > len(got) else 'fewer'} expected"
+        return f"{name}: right number of entries, but {len(got - want)} of them are wrong"
+    if ex.kind == "angle":
+        try:
+            d = float(np.angle(np.exp(1j * (float(value) - float(ref)))))
+        except (TypeError, ValueError):
+            return f"{name}: an angle in radians is expected"
+        if abs(d) <= ex.atol:
+            return None
+        if abs(float(np.angle(np.exp(1j * (float(value) + float(ref)))))) <= ex.atol:
+            return f"{name}: the sign is wrong"
+        if abs(float(value) - np.degrees(float(ref))) < 1e-3 * abs(np.degrees(float(ref))) + 1e-9:
+            return f"{name}: degrees were given, radians are expected"
+        return f"{name}: wrong: check which factor exp(+-i m y) carries the shift"
+    if ex.kind == "bools":
+        if not isinstance(value, (bool, np.bool_)):
+            return f"{name}: True or False is expected"
+        return None if bool(value) == bool(ref) else f"{name}: wrong: is the ratio above or below 1 there?"
+    if ex.kind == "list":
+        try:
+            got = sorted(int(v) for v in value)
+        except (TypeError, ValueError):
+            return f"{name}: a list of integers is expected"
+        want = sorted(ref)
+        if got == want:
+            return None
+        missing, extra = len(set(want) - set(got)), len(set(got) - set(want))
+        return (f"{name}: {missing} value(s) missing and {extra} wrong: check the sign convention "
+                f"of the mode index and the cut-on test")
+    msg = diagnose(value, ref, rtol=ex.rtol, atol=ex.atol)
+    return None if msg == "correct" else f"{name}: {msg}"
+
+
+def check_exercise(key, *answers):
+    """Check a notebook exercise; print a hint, what is wrong, or that it is right.
+
+    Returns True when every answer matches. Never prints the reference while the
+    answer is wrong, and never raises for a wrong answer (the notebook runs on).
+    """
+    ex = _EXERCISES[key]
+    if len(answers) != len(ex.names):
+        raise TypeError(f"exercise {key} takes {len(ex.names)} answer(s): {', '.join(ex.names)}")
+    if any(a is None or a is Ellipsis for a in answers):
+        print(f"Not answered yet. Hint: {ex.hint}")
+        return False
+    refs = exercise_reference(key)
+    for name, value, ref in zip(ex.names, answers, refs):
+        if ex.kind in ("number", "pair") and isinstance(ref, tuple):
+            msg = diagnose(np.asarray(value, dtype=complex) if np.ndim(value) else value, np.asarray(ref),
+                           rtol=ex.rtol, atol=ex.atol) if np.shape(value) == np.shape(ref) else \
+                f"two values are expected, in the order given in the exercise"
+            msg = None if msg == "correct" else f"{name}: {msg}"
+        else:
+            msg = _compare(ex, name, value, ref)
+        if msg:
+            print(f"Not yet. {msg}.")
+            return False
+    print("Correct." + (f" {ex.done}" if ex.done else ""))
+    return True
+
+
+def _ae():
+    from . import aeroelastic
+    return aeroelastic
+
+
+@_exercise("01.1", "the root is neutral when the growth rate Im(C)/(2P) is exactly balanced by the "
+           "structural damping; Section 10 gives the exact balance, including Re(C).", ["g_neutral"], rtol=1e-4,
+           done="The row sits on the neutral line: aerodynamic work per cycle equals the structural loss.")
+def _ex_01_1():
+    C, P = -1.1 + 0.05j, float(_ae().inertia_parameter(1.0, 0.4, 200.0))
+    return C.imag / (2 * (P + C.real))
+
+
+@_exercise("01.2", "P grows in proportion to the mass ratio, and to first order the growth rate is "
+           "Im(C)/(2P) - g.", ["mass_ratio_factor"], rtol=1e-2,
+           done="The aerodynamic damping scales with 1/mu: heavy blades feel the air less.")
+def _ex_01_2():
+    re = [complex(_ae().aerodynamic_coupling_roots(0.05j, 1.0, 0.4, m, 0.0).root).real for m in (200.0, 400.0)]
+    return re[1] / re[0]
+
+
+@_exercise("01.3", "insert omega_uj^2/omega_uj^2 and omega_j^2/omega_j^2 into gamma_l = omega_ul^2/omega_l^2; "
+           "all three factors are squared ratios.", ["gamma_l"], rtol=1e-9)
+def _ex_01_3():
+    return complex(_ae().row_gammas(0.98 + 0.01j, [0.5 - 0.01j], [1.2])[0])
+
+
+# the synthetic three-row case of notebook 01, Section 11
+_SYN_D = np.array([1.90, 0.0, 1.90])
+_SYN_LAM = 1.0 * (0.8 / np.array([0.4, 0.8, 0.4])) * (1 + _SYN_D)
+_SYN_C = np.array([-1.5 - 0.5j, -1.1 + 0.08j, -0.8 - 0.9j])
+_SYN_OFF = np.array([[0.0, 0.04 + 0.02j, 0.01 - 0.01j],
+                     [0.03 - 0.02j, 0.0, 0.02 + 0.03j],
+                     [0.01 + 0.01j, 0.05 - 0.01j, 0.0]])
+
+
+@_exercise("01.4", "the determinant changes through products of off-diagonal entries; compare the shift "
+           "of the rotor's root for the two values of epsilon on a log scale.", ["coupling_exponent"],
+           rtol=0.0, atol=0.1, done="The shift is of second order in the coupling.")
+def _ex_01_4():
+    ae = _ae()
+    kw = dict(radius_of_gyration=0.4, mass_ratio=200.0, damping=0.005, reference_row=1, frequency_shift=_SYN_D)
+    base = next(rt.root for rt in ae.dynamic_coupling_roots(np.diag(_SYN_C), _SYN_LAM, **kw) if rt.dominant_row == 1)
+
+    def shift(eps):
+        roots = ae.dynamic_coupling_roots(np.diag(_SYN_C) + eps * _SYN_OFF, _SYN_LAM, **kw)
+        return abs(next(rt.root for rt in roots if rt.dominant_row == 1) - base)
+    return float(np.log(shift(0.5) / shift(0.25)) / np.log(2.0))
+
+
+@_exercise("02.1", "replacing m by -m in the dispersion relation reflects the window about beta = 0: "
+           "what happens to the lower and the upper end?", ["mirrored_window"], rtol=0.0, atol=0.051,
+           kind="pair", done="A sign convention becomes a physical statement once numbers are compared.")
+def _ex_02_1():
+    from .linsub import resonant_ibpa_deg
+    b1, b2 = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)
+    return (round(-b2, 1), round(-b1, 1))
+
+
+@_exercise("02.2", "both ends of the window are proportional to the reduced frequency: scale the window "
+           "you know at reduced frequency 1.", ["lam_onset"], rtol=5e-3,
+           done="Far below the forcing frequency 16.32: at forced response the coupling mode propagates.")
+def _ex_02_2():
+    from .linsub import resonant_ibpa_deg
+    return 55.4 / resonant_ibpa_deg(1 / 1.3, 0.0, 0.4, 1.0)[1]
+
+
+@_exercise("02.3", "the rotor's frequency is its reduced frequency times V/c; the wave keeps m = beta/s_rotor "
+           "and Eq. (10) shifts the frequency by m times the difference of frame speeds; the stator's blade "
+           "phase is m s_stator.", ["omega_stator_1", "ibpa_stator_1"], rtol=1e-3)
+def _ex_02_3():
+    from .configurations import configuration_I
+    from .kinematics import wave_kinematics
+    k = wave_kinematics(configuration_I(), 1, 1.0, ibpa_deg_j=90.0)
+    return (float(np.ravel(k.omega)[0]), float(np.ravel(k.ibpa_deg)[0]))
+
+
+@_exercise("02.4", "the frequency doubles and so does the width of the cut-on window; list the blade phases "
+           "of the modes 2 m_g - 2 pi r'/s_stator and keep those inside the window.", ["cut_on_r_prime"],
+           kind="list", done="Several propagating modes, where the paper's model keeps one.")
+def _ex_02_4():
+    from .configurations import configuration_II
+    from .kinematics import wave_kinematics
+    sysII = configuration_II()
+    rotor, stator = sysII[0], sysII[1]
+    m_g = 2 * np.pi / rotor.spacing
+    lam_s = m_g * abs(rotor.blade_mach - stator.blade_mach) * stator.chord / stator.relative_speed
+    rp = np.arange(-3, 9)
+    kin = wave_kinematics(sysII, 1, 2 * lam_s, m=2 * m_g - 2 * np.pi * rp / stator.spacing)
+    return [int(v) for v in rp[np.ravel(kin.cut_on[1])]]
+
+
+@_exercise("03.1", "R_s^2 = 0 is a quadratic in m; solve it, then multiply by s to get beta, and convert to "
+           "degrees.", ["my_window"], rtol=1e-5, kind="pair",
+           done="Just inside the window the r = 0 mode propagates, just outside it decays.")
+def _ex_03_1():
+    from .linsub import resonant_ibpa_deg
+    return tuple(resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0))
+
+
+@_exercise("03.2", "at zero frequency the pitch upwash equals the plunge upwash and the shed wake vanishes; "
+           "the table is continuous, so the difference is of the order of the reduced frequency.",
+           ["steady_gap"], rtol=0.1,
+           done="The table is continuous at zero frequency; torsion equals bending and the wake vanishes there.")
+def _ex_03_2():
+    from .linsub import linsub_table
+    g = (1 / 1.4, 60.0, 0.8)
+    T0, T1 = linsub_table(*g, 0.0, 90.0), linsub_table(*g, 1e-3, 90.0)
+    return float(np.max(np.abs(T1[:3, :3] - T0[:3, :3])) / np.max(np.abs(T0[:3, :3])))
+
+
+@_exercise("03.3", "in the dense limit the flow leaves along the plates, so the row turns it fully: "
+           "what does momentum say about the force per unit tangential length, and so per blade?",
+           ["dense_lift"], rtol=1e-5, done="A full turning: the lift per blade tends to -s/c.")
+def _ex_03_3():
+    from .cascade import FlatPlateCascade
+    return complex(FlatPlateCascade(0.05, 0.0, 0.0, 0.0, 0.0).response("plunge").lift)
+
+
+def _rotor_stator_60():
+    import dataclasses as _dc
+    from .configurations import configuration_I
+    from .kinematics import wave_kinematics
+    from .rows import RowSystem
+    sysI = configuration_I()
+    rotor, stator_2 = sysI[1], sysI[2]
+    pair = RowSystem.of(rotor, _dc.replace(stator_2, le_x=rotor.te_x + 0.9))
+    k = wave_kinematics(pair, 0, 1.0, ibpa_deg_j=60.0)
+    return tuple(float(np.real(np.ravel(v)[0])) for v in (k.k_down, k.k_up, k.k_vort))
+
+
+@_exercise("04.1", "a round trip to the other row and back multiplies by exp(i (k_out - k_back) g): the "
+           "period is one full turn of that phase.", ["gap_periods"], rtol=1e-3, kind="pair",
+           done="The Fourier analysis of Section 6.2 finds both periods.")
+def _ex_04_1():
+    kd, ku, kv = _rotor_stator_60()
+    return (2 * np.pi / abs(ku - kd), 2 * np.pi / abs(ku - kv))
+
+
+@_exercise("04.2", "below resonance only the vorticity wave is kept, and it is carried downstream: row k "
+           "feels row j's motion only if a wave can get from j to k.", ["zero_entries"], kind="set",
+           done="C_31 is not zero: stator 1's wake passes through the rotor and reaches stator 2.")
+def _ex_04_2():
+    from .configurations import configuration_I
+    from .coupling import couple
+    C = couple(configuration_I(), 1, 1.0, ibpa_deg=-60.0).C
+    return {(k + 1, j + 1) for k in range(3) for j in range(3) if C[k, j] == 0}
+
+
+@_exercise("04.3", "a tangential shift y of a row multiplies what it receives and what it sends by "
+           "exp(+-i m y), with m = beta_2 / s_rotor.", ["clock_factors"], rtol=1e-6, kind="pair",
+           done="The two factors are inverse to each other; a row's own coefficient is unchanged.")
+def _ex_04_3():
+    from .configurations import configuration_I
+    from .coupling import couple
+    base = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0)
+    moved = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0, tangential_offsets=[0.0, 0.0, 0.25])
+    return (complex(moved.C[2, 1] / base.C[2, 1]), complex(moved.C[1, 2] / base.C[1, 2]))
+
+
+@_exercise("05.1", "the stator's frequency doubles with the harmonic; generalise the discriminant of "
+           "Section 3 to the new frequency and keep the modes where it is positive.", ["cut_on_second"],
+           kind="list", done="At the second harmonic the pair already exchanges more than one propagating mode.")
+def _ex_05_1():
+    from .configurations import kaji_okazaki_pair
+    from .modes import acoustic_discriminant
+    st = kaji_okazaki_pair(0.5, 0.5)[1]
+    rp = np.arange(-6, 7)
+    R2 = acoustic_discriminant(2 * 2 * np.pi * 0.5, 2 * np.pi * rp, st.mach_axial, st.mach_tangential_relative)
+    return [int(v) for v in rp[R2 > 0]]
+
+
+@_exercise("05.2", "the period is 2 pi over the difference of the two acoustic axial wavenumbers of the "
+           "plane wave; Section 4 gives both in closed form.", ["L_a_03"], rtol=1e-3,
+           done="The frequency grows with M while the upstream wave slows, so the wavelengths shrink.")
+def _ex_05_2():
+    from . import noise
+    return noise.gap_period(0.3)["acoustic"]
+
+
+@_exercise("05.3", "set the discriminant of the mode to zero and solve for the Mach number.", ["M_r2"],
+           rtol=1e-4)
+def _ex_05_3():
+    from . import noise
+    return noise.mode_cut_on_mach(-2)
+
+
+@_exercise("10.1", "move the Mach slider up one step at a time and watch the rightmost AC root; the answer "
+           "is the first grid value at which it crosses the neutral line.", ["flutter_mach_10"], rtol=1e-9,
+           done="Compare the cut-on window at that Mach number with the one at M = 0.8.")
+def _ex_10_1():
+    from .widgets import root_locus_data
+    for M in (0.6, 0.65, 0.7, 0.75, 0.8, 0.85):
+        root, _ = root_locus_data("I", 0.1, 1.4, M, "AC").least_stable()
+        if root.real > 0:
+            return M
+    return float("nan")
+
+
+@_exercise("10.2", "read the peak response ratio off the forced-response explorer at the two gaps and "
+           "compare each with 1.", ["ratio_above_1_at_gap_0", "ratio_above_1_at_gap_1"], kind="bools")
+def _ex_10_2():
+    from .forced import peak_ratio
+    from .configurations import configuration_II
+    return tuple(bool(peak_ratio(configuration_II(upstream_gap=g))["AC"] > 1.0) for g in (0.0, 1.0))
+
+
+# notebooks 06-09 ------------------------------------------------------------------
+@_exercise("06.1", "only C changes between NC and AC, and to first order the real part of the root is "
+           "Im(C)/(2P) - g: the shift follows from the change of Im(C) alone.", ["my_shift_60"], rtol=0.05,
+           done="The first-order formula drops the change of Re(C), which shifts the frequency and, at "
+                "second order, the damping.")
+def _ex_06_1():
+    from .configurations import configuration_I
+    from .coupling import couple
+    cs = couple(configuration_I(), 1, 1.0, ibpa_deg=60.0)
+    rotor = configuration_I()[1]
+    P2 = float(_ae().inertia_parameter(1.0, rotor.radius_gyration, rotor.mass_ratio))
+    return float((cs.C[1, 1] - cs.C_isolated[1]).imag / (2 * P2))
+
+
+@_exercise("06.2", "a stator vibrating at its own natural frequency is seen by the rotor shifted by Eq. (10); "
+           "the ratio is one over one plus the relative frequency shift d_l.", ["my_stator_ratio_45"],
+           rtol=0.0, atol=2e-3, done="A faster rotor raises d_l, so the stator group moves down.")
+def _ex_06_2():
+    from .configurations import configuration_I
+    rotor = configuration_I()[1]
+    m45 = np.radians(45.0) / rotor.spacing
+    return float(1.0 / (1.0 + m45 * (0.0 - rotor.blade_mach) / (1.0 * rotor.relative_speed)))
+
+
+@_exercise("06.3", "raise the Mach number one slider step at a time and watch the least stable AC root; "
+           "note the IBPA where it first crosses the neutral line.", ["my_flutter_mach", "my_flutter_beta"],
+           rtol=1e-9, done="The cut-on window has widened: the coupling that stabilises at M = 0.8 "
+                           "destabilises here.")
+def _ex_06_3():
+    from .widgets import root_locus_data
+    for M in (0.6, 0.65, 0.7, 0.75, 0.8, 0.85):
+        root, b = root_locus_data("I", 0.1, 1.4, M, "AC").least_stable()
+        if root.real > 0:
+            return (M, float(b))
+    return (float("nan"), float("nan"))
+
+
+@_exercise("07.1", "the rotors' frame frequency is the stator's plus m times the difference of frame speeds "
+           "(Eq. (10)); set it to zero and convert m to the stator's blade phase.", ["beta_frozen"], rtol=1e-3,
+           done="Both the frozen-pattern IBPA and the window grow in proportion to the frequency.")
+def _ex_07_1():
+    from .configurations import configuration_II
+    system = configuration_II()
+    rotor, stator = system[0], system[1]
+    omega_s = 2.0 * stator.relative_speed / stator.chord
+    m = -omega_s / (rotor.blade_mach - stator.blade_mach)
+    return float(np.degrees(m * stator.spacing))
+
+
+@_exercise("07.2", "the aerodynamic coefficients do not change with the rotors' natural frequency, only "
+           "their structural terms do; solve the DC problem at 15 deg and pick the stator-dominated root.",
+           ["stator_re_detuned"], rtol=0.0, atol=2e-4, done="Detuning helps the stator, not the rotors.")
+def _ex_07_2():
+    from .configurations import configuration_II
+    from .stability import dc_roots
+    detuned = configuration_II().replace_row(0, frequency_ratio=1.5).replace_row(2, frequency_ratio=1.5)
+    res = dc_roots(detuned, 1, 1.0, [15.0])
+    st = np.asarray(res.root[0])[np.asarray(res.dominant_row[0]) == 1]
+    return float(st[0].real)
+
+
+@_exercise("07.3", "only rows at negative frame frequency can change; match every root of one solution "
+           "to the nearest root of the other, IBPA by IBPA, and take the largest distance.", ["formal_shift"],
+           rtol=0.05, done="The shift is about 2g: the sign flips the structural damping term.")
+def _ex_07_3():
+    from .configurations import configuration_II
+    from . import paper
+    from .stability import dc_roots, stability_sweep
+    system = configuration_II()
+    sweep = stability_sweep(system, 1, paper.LAMBDA, paper.FIG7_BETAS)
+    beta, dc = sweep["NC"].beta_deg, sweep["DC"]
+    formal = dc_roots(system, 1, paper.LAMBDA, beta, couplings=sweep["couplings"], hysteresis="formal")
+    return float(max(np.min(np.abs(np.asarray(formal.root[k])[:, None] - np.asarray(dc.root[k])[None, :]),
+                            axis=1).max() for k in range(len(beta))))
+
+
+def _stator_II():
+    from .configurations import configuration_II
+    from .forced import wake_excitation
+    system = configuration_II()
+    exc = wake_excitation(system)
+    return system, exc
+
+
+@_exercise("08.1", "away from resonance the structure dominates the response, so the ratio is set by the "
+           "gust coefficients alone (Section 6).", ["far_ratio_155"], rtol=0.0, atol=1e-3,
+           done="The gust coefficient alone sets the ratio far from resonance.")
+def _ex_08_1():
+    from .configurations import configuration_II
+    from .forced import forced_response
+    return float(forced_response(configuration_II(0.5, 1.55), [0.3]).ratio_ac[0])
+
+
+@_exercise("08.2", "the peak of a single-row response depends on Im(C) through the aerodynamic damping; "
+           "find the shift of Im(C_22) that makes the peak ratio 1.45 (one unknown, one equation).",
+           ["delta_im_c"], rtol=0.01,
+           done="The reflections would have to make the stator aerodynamically unstable.")
+def _ex_08_2():
+    import scipy.optimize
+    from .forced import single_row_peak
+    system, exc = _stator_II()
+    cs, st = exc.coupled, system[1]
+    args = (exc.reduced_frequency, st.radius_gyration, st.mass_ratio, st.damping)
+    nc_peak = single_row_peak(cs.C_isolated[1], cs.CG_isolated[1], *args)[0]
+    f = lambda d: single_row_peak(cs.C[1, 1] + 1j * d, cs.CG[1, 1], *args)[0] / nc_peak - 1.45
+    grid = np.linspace(0.0, 20.0, 401)
+    vals = np.array([f(d) for d in grid])
+    k = int(np.flatnonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))[0])
+    return float(scipy.optimize.brentq(f, grid[k], grid[k + 1], xtol=1e-10))
+
+
+@_exercise("08.3", "less structural damping makes the aerodynamic damping count for more; here the rigid "
+           "rotors add aerodynamic damping.", ["peak_ratio_low_g"], rtol=0.0, atol=1e-3,
+           done="Further from the paper's 1.45 than with g = 0.005.")
+def _ex_08_3():
+    from .configurations import configuration_II
+    from .forced import peak_ratio
+    return float(peak_ratio(configuration_II().replace_row(1, damping=0.001))["AC"])
+
+
+def _k_down_rotor_I(beta):
+    from .configurations import configuration_I
+    from .kinematics import wave_kinematics
+    return complex(np.ravel(wave_kinematics(configuration_I(), 1, 1.0, ibpa_deg_j=beta).k_down)[0])
+
+
+@_exercise("09.1", "a cut-off wave decays as exp(-|Im k| g); set that to 0.1 and solve for g.",
+           ["gap_10_percent"], rtol=1e-3, done="About twice the downstream gap of configuration I.")
+def _ex_09_1():
+    return float(np.log(10.0) / abs(_k_down_rotor_I(170.0).imag))
+
+
+@_exercise("09.2", "the surviving fraction exp(-0.9 |Im k(beta)|) falls from 1 at the resonance as beta "
+           "grows: find where it equals one half (one equation in one unknown).", ["beta_half"],
+           rtol=0.0, atol=0.05, done="Close to a resonance the decaying pair reaches the neighbours almost "
+                                     "undiminished.")
+def _ex_09_2():
+    import scipy.optimize
+    from .linsub import resonant_ibpa_deg
+    upper = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)[1]
+    f = lambda b: float(np.exp(-0.9 * abs(_k_down_rotor_I(b).imag))) - 0.5
+    return float(scipy.optimize.brentq(f, upper + 1e-6, 180.0, xtol=1e-10))
+
+
+@_exercise("09.3", "a wave arriving at a row is read with exp(+i m y) of that row, and a wave leaving a row "
+           "is written with exp(-i m y) of that row: which of the two factors carries stator 1's shift?",
+           ["clocking_phase"], kind="angle", atol=1e-6,
+           done="C_22 collects the phase once on the way out and once, reversed, on the way back.")
+def _ex_09_3():
+    from .configurations import configuration_I
+    from .coupling import couple
+    base = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0)
+    shifted = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0, tangential_offsets=[0.25, 0.0, 0.0])
+    return float(np.angle(shifted.C[0, 1] / base.C[0, 1]))
+
+
+@_exercise("09.4", "to first order the neutral line is Im(C) = 2g(P + Re C); for the exact value solve "
+           "Re(root) = 0 for Im(C) with Re(C) held.", ["im_c_neutral"], rtol=0.0, atol=2e-3)
+def _ex_09_4():
+    import scipy.optimize
+    from .configurations import configuration_I
+    from .coupling import couple
+    rotor = configuration_I()[1]
+    c22 = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0).C[1, 1]
+    ae = _ae()
+    root = lambda x: complex(ae.eigen_root(ae.single_row_gamma(c22.real + 1j * x, 1.0, rotor.radius_gyration,
+                                                               rotor.mass_ratio, rotor.damping))).real
+    return float(scipy.optimize.brentq(root, -1.0, 1.0, xtol=1e-12))
+
+
+# ---------------------------------------------------------------------------
+# Notebook 11 (why the published figures differ): checkers that compute the scan
+# themselves and say what differs, never the expected values.
+from . import reconstruction as _rc  # noqa: E402  (after the light helpers above)
+from .configurations import configuration_I  # noqa: E402
+from .kinematics import wave_kinematics  # noqa: E402
+from .variants import resolve_variant  # noqa: E402
 
 
 def check_scan_row(variant, fig3_unstable, fig6_unstable_to, grid=_rc.COARSE, slots=None):
