@@ -350,13 +350,20 @@ def card(claims_rows, name):
 def gallery_markdown(faithful_claims, paper_claims, root="docs/figures"):
     """The README gallery section (between :data:`GALLERY_BEGIN` and :data:`GALLERY_END`)
     from the rows of the faithful and the reconstructed ``claims.csv``."""
-    names = [n for n in paper.COLUMNS]
+    names = list(paper.PAPER_FIGURES)
     lines = [GALLERY_BEGIN, "", "| | | |", "|---|---|---|"]
     for k in range(0, len(names), 3):
         row = names[k:k + 3]
         lines.append("| " + " | ".join(f"![Fig. {n[3:]}]({root}/{n}.png)" for n in row) + " |")
         lines.append("| " + " | ".join(paper.FIGURES[n].caption for n in row) + " |")
         lines.append("| " + " | ".join(card(faithful_claims, n) for n in row) + " |")
+    pictures = list(paper.PICTURES)
+    if pictures:
+        lines += ["", "The model itself, drawn from the same code (no claim of the paper to compare with):",
+                  "", "| " + " | ".join(" " for _ in pictures) + " |",
+                  "|" + "---|" * len(pictures),
+                  "| " + " | ".join(f"![{paper.FIGURES[n].caption}]({root}/{n}.png)" for n in pictures) + " |",
+                  "| " + " | ".join(paper.FIGURES[n].caption for n in pictures) + " |"]
     lines += ["", "Faithful and reconstructed, side by side: the left column is the faithful model "
               "(the paper's method as it states it, every wave referred to the reference blade's "
               "leading edge; the default), the right column the labelled reconstruction of the program "

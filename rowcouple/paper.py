@@ -70,7 +70,7 @@ from .modes import resonant_ibpa_rad
 from .stability import coupled_sweep, dc_roots, nc_roots, ac_roots, stability_sweep
 
 __all__ = [
-    "COLUMNS", "CLAIM_COLUMNS", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
+    "COLUMNS", "PAPER_FIGURES", "PICTURES", "CLAIM_COLUMNS", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
     "FIG7_BETAS", "FIG9_RATIOS", "FIG10_GAPS", "FIG10_SOLIDITIES", "VARIANTS", "DEFAULT_VARIANT",
     "FigureSpec", "FIGURES", "Claim", "claim_table", "judge",
     "fig2", "fig3", "fig4", "fig4_modes", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
@@ -399,6 +399,10 @@ FIGURES = {spec.name: spec for spec in _SPECS}
 
 #: CSV columns of each figure (from :data:`FIGURES`), in figure order.
 COLUMNS = {s.name: s.columns for s in sorted(_SPECS, key=lambda s: s.number) if s.columns}
+#: The paper's figures (each with a claim of the paper and a reproduction card).
+PAPER_FIGURES = tuple(n for n in COLUMNS if FIGURES[n].number)
+#: Pictures of the model itself (rows to scale, wave field): no claim of the paper.
+PICTURES = tuple(n for n in COLUMNS if not FIGURES[n].number)
 CLAIM_COLUMNS = ("figure", "claim", "paper", "reproduced", "variant")
 
 

@@ -99,5 +99,5 @@ def test_gallery_markdown_has_a_card_under_every_figure():
     for name in figures.SIDE_BY_SIDE:
         assert f"docs/figures/paper/{name}.png" in text
     cards = [line for line in text.splitlines() if "**agrees**" in line]
-    assert len(cards) == len(NAMES) // 3 + len(figures.SIDE_BY_SIDE)
+    assert len(cards) == len(paper.PAPER_FIGURES) // 3 + len(figures.SIDE_BY_SIDE)
     assert r"v \|x\|" in text and "v |x|" not in text        # pipes escaped in table cells

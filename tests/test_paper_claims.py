@@ -314,7 +314,7 @@ def test_claims_table_is_complete_and_well_formed():
         if c.test not in ("none", "crossing", "within"):
             assert c.paper_value and not c.tolerance, c.id
     cards = [c.card for c in CLAIMS.values() if c.card]
-    assert sorted(cards) == sorted(paper.COLUMNS), "one card per gallery figure"
+    assert sorted(cards) == sorted(paper.PAPER_FIGURES), "one card per figure of the paper in the gallery"
 
 
 def _claim(test, value, tol=(), otherwise="differs"):
