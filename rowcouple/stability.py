@@ -487,7 +487,7 @@ def signed_hysteresis(coefficients, reduced_frequency, radius_of_gyration, mass_
 
 @one_blas_thread
 def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis="signed",
-             tol=1e-10, max_iter=100, **couple_options) -> DCRoots:
+             tol=1e-10, max_iter=300, **couple_options) -> DCRoots:
     r"""Dynamic-coupling (DC) roots of the whole system, Eq. (9), over row j's IBPAs.
 
     .. math:: \det\left[\mathrm{diag}(S_l) + C\right] = 0,\qquad
@@ -515,7 +515,10 @@ def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis=
         :math:`1 + 2ig\,\mathrm{sgn}\,\omega_l` (physical; default) or
         ``"formal"`` :math:`1 + 2ig` (the equations read literally).
     tol, max_iter
-        Passed to the DC iteration.
+        Passed to the DC iteration. The iteration converges slowly where a neighbour's
+        frame frequency is small (configuration II at beta_2 = 25 deg, rotor frame
+        frequency 2 % of the stator's: 71 to 177 iterations, depending on the last
+        digits of the coefficients), so the cap is 300.
     **couple_options
         Passed to :func:`rowcouple.coupling.couple`.
 
