@@ -22,8 +22,8 @@ rowcouple.errors.InputTypeError: mach must be a real number, got '0.8' (a str)
 from __future__ import annotations
 
 import math
-
 import numbers
+import operator
 
 import numpy as np
 
@@ -120,3 +120,25 @@ def finite_complex(name: str, value) -> complex:
     if not (math.isfinite(z.real) and math.isfinite(z.imag)):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return z
+
+
+def index(name: str, value, n: int) -> int:
+    """An integer index 0 <= value < n (bools and fractions refused), named ``name``.
+
+    >>> index("j", 2, 3)
+    2
+    >>> index("j", 3, 3)
+    Traceback (most recent call last):
+    ...
+    ValueError: j must satisfy 0 <= j <= 2 (a row of this 3-row system), got 3
+    """
+    if isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be an integer row index, got {value!r}")
+    try:
+        i = operator.index(value)
+    except TypeError:
+        raise ValueError(f"{name} must be an integer row index, got {value!r}") from None
+    if not 0 <= i < n:
+        raise ValueError(f"{name} must satisfy 0 <= {name} <= {n - 1} (a row of this {n}-row system), "
+                         f"got {i}")
+    return i

@@ -163,12 +163,6 @@ def _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping, n=Non
     return lam, r, mu, g
 
 
-def _row_index(name, value, n):
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise ValueError(f"{name} must be an integer row index, got {value!r}")
-    if not 0 <= int(value) < n:
-        raise ValueError(f"{name} must satisfy 0 <= {name} < {n}, got {value!r}")
-    return int(value)
 
 
 def _frame(reference_row, frequency_shift, natural_frequency, lam, n):
@@ -176,7 +170,7 @@ def _frame(reference_row, frequency_shift, natural_frequency, lam, n):
 
     Returns ``(j, d, nu)`` with ``nu = omega_ul/omega_uj``.
     """
-    j = _row_index("reference_row", reference_row, n)
+    j = _checks.index("reference_row", reference_row, n)
     d = _per_row("frequency_shift", frequency_shift, n)
     if np.any(d[..., j] != 0.0):
         raise ValueError(

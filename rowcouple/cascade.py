@@ -655,14 +655,10 @@ class FlatPlateCascade:
         """Loading coefficients for a required induced normal velocity w(z).
 
         ``upwash`` is a callable of z (chord fraction) or an array of its values at
-        :attr:`collocation_points`, possibly with trailing columns.
+        the collocation points (as :meth:`upwash` returns), possibly with trailing columns.
         """
         w = upwash(self._z) if callable(upwash) else np.asarray(upwash, dtype=complex)
         return scipy.linalg.lu_solve(self._lu, -np.asarray(w, dtype=complex))
-
-    @property
-    def collocation_points(self) -> np.ndarray:
-        return self._z.copy()
 
     def upwash(self, excitation: str, axis: float = 0.0, r: int = 0) -> np.ndarray:
         """Required induced normal velocity at the collocation points (see conventions)."""

@@ -33,7 +33,6 @@ would be mirrored.
 from __future__ import annotations
 
 import math
-import operator
 from dataclasses import dataclass
 
 import numpy as np
@@ -289,16 +288,7 @@ def row_index(system, j, name="j"):
     ...
     ValueError: stator must satisfy 0 <= stator <= 2 (a row of this 3-row system), got 5
     """
-    if isinstance(j, (bool, np.bool_)):
-        raise ValueError(f"{name} must be an integer row index, got {j!r}")
-    try:
-        j = operator.index(j)
-    except TypeError:
-        raise ValueError(f"{name} must be an integer row index, got {j!r}") from None
-    if not 0 <= j < len(system):
-        raise ValueError(f"{name} must satisfy 0 <= {name} <= {len(system) - 1} "
-                         f"(a row of this {len(system)}-row system), got {j}")
-    return j
+    return _checks.index(name, j, len(system))
 
 
 _row_index = row_index  # the name stability imports

@@ -59,6 +59,9 @@ def _any_finite(name, x):
     return x
 
 
+#: Earlier field names still accepted by :meth:`RowSystem.replace_row`.
+_RENAMED = {"radius_gyration": "radius_of_gyration", "frequency_ratio": "natural_frequency_ratio"}
+
 # field name -> (check, description of the valid range)
 _FIELD_CHECKS = {
     "chord": (_checks.positive, "chord > 0"),
@@ -71,9 +74,9 @@ _FIELD_CHECKS = {
     "blade_mach": (_any_finite, "any finite value"),
     "le_x": (_any_finite, "any finite value"),
     "elastic_axis": (_any_finite, "any finite value"),
-    "radius_gyration": (_checks.positive, "radius_gyration > 0"),
+    "radius_of_gyration": (_checks.positive, "radius_of_gyration > 0"),
     "mass_ratio": (_checks.positive, "mass_ratio > 0"),
-    "frequency_ratio": (_checks.positive, "frequency_ratio > 0"),
+    "natural_frequency_ratio": (_checks.positive, "natural_frequency_ratio > 0"),
     "damping": (_checks.nonnegative, "damping >= 0"),
 }
 
@@ -100,13 +103,16 @@ class BladeRow:
         Axial station of the leading edge, [c_ref].
     elastic_axis : float, optional
         Elastic-axis position as a fraction of chord from the leading edge, [-].
-    radius_gyration : float, optional
-        Nondimensional radius of gyration :math:`r = \sqrt{I/(m (c/2)^2)}`, [-], > 0.
+    radius_of_gyration : float, optional
+        Nondimensional radius of gyration :math:`r = \sqrt{I/(m (c/2)^2)}`, [-], > 0
+        (the name of the same parameter in :mod:`rowcouple.aeroelastic`).
     mass_ratio : float, optional
         Mass ratio :math:`\mu = m / (\pi\rho (c/2)^2)`, [-], > 0.
-    frequency_ratio : float, optional
+    natural_frequency_ratio : float, optional
         Undamped natural frequency over that of the reference row,
-        :math:`\omega_u/\omega_{u,\mathrm{ref}}`, [-], > 0.
+        :math:`\omega_u/\omega_{u,\mathrm{ref}}`, [-], > 0. (Not the swept
+        :math:`\omega/\omega_u` of a forced response, nor the imaginary part of a root,
+        both called ``frequency_ratio`` where they appear.)
     damping : float, optional
         Structural damping coefficient :math:`g`, [-], >= 0 (0.005 is 0.5 %).
     name : str, optional
@@ -116,6 +122,12 @@ class BladeRow:
     ------
     ValueError
         If a parameter is NaN, infinite or outside its range; the message names it.
+
+    Notes
+    -----
+    ``radius_gyration`` and ``frequency_ratio`` are the earlier names of
+    ``radius_of_gyration`` and ``natural_frequency_ratio``: they still read the
+    fields (properties) and :meth:`RowSystem.replace_row` still accepts them.
 
     Examples
     --------
@@ -132,11 +144,21 @@ class BladeRow:
     blade_mach: float
     le_x: float
     elastic_axis: float = 0.5
-    radius_gyration: float = 0.4
+    radius_of_gyration: float = 0.4
     mass_ratio: float = 200.0
-    frequency_ratio: float = 1.0
+    natural_frequency_ratio: float = 1.0
     damping: float = 0.005
     name: str = ""
+
+    @property
+    def radius_gyration(self) -> float:
+        """Earlier name of :attr:`radius_of_gyration`."""
+        return self.radius_of_gyration
+
+    @property
+    def frequency_ratio(self) -> float:
+        """Earlier name of :attr:`natural_frequency_ratio`."""
+        return self.natural_frequency_ratio
 
     def __post_init__(self):
         if not isinstance(self.name, str):
@@ -307,5 +329,6 @@ class RowSystem:
         array([0.5])
         """
         rows = list(self.rows)
+        changes = {_RENAMED.get(k, k): v for k, v in changes.items()}
         rows[index] = dataclasses.replace(rows[index], **changes)
         return RowSystem(tuple(rows))

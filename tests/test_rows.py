@@ -38,9 +38,9 @@ def rotor(**changes):
         ("stagger_deg", -90.0),
         ("mach", 1.0),
         ("mach", -0.1),
-        ("radius_gyration", 0.0),
+        ("radius_of_gyration", 0.0),
         ("mass_ratio", -200.0),
-        ("frequency_ratio", 0.0),
+        ("natural_frequency_ratio", 0.0),
         ("damping", -0.001),
         ("chord", float("nan")),
         ("mach", float("nan")),
@@ -68,8 +68,8 @@ def test_name_must_be_str():
 
 def test_defaults_and_frozen():
     row = stator()
-    assert (row.elastic_axis, row.radius_gyration, row.mass_ratio) == (0.5, 0.4, 200.0)
-    assert (row.frequency_ratio, row.damping) == (1.0, 0.005)
+    assert (row.elastic_axis, row.radius_of_gyration, row.mass_ratio) == (0.5, 0.4, 200.0)
+    assert (row.natural_frequency_ratio, row.damping) == (1.0, 0.005)
     with pytest.raises(dataclasses.FrozenInstanceError):
         row.chord = 2.0
 
@@ -162,8 +162,8 @@ def test_configuration_I_table_1():
     assert [r.stagger_deg for r in system] == [0.0, 60.0, 0.0]
     assert [r.mach for r in system] == [0.4, 0.8, 0.4]
     np.testing.assert_allclose([r.blade_mach for r in system], [0.0, -0.693, 0.0], atol=5e-4)
-    assert all(r.chord == 1.0 and r.elastic_axis == 0.4 and r.radius_gyration == 0.4 for r in system)
-    assert all(r.mass_ratio == 200 and r.frequency_ratio == 1 and r.damping == 0.005 for r in system)
+    assert all(r.chord == 1.0 and r.elastic_axis == 0.4 and r.radius_of_gyration == 0.4 for r in system)
+    assert all(r.mass_ratio == 200 and r.natural_frequency_ratio == 1 and r.damping == 0.005 for r in system)
     assert system.flow_nonuniformity < 1e-15  # exact U/a, not the rounded table value
     assert system.mach_axial == pytest.approx(0.4)
     assert system.mach_tangential_absolute == pytest.approx(0.0, abs=1e-15)
@@ -213,3 +213,12 @@ def test_kaji_okazaki_pair():
     assert up.mach_tangential_absolute == pytest.approx(-0.3)
     assert down.mach_tangential_absolute == pytest.approx(-0.3)
     assert system.flow_nonuniformity < 1e-15
+
+
+def test_the_earlier_field_names_still_read_and_replace():
+    system = configuration_II()
+    row = system[0]
+    assert row.radius_gyration == row.radius_of_gyration == 0.4
+    assert row.frequency_ratio == row.natural_frequency_ratio == 1.0
+    detuned = system.replace_row(0, frequency_ratio=1.5, radius_gyration=0.5)
+    assert detuned[0].natural_frequency_ratio == 1.5 and detuned[0].radius_of_gyration == 0.5
