@@ -54,7 +54,8 @@ def resonant_ibpa_deg(space_chord, stagger_deg, mach, reduced_frequency):
     return float(np.degrees(b1)), float(np.degrees(b2))
 
 
-def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points=None):
+def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points=None, *,
+                 allow_large=False):
     """LINSUB's 5 x 5 table of isolated-cascade coefficients (complex).
 
     Parameters
@@ -71,6 +72,9 @@ def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_
         Interblade phase angle, [deg] (reduced to (-180, 180]).
     n_points : int, optional
         Collocation points (default chosen from λ and M for six digits).
+    allow_large : bool, optional
+        Compute beyond the work limits of :mod:`rowcouple.domain` (see
+        :class:`~rowcouple.cascade.FlatPlateCascade`).
 
     Returns
     -------
@@ -87,7 +91,7 @@ def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_
     ((5, 5), True)
     """
     cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
-                           n_points=n_points)
+                           n_points=n_points, allow_large=allow_large)
     return table_from_cascade(cas)
 
 

@@ -55,12 +55,11 @@ The isolated cascade solves are cached inside
 :func:`rowcouple.coupling.isolated_row_coefficients` and do not depend on the
 rows' axial positions, so a ``gap`` change solves only the small wave system and
 the DC eigenproblem. A ``mach`` or ``rotor_solidity`` change needs new cascade
-solves; to keep it well under a second the root locus uses 15-degree steps in
-:math:`\beta` and couples the rows only at the cut-on IBPAs: below resonance the
-paper's model drops the decaying waves, so AC equals NC exactly there
-(:mod:`rowcouple.stability`) and only the studied row's own coefficient is needed.
-Figs. 4 and 8 show the DC roots at the cut-on IBPAs only, and so does
-:func:`plot_root_locus`.
+solves; to keep it fast the root locus uses 15-degree steps in :math:`\beta`.
+The roots come from :mod:`rowcouple.stability` (one coupled system per IBPA, shared
+by NC, AC and DC); below resonance the paper's model drops the decaying waves, so
+AC equals NC exactly there. Figs. 4 and 8 show the DC roots at the cut-on IBPAs
+only, and so does :func:`plot_root_locus`.
 
 Errors
 ------

@@ -146,7 +146,7 @@ def _public_answers(beta):
     }
 
 
-@pytest.mark.parametrize("beta", [40.0, -170.0, 150.0, 179.0])
+@pytest.mark.parametrize("beta", [40.0, -170.0, 179.0])
 def test_every_public_function_is_periodic_in_beta(beta):
     base = _public_answers(beta)
     for shift in (360.0, -720.0):

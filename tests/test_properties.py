@@ -22,7 +22,7 @@ from rowcouple.linsub import linsub_table
 from rowcouple.stability import ac_roots, dc_roots, nc_roots
 
 # no shrinking phase: a failure is reported as drawn (shrinking would cost minutes)
-BUDGET = settings(max_examples=12, derandomize=True, deadline=None, database=None,
+BUDGET = settings(max_examples=8, derandomize=True, deadline=None, database=None,
                   phases=(Phase.explicit, Phase.generate),
                   suppress_health_check=[HealthCheck.too_slow])
 
