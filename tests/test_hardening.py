@@ -77,9 +77,12 @@ def test_tiny_spacing_is_a_clear_error_not_scipys_nan_message():
 
 
 def test_the_edges_of_the_domain_compute():
-    # the paper's own extremes stay inside: Fig. 2's Mach sweep, the forced reduced frequency
-    assert np.isfinite(linsub_table(1.0, 0.0, 0.95, 2 * math.pi, 10.0)[:3, :3]).all()
-    assert np.isfinite(linsub_table(1 / 1.3, 0.0, 0.4, 16.32, 55.4)[:3, :3]).all()
+    # the paper's own extremes stay inside (cached solves, shared with the noise and
+    # forced tests): Fig. 2's highest Mach number and the forced stator at lambda = 16.3
+    assert np.isfinite(noise.downstream_amplitude(0.95, 0.5, coupled=False))
+    from rowcouple.forced import wake_excitation
+
+    assert np.isfinite(wake_excitation(configuration_II()).coupled.C).all()
     assert domain.kernel_elements(320, 236) < domain.MAX_KERNEL_ELEMENTS  # the measured largest case
 
 
