@@ -8,14 +8,13 @@ the message text.
 
 Examples
 --------
->>> from rowcouple.configurations import configuration_I
->>> from rowcouple.stability import nc_roots
->>> b1, b2 = cut_on_window_deg_example = (-20.30833, 146.4)  # doctest: +SKIP
+>>> from rowcouple.linsub import linsub_table, resonant_ibpa_deg
+>>> b1, b2 = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)   # the rotor's cut-on window
 >>> try:
-...     nc_roots(configuration_I(), 1, 0.0, [0.0])
-... except ValueError as exc:
-...     print(type(exc).__name__)
-ValueError
+...     linsub_table(1 / 1.4, 60.0, 0.8, 1.0, b2)
+... except ResonanceError as exc:
+...     print(exc.r, round(exc.boundary_deg, 2), isinstance(exc, ValueError))
+0 146.36 True
 """
 
 from __future__ import annotations
