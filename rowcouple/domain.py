@@ -35,8 +35,9 @@ bigger computation (the Mach number and s/c limits cannot: outside them the
 results are not accurate).
 
 Measured on the development machine (2 shared cores): the largest default
-cascade inside the budget (N = 320, R = 236, λ = 100, M = 0.8, s/c = 0.71)
-takes about 6 s and 1 GB.
+cascade inside the domain (N = 320, R = 236, λ = 100, M = 0.8, s/c = 0.71)
+takes about 5 s of CPU and 1 GB; the peak memory is about 16 bytes per kernel
+entry plus 70 MB, so 2 GB is reached near 1.2e8 entries.
 
 Examples
 --------
