@@ -89,3 +89,37 @@ def test_forced_response_is_finite(gap, sigma, ratio):
     fr = forced_response(configuration_II(gap, sigma), [ratio])
     for a in (fr.isolated, fr.ac, fr.dc, fr.ratio_ac, fr.ratio_dc):
         assert np.isfinite(a).all()
+
+
+@settings(BUDGET, max_examples=30)  # refusals are cheap: cover every limit
+@given(st.sampled_from(["lam", "mach", "small_s", "large_s", "points", "modes"]),
+       st.floats(0.0, 1.0))
+def test_outside_the_domain_every_cascade_is_refused_at_once(which, u):
+    """No input may hang or exhaust memory: beyond a limit the refusal comes first."""
+    import time
+
+    from rowcouple import domain
+    from rowcouple.cascade import FlatPlateCascade
+    from rowcouple.errors import DomainError
+
+    args = dict(space_chord=1.0, stagger_deg=30.0, mach=0.5, reduced_frequency=1.0, ibpa_deg=10.0)
+    if which == "lam":
+        args["reduced_frequency"] = domain.MAX_REDUCED_FREQUENCY * 10 ** (0.01 + 6 * u)
+    elif which == "mach":
+        args["mach"] = domain.MAX_MACH + (1 - domain.MAX_MACH) * (0.01 + 0.98 * u)
+    elif which == "small_s":
+        args["space_chord"] = domain.MIN_SPACE_CHORD * 10 ** (-0.01 - 10 * u)
+    elif which == "large_s":
+        args["space_chord"] = domain.MAX_SPACE_CHORD * 10 ** (0.01 + 10 * u)
+    elif which == "points":
+        args["n_points"] = int(domain.MAX_POINTS * 10 ** (0.01 + 4 * u)) + 1
+    else:
+        args["n_modes"] = int(domain.MAX_MODES * 10 ** (0.01 + 4 * u)) + 1
+    t0 = time.perf_counter()
+    try:
+        FlatPlateCascade(**args)
+    except DomainError as exc:
+        assert exc.parameter in str(exc) or exc.parameter == "n_points"
+    else:
+        raise AssertionError(f"{args} was not refused")
+    assert time.perf_counter() - t0 < 1.0
