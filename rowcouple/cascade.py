@@ -603,7 +603,7 @@ class FlatPlateCascade:
     @classmethod
     @one_blas_thread
     def batch(cls, space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
-              n_points=None, n_modes=None, kernel="product"):
+              n_points=None, n_modes=None, kernel="product", *, allow_large=False):
         """One cascade per IBPA of ``ibpa_deg`` (array, [deg]), built in one batched pass.
 
         Same geometry, Mach number, reduced frequency and resolution for all; with the
@@ -615,7 +615,8 @@ class FlatPlateCascade:
         if ibpas.ndim != 1:
             raise ValueError(f"ibpa_deg must be a scalar or a 1-D array, got shape {ibpas.shape}")
         out = [cls(space_chord, stagger_deg, mach, reduced_frequency, float(b), n_points=n_points,
-                   n_modes=n_modes, kernel=kernel, _defer_build=True) for b in ibpas]
+                   n_modes=n_modes, kernel=kernel, allow_large=allow_large, _defer_build=True)
+               for b in ibpas]
         _build_many(out)
         return out
 
@@ -822,14 +823,10 @@ class FlatPlateCascade:
         """Loading coefficients for a required induced normal velocity w(z).
 
         ``upwash`` is a callable of z (chord fraction) or an array of its values at
-        :attr:`collocation_points`, possibly with trailing columns.
+        the collocation points (as :meth:`upwash` returns), possibly with trailing columns.
         """
         w = upwash(self._z) if callable(upwash) else np.asarray(upwash, dtype=complex)
         return scipy.linalg.lu_solve(self._lu, -np.asarray(w, dtype=complex))
-
-    @property
-    def collocation_points(self) -> np.ndarray:
-        return self._z.copy()
 
     def upwash(self, excitation: str, axis: float = 0.0, r: int = 0) -> np.ndarray:
         """Required induced normal velocity at the collocation points (see conventions)."""

@@ -57,7 +57,7 @@ def resonant_ibpa_deg(space_chord, stagger_deg, mach, reduced_frequency):
 
 @one_blas_thread
 def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points=None,
-                 kernel="product"):
+                 kernel="product", *, allow_large=False):
     """LINSUB's 5 x 5 table of isolated-cascade coefficients (complex).
 
     Parameters
@@ -77,6 +77,9 @@ def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_
         Collocation points (default chosen from λ and M for six digits).
     kernel : {"product", "reference"}, optional
         Influence-matrix quadrature (see :mod:`rowcouple.cascade`).
+    allow_large : bool, optional
+        Compute beyond the work limits of :mod:`rowcouple.domain` (see
+        :class:`~rowcouple.cascade.FlatPlateCascade`).
 
     Returns
     -------
@@ -97,10 +100,10 @@ def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_
     """
     if np.ndim(ibpa_deg) == 0:
         cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
-                               n_points=n_points, kernel=kernel)
+                               n_points=n_points, kernel=kernel, allow_large=allow_large)
         return table_from_cascade(cas)
     cascades = FlatPlateCascade.batch(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
-                                      n_points=n_points, kernel=kernel)
+                                      n_points=n_points, kernel=kernel, allow_large=allow_large)
     return tables_from_cascades(cascades)
 
 
