@@ -530,7 +530,7 @@ def _ex_06_1():
     from .coupling import couple
     cs = couple(configuration_I(), 1, 1.0, ibpa_deg=60.0)
     rotor = configuration_I()[1]
-    P2 = float(_ae().inertia_parameter(1.0, rotor.radius_gyration, rotor.mass_ratio))
+    P2 = float(_ae().inertia_parameter(1.0, rotor.radius_of_gyration, rotor.mass_ratio))
     return float((cs.C[1, 1] - cs.C_isolated[1]).imag / (2 * P2))
 
 
@@ -575,7 +575,7 @@ def _ex_07_1():
 def _ex_07_2():
     from .configurations import configuration_II
     from .stability import dc_roots
-    detuned = configuration_II().replace_row(0, frequency_ratio=1.5).replace_row(2, frequency_ratio=1.5)
+    detuned = configuration_II().replace_row(0, natural_frequency_ratio=1.5).replace_row(2, natural_frequency_ratio=1.5)
     res = dc_roots(detuned, 1, 1.0, [15.0])
     st = np.asarray(res.root[0])[np.asarray(res.dominant_row[0]) == 1]
     return float(st[0].real)
@@ -622,7 +622,7 @@ def _ex_08_2():
     from .forced import single_row_peak
     system, exc = _stator_II()
     cs, st = exc.coupled, system[1]
-    args = (exc.reduced_frequency, st.radius_gyration, st.mass_ratio, st.damping)
+    args = (exc.reduced_frequency, st.radius_of_gyration, st.mass_ratio, st.damping)
     nc_peak = single_row_peak(cs.C_isolated[1], cs.CG_isolated[1], *args)[0]
     f = lambda d: single_row_peak(cs.C[1, 1] + 1j * d, cs.CG[1, 1], *args)[0] / nc_peak - 1.45
     grid = np.linspace(0.0, 20.0, 401)
@@ -685,7 +685,7 @@ def _ex_09_4():
     rotor = configuration_I()[1]
     c22 = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0).C[1, 1]
     ae = _ae()
-    root = lambda x: complex(ae.eigen_root(ae.single_row_gamma(c22.real + 1j * x, 1.0, rotor.radius_gyration,
+    root = lambda x: complex(ae.eigen_root(ae.single_row_gamma(c22.real + 1j * x, 1.0, rotor.radius_of_gyration,
                                                                rotor.mass_ratio, rotor.damping))).real
     return float(scipy.optimize.brentq(root, -1.0, 1.0, xtol=1e-12))
 

@@ -271,7 +271,7 @@ def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitatio
     exc = wake_excitation(system, stator=stator, **couple_options) if excitation is None else excitation
     cs = exc.coupled
     row = system[stator]
-    args = (exc.reduced_frequency, row.radius_gyration, row.mass_ratio, row.damping)
+    args = (exc.reduced_frequency, row.radius_of_gyration, row.mass_ratio, row.damping)
     iso = ae.isolated_response(x, cs.C_isolated[stator], cs.CG_isolated[stator], upwash, *args)
     ac = ae.aerodynamic_coupling_response(x, cs.C[stator, stator], -upwash * cs.CG[stator, stator],
                                           *args)
@@ -372,7 +372,7 @@ def peak_ratio(system: RowSystem, *, stator: int = STATOR, excitation=None, dc: 
     exc = wake_excitation(system, stator=stator, **couple_options) if excitation is None else excitation
     cs = exc.coupled
     row = system[stator]
-    args = (exc.reduced_frequency, row.radius_gyration, row.mass_ratio, row.damping)
+    args = (exc.reduced_frequency, row.radius_of_gyration, row.mass_ratio, row.damping)
     nc = single_row_peak(cs.C_isolated[stator], cs.CG_isolated[stator], *args)
     ac = single_row_peak(cs.C[stator, stator], cs.CG[stator, stator], *args)
     if not _checks.flag("dc", dc):

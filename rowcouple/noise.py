@@ -482,7 +482,7 @@ def downstream_amplitude(mach: float, gap: float, coupled: bool = True) -> compl
     return _coupled(mach, gap) if _checks.flag("coupled", coupled) else _isolated(mach)
 
 
-def fig2_machs(step: float = 0.005, refine: float = 0.001, halfwidth: float = 0.01,
+def fig2_machs(step: float = 0.01, refine: float = 0.002, halfwidth: float = 0.012,
                resonances: int = 4) -> np.ndarray:
     r"""Default Mach grid of the Mach sweep of Fig. 2: fine everywhere, finer at resonances.
 
@@ -512,7 +512,7 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
     ----------
     machs : array, optional
         Relative Mach numbers of the Mach sweep (default :func:`fig2_machs`: steps
-        of 0.005, 0.001 near the first resonances); any within :data:`RESONANCE_TOL_DEG` of an acoustic resonance
+        of 0.01, 0.002 near the first resonances); any within :data:`RESONANCE_TOL_DEG` of an acoustic resonance
         (:func:`is_resonant`) is skipped.
     gap_for_mach_sweep : float, optional
         Axial gap of the Mach sweep, [chord] (default :data:`DEFAULT_GAP`).

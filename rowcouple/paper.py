@@ -88,9 +88,11 @@ FIG7_BETAS = np.arange(-180.0, 180.1, 5.0)
 FIG9_RATIOS = np.linspace(0.95, 1.05, 401)
 FIG10_GAPS = np.round(np.arange(101) * 0.01, 2)
 FIG10_SOLIDITIES = (1.45, 1.5, 1.55)
-#: Options of :func:`rowcouple.noise.fig2_data` used for the figure files: a Mach
-#: step of 0.05 (instead of that function's default 0.01) keeps the run short.
-FIG2_OPTIONS = {"machs": np.round(np.arange(0.05, 0.951, 0.05), 2)}
+#: Options of :func:`rowcouple.noise.fig2_data` used for the figure files: none, so
+#: the Mach sweep is that function's default grid (:func:`rowcouple.noise.fig2_machs`:
+#: steps of 0.01, refined to 0.002 at the narrow resonance peaks), fine enough that
+#: the coupled curve is smooth (a step of 0.05 left it visibly jagged).
+FIG2_OPTIONS = {}
 
 # ---------------------------------------------------------------------- variants
 #: The two readings of the paper's figures. ``couple`` holds the options passed to

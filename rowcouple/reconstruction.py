@@ -148,7 +148,7 @@ def _nc_ac(system, betas, variant, delta_transform=None):
         cs = couple(system, MIDDLE, LAMBDA, ibpa_deg=float(b), variant=variant)
         c_iso[k] = cs.C_isolated[MIDDLE]
         c_ac[k] = c_iso[k] + _transform(cs.C[MIDDLE, MIDDLE] - cs.C_isolated[MIDDLE], delta_transform)
-    args = (LAMBDA, row.radius_gyration, row.mass_ratio, row.damping)
+    args = (LAMBDA, row.radius_of_gyration, row.mass_ratio, row.damping)
     nc = ae.isolated_roots(c_iso, *args).root
     ac = ae.aerodynamic_coupling_roots(c_ac, *args).root
     return np.asarray(nc).reshape(-1), np.asarray(ac).reshape(-1), cut

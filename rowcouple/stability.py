@@ -20,7 +20,7 @@ vibrates at its own frame frequency, Eq. (10),
 :math:`\omega_l = \omega_j + m(U_l - U_j)`, with the reduced frequency of
 Eq. (11); the aeroelastic solver receives :math:`\lambda_l` and the real shift
 :math:`d_l = \omega_l/\omega_j - 1`. Structural data come from each
-:class:`~rowcouple.rows.BladeRow`: ``radius_gyration`` :math:`r_l`,
+:class:`~rowcouple.rows.BladeRow`: ``radius_of_gyration`` :math:`r_l`,
 ``mass_ratio`` :math:`\mu_l`, ``damping`` :math:`g_l` and ``frequency_ratio``
 :math:`\omega_{ul}/\omega_{u,\mathrm{ref}}`.
 
@@ -137,7 +137,7 @@ def row_structure(system: RowSystem):
     frequency over that of the reference row of the tables
     (``BladeRow.frequency_ratio``).
     """
-    r = np.array([row.radius_gyration for row in system])
+    r = np.array([row.radius_of_gyration for row in system])
     mu = np.array([row.mass_ratio for row in system])
     g = np.array([row.damping for row in system])
     nu = np.array([row.frequency_ratio for row in system])
@@ -232,7 +232,7 @@ def _single_row(solution, system, j, reduced_frequency, betas, couplings, couple
     else:
         coef = np.array([cs.C[j, j] for cs in couplings])
     row = system[j]
-    res = ae.RowRoots.from_gamma(ae.single_row_gamma(coef, lam, row.radius_gyration, row.mass_ratio,
+    res = ae.RowRoots.from_gamma(ae.single_row_gamma(coef, lam, row.radius_of_gyration, row.mass_ratio,
                                                      row.damping))
     cut = np.array([bool(np.ravel(cs.kinematics.cut_on[j])[0]) for cs in couplings])
     return SingleRowRoots(solution, j, lam, _freeze(b), _freeze(cut), _freeze(coef), res.gamma,

@@ -192,10 +192,10 @@ def fig2():
 
 def test_fig2_data_runs_over_the_whole_mach_sweep(fig2):
     machs = noise.fig2_machs()
-    # fine enough for a smooth curve: 0.005 apart, 0.001 within 0.01 of the first resonances
-    assert np.diff(machs).max() <= 0.005 + 1e-12 and len(machs) > 200
+    # fine enough for a smooth curve: 0.01 apart, 0.002 within 0.012 of the first resonances
+    assert np.diff(machs).max() <= 0.01 + 1e-12 and len(machs) > 130
     for M in noise.resonant_machs()[:4]:
-        assert np.sum(np.abs(machs - M) <= 0.01) >= 19
+        assert np.sum(np.abs(machs - M) <= 0.012) >= 12
     gaps = np.arange(0.0, 2.0001, 0.01)
     assert not any(noise.is_resonant(M) for M in machs)
     assert len(fig2) == 2 * len(machs) + 2 * len(gaps)
