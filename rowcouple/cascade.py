@@ -828,6 +828,11 @@ class FlatPlateCascade:
         w = upwash(self._z) if callable(upwash) else np.asarray(upwash, dtype=complex)
         return scipy.linalg.lu_solve(self._lu, -np.asarray(w, dtype=complex))
 
+    @property
+    def collocation_points(self) -> np.ndarray:
+        """The collocation points z_i on the chord, [c] from the leading edge (a copy)."""
+        return self._z.copy()
+
     def upwash(self, excitation: str, axis: float = 0.0, r: int = 0) -> np.ndarray:
         """Required induced normal velocity at the collocation points (see conventions)."""
         z = self._z
