@@ -68,7 +68,8 @@ def test_gallery_data_match_the_current_code(variant, name, figure_run):
             except ValueError:
                 assert x == y
                 continue
-            assert np.isclose(fx, fy, rtol=1e-6, atol=1e-9), (name, a, b)
+            # "nan" marks a value that does not exist (no gap after the last row)
+            assert np.isclose(fx, fy, rtol=1e-6, atol=1e-9, equal_nan=True), (name, a, b)
 
 
 @pytest.mark.parametrize("variant", GALLERIES)
