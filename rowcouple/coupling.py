@@ -81,8 +81,9 @@ import numpy as np
 import scipy.linalg
 
 from . import _checks
-from .cascade import FlatPlateCascade
-from .kinematics import check_wave, reduce_ibpa_deg, wave_kinematics
+from . import isolated as _isolated
+from .kinematics import check_wave, wave_kinematics
+from .lattice import Lattice, build_lattice
 from .rows import RowSystem
 from .variants import resolve_variant
 
@@ -107,35 +108,36 @@ def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency,
     quantities are those of the mode whose tangential wavenumber is
     ``m_times_s / s`` (any mode index, cut on or off).
 
-    Cached: the result does not depend on the row's axial position, so gap
-    sweeps reuse it.
+    A thin view of the flat-plate :class:`rowcouple.isolated.FlatPlateRowModel`
+    for one mode in and out (:func:`rowcouple.isolated.respond_raw`). Cached:
+    the result does not depend on the row's axial position, so gap sweeps
+    reuse it.
     """
-    if reduced_frequency < 0:
-        return np.conj(isolated_row_coefficients(space_chord, stagger_deg, mach, -reduced_frequency,
-                                                 -m_times_s, elastic_axis, n_points))
-    beta_hat, r = reduce_ibpa_deg(np.degrees(m_times_s))
-    r = int(r)
-    cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, float(beta_hat),
-                           n_points=n_points)
-    w = np.column_stack([cas.upwash(e, axis=elastic_axis, r=r) for e in _EXC])
-    coeffs = cas.solve_upwash(w)
+    res = _isolated.respond_raw(_isolated.FLAT_PLATE, space_chord, stagger_deg, mach, reduced_frequency,
+                                elastic_axis, (m_times_s,), (m_times_s,), n_points)
     out = np.empty((4, 4), complex)
-    out[0] = cas.loads(coeffs, elastic_axis)[1]
-    out[3], out[1], out[2] = cas.waves(coeffs, r)
+    out[0] = res.moment
+    out[1], out[2], out[3] = res.up[0], res.down[0], res.wake
     out.setflags(write=False)
     return out
 
 
 @dataclass(frozen=True)
 class RowScattering:
-    """One row's behaviour in global wave amplitudes (order A+, A-, G).
+    r"""One row's behaviour in global wave amplitudes.
 
-    ``scatter[o, i]``: outgoing wave o per unit incoming wave i, the incident
+    Slots are ordered (A+, A-, G) and, within a slot, by kept wave: entry
+    ``w * W + i`` is slot w of wave i (W kept waves; with one wave the slots are
+    just (A+, A-, G)).
+
+    ``scatter[o, i]``: outgoing slot o per unit incoming slot i, the incident
     wave itself included in the transmitted entries (so T and G_G are
     ``1 + scattered``); ``motion``/``gust``: outgoing waves per unit torsion /
-    unit local gust upwash (scattered only); ``moment_in``: moment on the row
-    per unit incoming wave; ``moment_motion``/``moment_gust``: the isolated
-    row's own moment coefficients.
+    unit local gust upwash of the row in the excitation's class (scattered
+    only); ``moment_in``: moment on the row's reference blade in the
+    excitation's class per unit incoming slot (zero for waves the row sees at
+    another frame frequency or IBPA); ``moment_motion``/``moment_gust``: the
+    isolated row's own moment coefficients.
     """
 
     scatter: np.ndarray
@@ -154,9 +156,112 @@ def _reference_phase(row, k, m, y0, point):
                         + m * (y0 + row.chord * np.sin(row.stagger))))
 
 
-def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant=None):
-    loc = isolated_row_coefficients(row.spacing / row.chord, row.stagger_deg, row.mach, float(lam),
-                                    float(m * row.spacing), row.elastic_axis, n_points)
+def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant=None,
+                    classes=None, model=None):
+    r"""Row l's scattering matrix, sources and moments in global amplitudes, Eqs. (16)–(21).
+
+    For one wave (the paper's model) the row's isolated coefficients, in its own
+    normalisation and referred to its reference point, become (module
+    docstring): with :math:`\ell` the local/global conversions
+
+    .. math::
+        \begin{pmatrix}A^+\\A^-\\G\end{pmatrix}_\mathrm{out} =
+        \underbrace{\Big[\mathrm{diag}(1,1,1) + \ell_\mathrm{out}\,
+        \mathsf L\,\ell_\mathrm{in}\Big]}_{\texttt{scatter}}
+        \begin{pmatrix}A^+\\A^-\\G\end{pmatrix}_\mathrm{in}
+        + \ell_\mathrm{out}\mathsf L_\alpha\,\alpha + \ell_\mathrm{out}\mathsf L_w\,\frac{w}{V},
+        \qquad M = \hat C\alpha + (CG)\frac{w}{V} + \mathsf m\,\ell_\mathrm{in}
+        \begin{pmatrix}A^+\\A^-\\G\end{pmatrix}_\mathrm{in},
+
+    i.e. the transmission coefficients :math:`T^{\pm} = 1 + \ldots` and
+    :math:`G_G = 1 + \ldots`, the reflection :math:`R^\pm`, the acoustic/vortical
+    conversions and the motion-generated waves of Eqs. (16)–(21) (with the
+    paper's three-row Eq. (22) assembled in :func:`_solve`).
+
+    Generalisation (coupled modes). ``m``, ``k_*`` and ``acoustic`` are arrays
+    over the W kept waves; ``classes`` groups the waves this row turns into
+    each other (same frame frequency λ, wavenumbers a multiple of
+    :math:`2\pi/s_l` apart; excitation's class first). For each class one
+    isolated response (:mod:`rowcouple.isolated`) gives
+    :math:`\mathsf L_{r'r}` for every incoming mode r and outgoing mode r′ in
+    the class, and the scattering matrix is block diagonal over classes (in
+    slot-major order, entry ``w W + i``). Waves of other classes do not mix:
+    the row is steady and periodic in its own frame. The sources and the
+    moment are those of the excitation's class (the row's own frame frequency
+    and IBPA of the excitation wave).
+
+    ``lam`` is the row's reduced frequency of each class (a float for one wave).
+    Cut-off acoustic waves enter only where ``acoustic`` is true (the vorticity
+    wave always does).
+    """
+    model = _isolated.FLAT_PLATE if model is None else model
+    m = np.atleast_1d(np.asarray(m, float))
+    W = m.size
+    if W == 1:
+        return _one_wave_scattering(row, float(np.ravel(lam)[0]), float(m[0]),
+                                    *(complex(np.ravel(k)[0]) for k in (k_down, k_up, k_vort)), y0,
+                                    bool(np.ravel(acoustic)[0]), n_points, variant, model)
+    k_down, k_up, k_vort = (np.atleast_1d(np.asarray(k, complex)) for k in (k_down, k_up, k_vort))
+    a = np.where(np.atleast_1d(acoustic), 1.0, 0.0) * np.ones(W)
+    if classes is None:
+        classes = [tuple(range(W))]
+    lam = np.atleast_1d(np.asarray(lam, float)) * np.ones(len(classes))
+    M = row.mach
+    xi = row.stagger
+    kappa = np.hypot(k_vort.real, m)
+    e_n = (m * np.sin(xi) + k_vort * np.cos(xi)) / kappa
+    v = resolve_variant(variant)
+    ph_d, ph_u, ph_v = (_reference_phase(row, k, m, y0, p)
+                        for k, p in ((k_down, v.in_down), (k_up, v.in_up), (k_vort, v.in_gust)))
+    ph_d_out, ph_u_out, ph_v_out = (_reference_phase(row, k, m, y0, p)
+                                    for k, p in ((k_down, v.out_down), (k_up, v.out_up), (k_vort, v.out_wake)))
+    # global incoming (A+, A-, G) -> local excitation amplitudes
+    to_local = np.array([a * ph_d / M**2, a * ph_u / M**2, e_n * ph_v / M])          # (3, W)
+    # local outgoing (down, up, wake) -> global (A+, A-, G)
+    out = np.array([a * M**2 / ph_d_out, a * M**2 / ph_u_out,
+                    M / (1j * kappa * row.spacing * np.cos(xi) * ph_v_out)])            # (3, W)
+
+    scatter = np.zeros((3, W, 3, W), complex)
+    motion = np.zeros((3, W), complex)
+    gust = np.zeros((3, W), complex)
+    moment_in = np.zeros((3, W), complex)
+    for c, idx in enumerate(classes):
+        idx = np.asarray(idx)
+        phases = tuple(float(x) for x in m[idx] * row.spacing)
+        res = _isolated.respond(model, row, float(lam[c]), phases, phases, n_points)
+        p = len(idx)
+        cols_down = 2 + 2 * np.arange(p)
+        # local outgoing per excitation column: (3, p_out, n_col)
+        loc = np.stack([res.down, res.up, np.broadcast_to(res.wake, (p, res.wake.size))])
+        glob = out[:, idx, None] * loc                                                  # (3, p, n_col)
+        block = np.stack([glob[:, :, cols_down] * to_local[0, idx],
+                          glob[:, :, cols_down + 1] * to_local[1, idx],
+                          glob[:, :, 1:2] * to_local[2, idx]], axis=2)                  # (3, p, 3, p)
+        scatter[:, idx[:, None], :, idx[None, :]] = np.moveaxis(block, (0, 2), (2, 3))
+        if c == 0:
+            motion[:, idx] = glob[:, :, 0]
+            gust[:, idx] = glob[:, :, 1]
+            moment_in[:, idx] = np.stack([res.moment[cols_down] * to_local[0, idx],
+                                          res.moment[cols_down + 1] * to_local[1, idx],
+                                          res.moment[1] * to_local[2, idx]])
+            moment_motion, moment_gust = complex(res.moment[0]), complex(res.moment[1])
+    scatter = scatter.reshape(3 * W, 3 * W) + np.diag(np.concatenate([a, a, np.ones(W)]))
+    return RowScattering(scatter, motion.reshape(-1), gust.reshape(-1), moment_in.reshape(-1),
+                         moment_motion, moment_gust)
+
+
+def _one_wave_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant, model):
+    """:func:`_row_scattering` for one wave, in scalar arithmetic.
+
+    The same formulas as the general branch with W = 1; written with scalars so
+    that the paper's model keeps its numbers bit for bit (array and scalar
+    complex products may round differently in the last place).
+    """
+    phase = float(m * row.spacing)
+    res = _isolated.respond(model, row, float(lam), (phase,), (phase,), n_points)
+    loc = np.empty((4, 4), complex)
+    loc[0] = res.moment
+    loc[1], loc[2], loc[3] = res.up[0], res.down[0], res.wake
     M = row.mach
     xi = row.stagger
     kappa = np.hypot(k_vort.real, m)
@@ -167,9 +272,7 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
     ph_d_out, ph_u_out, ph_v_out = (_reference_phase(row, k, m, y0, p)
                                     for k, p in ((k_down, v.out_down), (k_up, v.out_up), (k_vort, v.out_wake)))
     a = 1.0 if acoustic else 0.0
-    # global incoming (A+, A-, G) -> local excitation amplitudes (cols 2, 3, 1 of loc)
     to_local = np.array([a * ph_d / M**2, a * ph_u / M**2, e_n * ph_v / M])
-    # local outgoing (up, down, wake) -> global (A+, A-, G)
     out_down = a * M**2 / ph_d_out
     out_up = a * M**2 / ph_u_out
     out_wake = M / (1j * kappa * row.spacing * np.cos(xi) * ph_v_out)
@@ -188,27 +291,43 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
 
 @dataclass(frozen=True)
 class CoupledSystem:
-    r"""Solution of the n-row wave system for one tangential wavenumber.
+    r"""Solution of the n-row wave system for the kept waves.
 
     Attributes
     ----------
     C : (n, n) complex
-        :math:`C_{kj}`, moment on row k over :math:`\rho V_k^2 c_k^2` per unit
-        torsion of row j about its elastic axis, Eq. (3).
+        :math:`C_{kj}`, moment on row k's reference blade over
+        :math:`\rho V_k^2 c_k^2` per unit torsion of row j about its elastic
+        axis, both in the excitation wave's class (row k's frame frequency and
+        IBPA of the excitation wave), Eq. (3).
     CG : (n, n) complex
         :math:`(CG)_{kj}`, moment on row k per unit gust upwash :math:`w_j/V_j`
-        (normal to row j's chord, LINSUB normalisation) imposed on row j. The
-        source is what row j scatters from the gust; the imposed gust itself is
-        not passed on to the rows behind j (in the paper's uses it has another
-        tangential wavenumber than the coupling wave: a rotor wake harmonic).
+        (normal to row j's chord, LINSUB normalisation, the excitation's IBPA)
+        imposed on row j. The source is what row j scatters from the gust; the
+        imposed gust itself is not passed on to the rows behind j (in the
+        paper's uses it has another tangential wavenumber than the coupling
+        wave: a rotor wake harmonic).
     C_isolated, CG_isolated : (n,) complex
         Each row's isolated coefficients (:math:`\hat C` of Eq. (24)).
     incoming : (n, 3, 2n) complex
-        Incoming global waves (A+, A-, G) at each row for each source
-        (columns: torsion of rows 0..n-1, then gusts on rows 0..n-1).
+        Incoming global waves (A+, A-, G) of the excitation wave at each row for
+        each source (columns: torsion of rows 0..n-1, then gusts on rows 0..n-1).
     leaving_upstream, leaving_downstream : (2n,) and (2, 2n) complex
-        Waves leaving the system: A- upstream of row 0; A+ and G downstream.
+        Excitation-wave waves leaving the system: A- upstream of row 0; A+ and G
+        downstream.
     kinematics : WaveKinematics
+        Of the excitation wave (scalar m).
+    rows : tuple of RowScattering
+    lattice : Lattice
+        The kept waves (:mod:`rowcouple.lattice`); one for the paper's model.
+    wave_kinematics : WaveKinematics
+        Of every kept wave (arrays over the waves, excitation first).
+    incoming_modes : (n, 3, W, 2n) complex
+        Incoming (A+, A-, G) of every kept wave at every row.
+    leaving_upstream_modes, leaving_downstream_modes : (W, 2n) and (2, W, 2n) complex
+        Every kept wave leaving the system.
+    acoustic : (W,) bool
+        Whether each wave's acoustic slots were kept (cut on, or ``include_decaying``).
     """
 
     C: np.ndarray
@@ -220,12 +339,23 @@ class CoupledSystem:
     leaving_downstream: np.ndarray
     kinematics: object
     rows: tuple
+    lattice: Lattice = None
+    wave_kinematics: object = None
+    incoming_modes: np.ndarray = None
+    leaving_upstream_modes: np.ndarray = None
+    leaving_downstream_modes: np.ndarray = None
+    acoustic: np.ndarray = None
+
+    @property
+    def n_waves(self) -> int:
+        """Number of kept waves W."""
+        return 1 if self.lattice is None else len(self.lattice)
 
 
 def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, *,
-           include_decaying=False, tangential_offsets=None, n_points=None,
-           variant="faithful") -> CoupledSystem:
-    r"""Influence coefficients of a row system for one wave, Eqs. (16)–(22).
+           modes=None, include_decaying=False, tangential_offsets=None, n_points=None,
+           variant="faithful", model=None) -> CoupledSystem:
+    r"""Influence coefficients of a row system, Eqs. (16)–(22), for one or many coupled waves.
 
     Parameters
     ----------
@@ -236,12 +366,18 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     reduced_frequency : float
         :math:`\mathrm{Re}(\bar\omega_j)`, chord based, [-].
     ibpa_deg : float, optional
-        IBPA of row j [deg]; sets :math:`m = \beta_j/s_j`. Or give ``m``.
+        IBPA of row j [deg]; sets the excitation :math:`m_0 = \beta_j/s_j`. Or give ``m``.
     m : float, optional
-        Tangential wavenumber [1/c_ref].
+        Excitation tangential wavenumber [1/c_ref].
+    modes : None, int or array_like, optional
+        Kept waves (:func:`rowcouple.lattice.build_lattice`). None (default): the
+        excitation wave only, the paper's model. K: every wave the rows
+        generate up to order K in each row's scattering index (coupled modes,
+        each at its own absolute frequency). An array: exactly these tangential
+        wavenumbers [1/c_ref] (must contain :math:`m_0`).
     include_decaying : bool
-        Keep cut-off acoustic waves of the same m (default: the paper's model,
-        which drops them).
+        Keep the cut-off acoustic waves of the kept wavenumbers (default: the
+        paper's model, which drops them).
     tangential_offsets : sequence of float, optional
         Tangential position of each row's reference blade at t = 0 [c_ref].
     n_points : int, optional
@@ -252,10 +388,29 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         solver refers them) or ``"paper"`` (the labelled reconstruction of the
         paper's program: A+ at the trailing edge), or any
         :class:`~rowcouple.variants.Variant`.
+    model : IsolatedRowModel, optional
+        The isolated-row model (:mod:`rowcouple.isolated`; default the flat-plate
+        cascade).
 
     Returns
     -------
     CoupledSystem
+
+    Raises
+    ------
+    ValueError
+        For bad input; :class:`~rowcouple.errors.ResonanceError` or
+        :class:`~rowcouple.errors.DomainError` (naming the row) when a kept wave
+        puts a row on an acoustic resonance or beyond the supported reduced
+        frequency.
+
+    Examples
+    --------
+    >>> from rowcouple.configurations import configuration_II
+    >>> one = couple(configuration_II(), 1, 1.0, ibpa_deg=60.0)
+    >>> many = couple(configuration_II(), 1, 1.0, ibpa_deg=60.0, modes=1, include_decaying=True)
+    >>> one.n_waves, many.n_waves
+    (1, 9)
     """
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
@@ -263,6 +418,8 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     if (ibpa_deg is None) == (m is None):
         raise ValueError("give exactly one of ibpa_deg and m")
     variant = resolve_variant(variant)
+    if model is not None and not isinstance(model, _isolated.IsolatedRowModel):
+        raise ValueError(f"model must implement rowcouple.isolated.IsolatedRowModel, got {model!r}")
     kin = wave_kinematics(system, j, reduced_frequency, ibpa_deg_j=ibpa_deg, m=m)
     if kin.m.ndim:
         if kin.m.size != 1:
@@ -273,49 +430,96 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         "tangential_offsets", tangential_offsets)
     if y0.shape != (n,):
         raise ValueError(f"tangential_offsets must have one entry per row ({n}), got shape {y0.shape}")
-    cut_on = bool(np.all(kin.cut_on))
-    acoustic = cut_on or include_decaying
-    kd, ku, kv = (complex(np.ravel(k)[0]) for k in (kin.k_down, kin.k_up, kin.k_vort))
-    rows = tuple(
-        _row_scattering(row, np.ravel(kin.reduced_frequency[l])[0], mm, kd, ku, kv, y0[l], acoustic,
-                        n_points, variant)
-        for l, row in enumerate(system)
-    )
-    return _solve(rows, kin)
+    include_decaying = _checks.flag("include_decaying", include_decaying)
+    ref = system[kin.reference_row]
+    lattice = build_lattice(system, mm, float(np.ravel(kin.omega_abs)[0]), modes)
+    if len(lattice) == 1:
+        kins = kin
+        lam = np.real(kin.reduced_frequency).reshape(n, 1)
+    else:
+        # every kept wave seen from the reference row's frame (the excitation first, as given)
+        lam_j = (lattice.omega + lattice.m * ref.blade_mach) * ref.chord / ref.relative_speed
+        lam_j[0] = np.ravel(kin.reduced_frequency[kin.reference_row])[0]
+        kins = wave_kinematics(system, kin.reference_row, lam_j, m=lattice.m)
+        for i in range(1, len(lattice)):
+            check_wave(system, wave_kinematics(system, kin.reference_row, lam_j[i], m=lattice.m[i]))
+        lam = np.real(kins.reduced_frequency)
+    cut = np.all(np.asarray(kins.cut_on).reshape(n, -1), axis=0)
+    acoustic = cut | include_decaying
+    kd, ku, kv = (np.asarray(k, complex).reshape(-1) for k in (kins.k_down, kins.k_up, kins.k_vort))
+    rows = []
+    for l, row in enumerate(system):
+        classes = lattice.row_classes(row)
+        rows.append(_row_scattering(row, [lam[l, c[0]] for c in classes], lattice.m, kd, ku, kv, y0[l],
+                                    acoustic, n_points, variant, classes, model))
+    return _solve(tuple(rows), kin, lattice, kins, acoustic)
 
 
-def _solve(rows, kin) -> CoupledSystem:
+def _solve(rows, kin, lattice=None, kins=None, acoustic=None) -> CoupledSystem:
+    r"""Assemble and solve the n-row wave system, Eq. (22) and its generalisation.
+
+    Unknowns are the waves *incoming* to every row: slot w (A+, A-, G) of wave i
+    at row l is ``x[(3 l + w) W + i]``. Row l's outgoing waves (its
+    :class:`RowScattering`, Eqs. (16)–(21)) are
+
+    .. math:: o_l = S_l\,x_l + s_l,
+
+    and the gaps connect them (nothing enters from outside, the outermost sides
+    do not reflect; a wave needs no transfer factor because its amplitude is
+    global, the gaps entering through each row's reference phase):
+
+    .. math::
+        x_{l+1}^{A^+} = o_l^{A^+},\quad x_{l+1}^{G} = o_l^{G},\quad
+        x_{l-1}^{A^-} = o_l^{A^-},
+
+    so :math:`(I - T)\,x = \mathrm{src}`, a :math:`3nW` system with one column per
+    source (unit torsion of each row, then unit gust on each row). For n = 3,
+    W = 1 and the motion of row j as the only source this is the paper's
+    Eq. (22). The moment on row k is then its isolated moment (for its own
+    source) plus ``moment_in`` applied to its incoming waves, which gives
+    :math:`C_{kj}` and :math:`(CG)_{kj}`. When no acoustic slot is kept every wave
+    runs downstream and :math:`I - T` is unit lower triangular: forward
+    substitution keeps the rows upstream of a source exactly unaffected.
+    """
     n = len(rows)
-    # unknowns: incoming (A+, A-, G) of every row; x[3l + w]
-    T = np.zeros((3 * n, 3 * n), complex)
-    src = np.zeros((3 * n, 2 * n), complex)
+    W = 1 if lattice is None else len(lattice)
+    N = 3 * W
+    T = np.zeros((n * N, n * N), complex)
+    src = np.zeros((n * N, 2 * n), complex)
+    down_slots = np.r_[0:W, 2 * W:3 * W]
+    up_slots = np.arange(W, 2 * W)
     for l, rs in enumerate(rows):
         if l + 1 < n:  # A+ and G leaving row l enter row l+1
-            for w in (0, 2):
-                T[3 * (l + 1) + w, 3 * l:3 * l + 3] = rs.scatter[w]
-                src[3 * (l + 1) + w, l] = rs.motion[w]
-                src[3 * (l + 1) + w, n + l] = rs.gust[w]
+            T[N * (l + 1) + down_slots, N * l:N * l + N] = rs.scatter[down_slots]
+            src[N * (l + 1) + down_slots, l] = rs.motion[down_slots]
+            src[N * (l + 1) + down_slots, n + l] = rs.gust[down_slots]
         if l > 0:  # A- leaving row l enters row l-1
-            T[3 * (l - 1) + 1, 3 * l:3 * l + 3] = rs.scatter[1]
-            src[3 * (l - 1) + 1, l] = rs.motion[1]
-            src[3 * (l - 1) + 1, n + l] = rs.gust[1]
-    if not np.any(T[1::3]):
+            T[N * (l - 1) + up_slots, N * l:N * l + N] = rs.scatter[up_slots]
+            src[N * (l - 1) + up_slots, l] = rs.motion[up_slots]
+            src[N * (l - 1) + up_slots, n + l] = rs.gust[up_slots]
+    up_rows = (N * np.arange(n)[:, None] + up_slots[None, :]).ravel()
+    if not np.any(T[up_rows]):
         # no acoustic waves kept: waves only run downstream and I - T is unit lower
         # triangular; forward substitution keeps the upstream rows exactly unaffected
-        x = scipy.linalg.solve_triangular(np.eye(3 * n) - T, src, lower=True, unit_diagonal=True)
+        x = scipy.linalg.solve_triangular(np.eye(n * N) - T, src, lower=True, unit_diagonal=True)
     else:
-        x = np.linalg.solve(np.eye(3 * n) - T, src)
-    inc = x.reshape(n, 3, 2 * n)
+        x = np.linalg.solve(np.eye(n * N) - T, src)
+    inc = x.reshape(n, N, 2 * n)
     moments = np.array([rs.moment_in @ inc[l] for l, rs in enumerate(rows)])
     iso_C = np.array([rs.moment_motion for rs in rows])
     iso_CG = np.array([rs.moment_gust for rs in rows])
     C = moments[:, :n] + np.diag(iso_C)
     CG = moments[:, n:] + np.diag(iso_CG)
     first, last = rows[0], rows[-1]
-    src_first = np.concatenate([np.eye(1, n, 0)[0] * first.motion[1], np.eye(1, n, 0)[0] * first.gust[1]])
-    up = first.scatter[1] @ inc[0] + src_first
-    src_last = np.zeros((2, 2 * n), complex)
-    src_last[:, n - 1] = last.motion[[0, 2]]
-    src_last[:, 2 * n - 1] = last.gust[[0, 2]]
-    down = last.scatter[[0, 2]] @ inc[-1] + src_last
-    return CoupledSystem(C, CG, iso_C, iso_CG, inc, up, down, kin, rows)
+    e0 = np.eye(1, n, 0)[0]
+    src_first = np.concatenate([e0[None, :] * first.motion[up_slots, None],
+                                e0[None, :] * first.gust[up_slots, None]], axis=1)
+    up = first.scatter[up_slots] @ inc[0] + src_first                         # (W, 2n)
+    src_last = np.zeros((2 * W, 2 * n), complex)
+    src_last[:, n - 1] = last.motion[down_slots]
+    src_last[:, 2 * n - 1] = last.gust[down_slots]
+    down = (last.scatter[down_slots] @ inc[-1] + src_last).reshape(2, W, 2 * n)
+    inc_modes = inc.reshape(n, 3, W, 2 * n)
+    return CoupledSystem(C, CG, iso_C, iso_CG, np.ascontiguousarray(inc_modes[:, :, 0, :]), up[0],
+                         down[:, 0, :], kin, rows, lattice, kin if kins is None else kins, inc_modes, up, down,
+                         np.ones(W, bool) if acoustic is None else np.asarray(acoustic))

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from rowcouple import coupling, noise
+from rowcouple import coupling, isolated, noise
 from rowcouple.configurations import kaji_okazaki_pair
 from rowcouple.coupling import couple
 from rowcouple.kinematics import wave_kinematics
@@ -139,19 +139,19 @@ def long_sweep():
 def test_gap_sweep_reuses_the_cached_row_coefficients(monkeypatch):
     made = []
 
-    class Counting(coupling.FlatPlateCascade):
+    class Counting(isolated.FlatPlateCascade):
         def __init__(self, *args, **kw):
             made.append(args)
             super().__init__(*args, **kw)
 
-    monkeypatch.setattr(coupling, "FlatPlateCascade", Counting)
+    monkeypatch.setattr(isolated, "FlatPlateCascade", Counting)
     noise.downstream_amplitude(MACH_GAP, 0.0)  # solves (or finds) the two cascades
     made.clear()
-    misses = coupling.isolated_row_coefficients.cache_info().misses
+    misses = isolated.cache_info().misses
     rows = noise.fig2_data(machs=[], gaps=np.linspace(0.0, 2.0, 41))
     assert len(rows) == 82
     assert made == []
-    assert coupling.isolated_row_coefficients.cache_info().misses == misses
+    assert isolated.cache_info().misses == misses
 
 
 def test_coupled_amplitude_oscillates_about_the_isolated_one(long_sweep):

@@ -7,6 +7,7 @@ import pytest
 
 from rowcouple import forced, stability
 from rowcouple.configurations import configuration_I, configuration_II
+from rowcouple import isolated
 from rowcouple.coupling import couple, isolated_row_coefficients
 from rowcouple.variants import SLOTS, VARIANTS, Variant, all_assignments, resolve_variant
 
@@ -99,10 +100,10 @@ def test_trailing_edge_phase_factor_by_hand():
 def test_isolated_coefficients_are_shared_between_variants():
     system = configuration_I(0.37)
     couple(system, 1, 1.0, ibpa_deg=75.0)
-    before = isolated_row_coefficients.cache_info()
+    before = isolated.cache_info()  # the isolated-row interface's cache (couple() goes through it)
     for v in all_assignments()[:8] + (VARIANTS["paper"],):
         couple(system, 1, 1.0, ibpa_deg=75.0, variant=v)
-    after = isolated_row_coefficients.cache_info()
+    after = isolated.cache_info()
     assert after.misses == before.misses
     assert after.hits > before.hits
 
