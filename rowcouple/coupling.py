@@ -452,10 +452,17 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         classes = lattice.row_classes(row)
         rows.append(_row_scattering(row, [lam[l, c[0]] for c in classes], lattice.m, kd, ku, kv, y0[l],
                                     acoustic, n_points, variant, classes, model))
-    return _solve(tuple(rows), kin, lattice, kins, acoustic)
+    scale = None
+    if len(lattice) > 1:
+        # magnitude of each incoming slot's phase factor where the wave first reaches the row:
+        # A+ at the leading edge, A- at the trailing edge, G (never evanescent) anywhere
+        x_in = np.array([[row.le_x, row.te_x] for row in system])
+        scale = np.concatenate([np.exp(-kd.imag[None, :] * x_in[:, :1]), np.exp(-ku.imag[None, :] * x_in[:, 1:]),
+                                np.ones((n, len(lattice)))], axis=1)
+    return _solve(tuple(rows), kin, lattice, kins, acoustic, scale)
 
 
-def _solve(rows, kin, lattice=None, kins=None, acoustic=None) -> CoupledSystem:
+def _solve(rows, kin, lattice=None, kins=None, acoustic=None, scale=None) -> CoupledSystem:
     r"""Assemble and solve the n-row wave system, Eq. (22) and its generalisation.
 
     Unknowns are the waves *incoming* to every row: slot w (A+, A-, G) of wave i
@@ -480,6 +487,14 @@ def _solve(rows, kin, lattice=None, kins=None, acoustic=None) -> CoupledSystem:
     :math:`C_{kj}` and :math:`(CG)_{kj}`. When no acoustic slot is kept every wave
     runs downstream and :math:`I - T` is unit lower triangular: forward
     substitution keeps the rows upstream of a source exactly unaffected.
+
+    With several waves (``scale`` given) the system is solved for
+    :math:`D x`, D the magnitude of each incoming wave's phase factor
+    :math:`|e^{ikx}|` at the point where it first reaches its row (A+ at the
+    leading edge, A- at the trailing edge): a cut-off wave's global amplitude
+    grows like :math:`e^{|\mathrm{Im}\,k|\,|x|}` away from the origin, and
+    without this diagonal scaling the system loses every digit for gaps of a
+    chord (the answer would depend on the axial origin).
     """
     n = len(rows)
     W = 1 if lattice is None else len(lattice)
@@ -498,12 +513,20 @@ def _solve(rows, kin, lattice=None, kins=None, acoustic=None) -> CoupledSystem:
             src[N * (l - 1) + up_slots, l] = rs.motion[up_slots]
             src[N * (l - 1) + up_slots, n + l] = rs.gust[up_slots]
     up_rows = (N * np.arange(n)[:, None] + up_slots[None, :]).ravel()
+    if scale is not None:
+        # solve for d x: the decaying waves' global amplitudes span exp(|Im k| x) over the
+        # machine; scaled to where each wave first reaches its row they are of order one
+        d = np.asarray(scale, float).reshape(-1)
+        T = d[:, None] * T / d[None, :]
+        src = d[:, None] * src
     if not np.any(T[up_rows]):
         # no acoustic waves kept: waves only run downstream and I - T is unit lower
         # triangular; forward substitution keeps the upstream rows exactly unaffected
         x = scipy.linalg.solve_triangular(np.eye(n * N) - T, src, lower=True, unit_diagonal=True)
     else:
         x = np.linalg.solve(np.eye(n * N) - T, src)
+    if scale is not None:
+        x = x / d[:, None]
     inc = x.reshape(n, N, 2 * n)
     moments = np.array([rs.moment_in @ inc[l] for l, rs in enumerate(rows)])
     iso_C = np.array([rs.moment_motion for rs in rows])
