@@ -74,6 +74,7 @@ never cut off.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -88,6 +89,9 @@ from .rows import RowSystem
 from .variants import resolve_variant
 
 __all__ = ["isolated_row_coefficients", "CoupledSystem", "couple"]
+
+#: Relative size below which a kept wave's frame reduced frequency counts as exactly zero, [-].
+ZERO_FRAME_FREQUENCY = 1e-12
 
 # Local coefficient table: rows (moment about EA, up wave, down wave, wake),
 # columns (torsion about EA, gust, incident downstream-running wave,
@@ -351,6 +355,21 @@ class CoupledSystem:
         """Number of kept waves W."""
         return 1 if self.lattice is None else len(self.lattice)
 
+    @property
+    def frame_frequency(self) -> np.ndarray:
+        """(n,) frequency of the excitation wave in each row's frame, Eq. (10), [a/c_ref]."""
+        return np.asarray(self.kinematics.omega).reshape(len(self.rows))
+
+    @property
+    def row_reduced_frequency(self) -> np.ndarray:
+        """(n,) reduced frequency of the excitation wave in each row, Eq. (11), [-]."""
+        return np.asarray(self.kinematics.reduced_frequency).reshape(len(self.rows))
+
+    @property
+    def excitation_cut_on(self) -> np.ndarray:
+        """(n,) bool: the excitation wave's acoustic mode propagates, Eq. (14), judged in each row."""
+        return np.asarray(self.kinematics.cut_on).reshape(len(self.rows))
+
 
 def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, *,
            modes=None, include_decaying=False, tangential_offsets=None, n_points=None,
@@ -441,9 +460,14 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         lam_j = (lattice.omega + lattice.m * ref.blade_mach) * ref.chord / ref.relative_speed
         lam_j[0] = np.ravel(kin.reduced_frequency[kin.reference_row])[0]
         kins = wave_kinematics(system, kin.reference_row, lam_j, m=lattice.m)
-        for i in range(1, len(lattice)):
-            check_wave(system, wave_kinematics(system, kin.reference_row, lam_j[i], m=lattice.m[i]))
         lam = np.real(kins.reduced_frequency)
+        # a wave at rest in some row's frame (a rotor's steady pattern seen by the other rotor)
+        # arrives there at zero frequency up to rounding: make it exactly steady
+        lam = np.where(np.abs(lam) <= ZERO_FRAME_FREQUENCY * (1.0 + np.max(np.abs(lam))), 0.0, lam)
+        lam[:, 0] = np.real(kin.reduced_frequency).reshape(n)
+        for i in range(1, len(lattice)):
+            one = wave_kinematics(system, kin.reference_row, lam_j[i], m=lattice.m[i])
+            check_wave(system, dataclasses.replace(one, reduced_frequency=lam[:, i]))
     cut = np.all(np.asarray(kins.cut_on).reshape(n, -1), axis=0)
     acoustic = cut | include_decaying
     kd, ku, kv = (np.asarray(k, complex).reshape(-1) for k in (kins.k_down, kins.k_up, kins.k_vort))

@@ -163,7 +163,7 @@ def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = ROTOR
     cs = couple(system, stator, lam, m=m_c, **couple_options)
     from .kinematics import wave_kinematics
     cut_g = bool(np.ravel(wave_kinematics(system, stator, lam, m=m_g).cut_on[stator])[0])
-    cut_c = bool(np.ravel(cs.kinematics.cut_on[stator])[0])
+    cut_c = bool(cs.excitation_cut_on[stator])
     last = system[len(system) - 1]
     omega_3 = omega + m_g * (last.blade_mach - st.blade_mach)
     return WakeExcitation(float(m_g), float(omega), float(lam), float(m_c),
@@ -224,10 +224,9 @@ class ForcedResponse:
 def _dc_problem(system, exc, upwash, stator):
     """(C', B', lam, d, r, mu, g, nu) for the DC solve, rows at negative frequency signed."""
     cs = exc.coupled
-    kin = cs.kinematics
     n = len(system)
-    omega = np.ravel(kin.omega).reshape(n)
-    lam = np.ravel(kin.reduced_frequency).reshape(n)
+    omega = cs.frame_frequency
+    lam = cs.row_reduced_frequency
     d = omega / omega[stator] - 1.0
     d[stator] = 0.0
     r, mu, g, nu = row_structure(system)

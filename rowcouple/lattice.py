@@ -31,7 +31,9 @@ speed (rotor 1 and rotor 3 of configuration II, the two stators of
 configuration I) scatter by the same steps and share one generator.
 :func:`build_lattice` keeps every combination with :math:`|q_g| \le K`
 (``modes=K``) or exactly the requested wavenumbers (``modes=array``); two
-combinations that land on the same (m, ω) (commensurate pitches) are one wave.
+combinations that land on the same (m, ω) (commensurate pitches) are one wave,
+and the combination m = 0, ω = 0 (a steady, uniform change of the mean flow,
+which the rows cannot scatter: no frame sees it unsteady) is left out.
 
 Row l couples two kept waves when it can turn one into the other: same frame
 frequency :math:`\omega_l` and :math:`(m' - m)s_l/2\pi` an integer
@@ -178,6 +180,8 @@ def _combinations(m0, omega0, steps, K):
         if any(abs(w[2] - v.m) <= SAME_WAVE * scale_m and abs(w[3] - v.omega) <= SAME_WAVE * scale_o
                for v in kept):
             continue
+        if kept and abs(w[2]) <= SAME_WAVE * scale_m and abs(w[3]) <= SAME_WAVE * (1.0 + abs(omega0)):
+            continue  # m = 0 at zero frequency: a steady uniform change of the mean flow, not a wave
         kept.append(LatticeWave(float(w[2]), float(w[3]), w[4]))
     return kept
 

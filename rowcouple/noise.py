@@ -435,16 +435,16 @@ def _isolated(mach):
     return complex(loc[2, 1])  # scattered down wave per unit gust, LINSUB normalisation
 
 
-def _coupled(mach, gap):
+def _coupled(mach, gap, **couple_options):
     pair = kaji_okazaki_pair(mach, gap)
     n = len(pair)
-    cs = couple(pair, STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER)
+    cs = couple(pair, STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
     k_down = complex(np.ravel(cs.kinematics.k_down)[0])
     stator = pair[STATOR]
     return complex(cs.leaving_downstream[0, n + STATOR] * np.exp(1j * k_down * stator.le_x) / stator.mach**2)
 
 
-def downstream_amplitude(mach: float, gap: float, coupled: bool = True) -> complex:
+def downstream_amplitude(mach: float, gap: float, coupled: bool = True, **couple_options) -> complex:
     r"""Downstream-running m = 0 sound leaving the pair, per unit stator gust upwash.
 
     Parameters
@@ -456,6 +456,10 @@ def downstream_amplitude(mach: float, gap: float, coupled: bool = True) -> compl
     coupled : bool, optional
         True: both rows interact (:func:`rowcouple.coupling.couple`); False: the
         isolated stator (independent of ``gap``).
+    **couple_options
+        Passed to :func:`rowcouple.coupling.couple` when ``coupled`` (e.g.
+        ``modes=K, include_decaying=True`` for the coupled-mode model; the value
+        is then still the m = 0 wave's share of the sound).
 
     Returns
     -------
@@ -478,11 +482,11 @@ def downstream_amplitude(mach: float, gap: float, coupled: bool = True) -> compl
     mach = _user_mach(mach)
     gap = _checks.nonnegative("gap", gap)
     _refuse_resonance(mach)
-    return _coupled(mach, gap) if _checks.flag("coupled", coupled) else _isolated(mach)
+    return _coupled(mach, gap, **couple_options) if _checks.flag("coupled", coupled) else _isolated(mach)
 
 
 def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
-              mach_for_gap_sweep: float = 0.5) -> list[dict]:
+              mach_for_gap_sweep: float = 0.5, **couple_options) -> list[dict]:
     r"""The data of Fig. 2: downstream sound vs relative Mach number and vs gap.
 
     Parameters
@@ -497,6 +501,8 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         Gaps of the gap sweep, [chord] (default 0 to 2 in steps of 0.01).
     mach_for_gap_sweep : float, optional
         Relative Mach number of the gap sweep (default 0.5, below the r' = -1 cut-on).
+    **couple_options
+        Passed to :func:`rowcouple.coupling.couple` for the coupled rows.
 
     Returns
     -------
@@ -526,12 +532,12 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         if is_resonant(M):
             continue
         add(M, g0, "isolated", _isolated(M))
-        add(M, g0, "coupled", _coupled(M, g0))
+        add(M, g0, "coupled", _coupled(M, g0, **couple_options))
     if is_resonant(m0):
         raise ValueError(f"mach_for_gap_sweep = {m0!r} lies on an acoustic resonance")
     iso = _isolated(m0)
     for g in np.ravel(gaps):
         g = _checks.nonnegative("gap", g)
         add(m0, g, "isolated", iso)
-        add(m0, g, "coupled", _coupled(m0, g))
+        add(m0, g, "coupled", _coupled(m0, g, **couple_options))
     return rows

@@ -232,7 +232,7 @@ def _single_row(solution, system, j, reduced_frequency, betas, couplings, couple
     row = system[j]
     res = ae.RowRoots.from_gamma(ae.single_row_gamma(coef, lam, row.radius_gyration, row.mass_ratio,
                                                      row.damping))
-    cut = np.array([bool(np.ravel(cs.kinematics.cut_on[j])[0]) for cs in couplings])
+    cut = np.array([bool(cs.excitation_cut_on[j]) for cs in couplings])
     return SingleRowRoots(solution, j, lam, _freeze(b), _freeze(cut), _freeze(coef), res.gamma,
                           res.root, res.stable, res.frequency_ratio)
 
@@ -543,12 +543,11 @@ def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis=
     reasons = [""] * K
     coeffs = np.empty((K, n, n), complex)
     for k, cs in enumerate(couplings):
-        kin = cs.kinematics
-        omega = np.ravel(kin.omega).reshape(n)
-        lam[k] = np.ravel(kin.reduced_frequency).reshape(n)
+        omega = cs.frame_frequency
+        lam[k] = cs.row_reduced_frequency
         shift[k] = omega / omega[j] - 1.0
         shift[k, j] = 0.0
-        cut[k] = bool(np.ravel(kin.cut_on[j])[0])
+        cut[k] = bool(cs.excitation_cut_on[j])
         zero = [l for l in range(n) if abs(omega[l]) <= ZERO_FREQUENCY * abs(omega[j])]
         if zero:
             reasons[k] = "; ".join(

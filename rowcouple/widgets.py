@@ -344,7 +344,7 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
             continue
         cs_b.append(float(b))
     cs_b = np.array(cs_b, float)
-    cut = np.array([bool(np.ravel(c.kinematics.cut_on[j])[0]) for c in cs], bool)
+    cut = np.array([bool(c.excitation_cut_on[j]) for c in cs], bool)
     if cs:
         nc_res = nc_roots(system, j, lam, cs_b, couplings=cs)
         ac_res = ac_roots(system, j, lam, cs_b, couplings=cs)
