@@ -61,6 +61,7 @@ def main():
     m_s = np.radians(ibpa)
 
     def cascade_solve():
+        isolated_row_coefficients.cache_clear()  # also the isolated-row interface's cache behind it
         isolated_row_coefficients.__wrapped__(rotor.spacing / rotor.chord, rotor.stagger_deg, rotor.mach,
                                               lam, m_s, rotor.elastic_axis)
 

@@ -70,6 +70,20 @@ The paper's model keeps one m and neglects decaying acoustic waves (then the
 acoustic coupling vanishes below resonance, and AC = NC); ``include_decaying``
 keeps the cut-off acoustic waves of the same m as well. The vorticity wave is
 never cut off.
+
+Coupled modes (``modes=K`` or an array)
+---------------------------------------
+A row is periodic with its own pitch and steady in its own frame, so it turns a
+wave (m, ω) into every (m + 2πq/s_l, ω − 2πqU_l/s_l) (:mod:`rowcouple.lattice`):
+the paper's single m is the truncation to q = 0. With W kept waves every gap
+carries 3W amplitudes, each wave with its own k's and its own global amplitude
+as above; row l couples only the waves it sees at one frame frequency and one
+reduced IBPA (a class), through one isolated-row response per class
+(:mod:`rowcouple.isolated`, any incident mode r to any outgoing mode r′), and
+the 3nW system is solved once for all 2n sources. ``C`` and ``CG`` stay the
+moments in the excitation wave's class; the other waves' amplitudes are in
+``incoming_modes`` and ``leaving_*_modes``. ``modes=None`` goes through the
+scalar one-wave branch and reproduces the paper's model bit for bit.
 """
 
 from __future__ import annotations
@@ -124,6 +138,16 @@ def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency,
     out[1], out[2], out[3] = res.up[0], res.down[0], res.wake
     out.setflags(write=False)
     return out
+
+
+def _clear_isolated_caches():
+    """Empty this wrapper's cache and the isolated-row interface's (what couple() uses)."""
+    _clear_wrapper()
+    _isolated.cache_clear()
+
+
+_clear_wrapper = isolated_row_coefficients.cache_clear
+isolated_row_coefficients.cache_clear = _clear_isolated_caches
 
 
 @dataclass(frozen=True)
