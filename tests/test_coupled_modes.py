@@ -275,3 +275,32 @@ def test_negative_frame_frequency_is_the_conjugate():
     neg = isolated.respond(isolated.FLAT_PLATE, row, -3.0, tuple(-x for x in ph), tuple(-x for x in ph))
     np.testing.assert_array_equal(neg.up, np.conj(pos.up))
     np.testing.assert_array_equal(neg.moment, np.conj(pos.moment))
+
+
+# --- the forced-response case the paper truncates ----------------------------------------
+
+@pytest.mark.parametrize("solidity, cut_on", [(1.45, False), (1.48, False), (1.49, True), (1.5, True), (1.55, True)])
+def test_stator_second_mode_cuts_on_above_rotor_solidity_1_48(solidity, cut_on):
+    """m'' = m_g - 4 pi/s_s (the stator's r = -1 mode at its IBPA 55 deg) is a kept wave of
+    modes=1; it propagates once the rotor solidity exceeds about 1.48, and then the stator's
+    gust response sends more acoustic energy flux into it than into the paper's mode."""
+    from rowcouple import forced
+    from rowcouple.modes import axial_wavenumbers
+
+    system = configuration_II(0.5, solidity)
+    exc = forced.wake_excitation(system, modes=1, include_decaying=True)
+    st = system[1]
+    m2 = exc.coupling_wavenumber - 2 * np.pi / st.spacing
+    lat = exc.coupled.lattice
+    i = int(np.argmin(np.abs(lat.m - m2) + np.abs(lat.omega - lat.omega[0])))
+    assert lat.m[i] == pytest.approx(m2) and lat.omega[i] == pytest.approx(lat.omega[0])
+    assert bool(np.ravel(exc.coupled.wave_kinematics.cut_on[1])[i]) is cut_on
+    if cut_on:
+        phases = (exc.coupling_wavenumber * st.spacing, m2 * st.spacing)
+        res = isolated.respond(isolated.FLAT_PLATE, st, exc.reduced_frequency, phases[:1], phases)
+        flux = []
+        for q, m in enumerate((exc.coupling_wavenumber, m2)):
+            kd, ku, _, _ = axial_wavenumbers(exc.frequency, m, st.mach_axial, st.mach_tangential_relative)
+            flux.append(sum(abs(_flux(P, exc.frequency, k, m, st.mach_axial, st.mach_tangential_relative))
+                            for k, P in ((kd, res.down[q, 1]), (ku, res.up[q, 1]))))
+        assert flux[1] > 3 * flux[0]
