@@ -161,6 +161,7 @@ from .kinematics import wave_kinematics
 from .modes import acoustic_discriminant, axial_wavenumbers, resonant_ibpa_rad
 
 __all__ = [
+    "downstream_modes",
     "ROTOR",
     "STATOR",
     "REDUCED_FREQUENCY",
@@ -483,6 +484,46 @@ def downstream_amplitude(mach: float, gap: float, coupled: bool = True, **couple
     gap = _checks.nonnegative("gap", gap)
     _refuse_resonance(mach)
     return _coupled(mach, gap, **couple_options) if _checks.flag("coupled", coupled) else _isolated(mach)
+
+
+def downstream_modes(mach: float, gap: float, **couple_options) -> list[dict]:
+    r"""Every propagating downstream-running wave leaving the pair, per unit stator gust upwash.
+
+    With the paper's model (no options) this is the m = 0 wave alone; with
+    ``modes=K`` (:func:`rowcouple.coupling.couple`) it lists every kept wave that
+    is cut on, e.g. m = -2 pi above M = 0.577, which the paper's model drops.
+
+    Returns
+    -------
+    list of dict
+        ``m`` [1/c], ``omega`` (absolute frequency [a/c]), ``amplitude`` (pressure
+        over the stator's :math:`\rho V^2`, referred to the stator's leading edge)
+        and ``flux``: the axial disturbance-energy flux
+        :math:`\tfrac12|p|^2(U_x - k/\Omega)` of the wave, pressure over
+        :math:`\rho a^2` (:math:`\Omega = \omega + U_x k + U_y m`, absolute frame,
+        which is the stator's).
+    """
+    mach = _user_mach(mach)
+    gap = _checks.nonnegative("gap", gap)
+    _refuse_resonance(mach)
+    pair = kaji_okazaki_pair(mach, gap)
+    n = len(pair)
+    cs = couple(pair, STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
+    stator = pair[STATOR]
+    kin = cs.wave_kinematics
+    kd = np.asarray(kin.k_down, complex).reshape(-1)
+    on = np.asarray(kin.cut_on).reshape(n, -1)[STATOR]
+    ux, uy = stator.mach_axial, stator.mach_tangential_absolute
+    out = []
+    for i, (m, om) in enumerate(zip(np.atleast_1d(np.asarray(kin.m, float).reshape(-1)),
+                                    np.atleast_1d(np.asarray(kin.omega_abs, float).reshape(-1)))):
+        if not on[i]:
+            continue
+        p = complex(cs.leaving_downstream_modes[0, i, n + STATOR] * np.exp(1j * kd[i] * stator.le_x))
+        big_om = om + ux * kd[i].real + uy * m
+        out.append({"m": float(m), "omega": float(om), "amplitude": p / stator.mach**2,
+                    "flux": float(0.5 * abs(p) ** 2 * (ux - kd[i].real / big_om))})
+    return out
 
 
 def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,

@@ -229,3 +229,14 @@ def test_bad_input():
         noise.downstream_amplitude(0.5, -0.1)
     with pytest.raises(ValueError, match="gap"):
         noise.fig2_data(machs=[0.5], gap_for_mach_sweep=-1.0, gaps=[])
+
+
+def test_downstream_modes_one_mode_is_downstream_amplitude_and_coupled_modes_add_m_minus_2pi():
+    one = noise.downstream_modes(0.6, 0.5)
+    assert len(one) == 1 and one[0]["m"] == 0.0
+    assert one[0]["amplitude"] == noise.downstream_amplitude(0.6, 0.5)
+    for mach, present in ((0.5, False), (0.6, True)):
+        many = noise.downstream_modes(mach, 0.5, modes=1, include_decaying=True)
+        same_frequency = [w for w in many if abs(w["omega"] - many[0]["omega"]) < 1e-9]
+        assert any(abs(w["m"] + 2 * np.pi) < 1e-9 for w in same_frequency) is present
+        assert all(w["flux"] > 0 for w in many)  # every listed wave carries energy downstream
