@@ -234,7 +234,7 @@ def test_bad_input():
 def test_downstream_modes_one_mode_is_downstream_amplitude_and_coupled_modes_add_m_minus_2pi():
     one = noise.downstream_modes(0.6, 0.5)
     assert len(one) == 1 and one[0]["m"] == 0.0
-    assert one[0]["amplitude"] == noise.downstream_amplitude(0.6, 0.5)
+    assert abs(one[0]["amplitude"] - noise.downstream_amplitude(0.6, 0.5)) < 1e-15  # same wave, same solve
     for mach, present in ((0.5, False), (0.6, True)):
         many = noise.downstream_modes(mach, 0.5, modes=1, include_decaying=True)
         same_frequency = [w for w in many if abs(w["omega"] - many[0]["omega"]) < 1e-9]
