@@ -107,6 +107,13 @@ __all__ = ["isolated_row_coefficients", "CoupledSystem", "couple"]
 #: Relative size below which a kept wave's frame reduced frequency counts as exactly zero, [-].
 ZERO_FRAME_FREQUENCY = 1e-12
 
+#: A kept cut-off wave whose amplitude falls by more than exp(-NEGLIGIBLE_DECAY) over
+#: the narrowest gap (4e-18 of what left the row) has its acoustic slots dropped, [-].
+NEGLIGIBLE_DECAY = 40.0
+#: Largest decay rate |Im k| of a kept cut-off wave, [1/c_ref]: beyond it the isolated
+#: row's outgoing amplitudes, referred to the leading edge, overflow (rows that touch).
+MAX_DECAY_RATE = 200.0
+
 # Local coefficient table: rows (moment about EA, up wave, down wave, wake),
 # columns (torsion about EA, gust, incident downstream-running wave,
 # incident upstream-running wave).
@@ -176,16 +183,19 @@ class RowScattering:
     moment_gust: complex
 
 
-def _reference_phase(row, k, m, y0, point):
-    """exp(i(k x_r + m y_r)) at the reference blade's leading ("LE") or trailing ("TE") edge."""
+def _reference_phase(row, k, m, y0, point, log_scale=None):
+    """exp(i(k x_r + m y_r)) at the reference blade's leading ("LE") or trailing ("TE") edge,
+    times exp(log_scale) when given (combined in the exponent)."""
     if point == "LE":
-        return np.exp(1j * (k * row.le_x + m * y0))
-    return np.exp(1j * (k * (row.le_x + row.chord * np.cos(row.stagger))
-                        + m * (y0 + row.chord * np.sin(row.stagger))))
+        arg = 1j * (k * row.le_x + m * y0)
+    else:
+        arg = 1j * (k * (row.le_x + row.chord * np.cos(row.stagger))
+                    + m * (y0 + row.chord * np.sin(row.stagger)))
+    return np.exp(arg if log_scale is None else arg + log_scale)
 
 
 def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant=None,
-                    classes=None, model=None):
+                    classes=None, model=None, log_scale_in=None, log_scale_out=None):
     r"""Row l's scattering matrix, sources and moments in global amplitudes, Eqs. (16)–(21).
 
     For one wave (the paper's model) the row's isolated coefficients, in its own
@@ -221,6 +231,12 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
     ``lam`` is the row's reduced frequency of each class (a float for one wave).
     Cut-off acoustic waves enter only where ``acoustic`` is true (the vorticity
     wave always does).
+
+    ``log_scale_in`` and ``log_scale_out`` (shape (3, W), default zero) state
+    the amplitudes the matrices act on: incoming slot i is taken as
+    :math:`d_i A_i` and outgoing slot o as :math:`d'_o A_o`, :math:`\log d` given
+    (see :func:`_solve`); the factors are combined in the exponent, so a
+    decaying wave's :math:`e^{|\mathrm{Im}\,k|\,x}` never appears on its own.
     """
     model = _isolated.FLAT_PLATE if model is None else model
     m = np.atleast_1d(np.asarray(m, float))
@@ -239,13 +255,22 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
     kappa = np.hypot(k_vort.real, m)
     e_n = (m * np.sin(xi) + k_vort * np.cos(xi)) / kappa
     v = resolve_variant(variant)
-    ph_d, ph_u, ph_v = (_reference_phase(row, k, m, y0, p)
-                        for k, p in ((k_down, v.in_down), (k_up, v.in_up), (k_vort, v.in_gust)))
-    ph_d_out, ph_u_out, ph_v_out = (_reference_phase(row, k, m, y0, p)
-                                    for k, p in ((k_down, v.out_down), (k_up, v.out_up), (k_vort, v.out_wake)))
-    # global incoming (A+, A-, G) -> local excitation amplitudes
+    ls_in = np.zeros((3, W)) if log_scale_in is None else np.asarray(log_scale_in, float)
+    ls_out = np.zeros((3, W)) if log_scale_out is None else np.asarray(log_scale_out, float)
+    # phase / d_in and d_out / phase, with d in the exponent; a dropped acoustic slot
+    # (a = 0) is given phase 1 (its decaying factor may not even be representable)
+    with np.errstate(over="ignore", invalid="ignore"):
+        ph_d, ph_u, ph_v = (_reference_phase(row, k, m, y0, p, -ls)
+                            for k, p, ls in ((k_down, v.in_down, ls_in[0]), (k_up, v.in_up, ls_in[1]),
+                                             (k_vort, v.in_gust, ls_in[2])))
+        ph_d_out, ph_u_out, ph_v_out = (_reference_phase(row, k, m, y0, p, -ls)
+                                        for k, p, ls in ((k_down, v.out_down, ls_out[0]),
+                                                         (k_up, v.out_up, ls_out[1]),
+                                                         (k_vort, v.out_wake, ls_out[2])))
+    ph_d, ph_u, ph_d_out, ph_u_out = (np.where(a > 0, ph, 1.0) for ph in (ph_d, ph_u, ph_d_out, ph_u_out))
+    # (scaled) global incoming (A+, A-, G) -> local excitation amplitudes
     to_local = np.array([a * ph_d / M**2, a * ph_u / M**2, e_n * ph_v / M])          # (3, W)
-    # local outgoing (down, up, wake) -> global (A+, A-, G)
+    # local outgoing (down, up, wake) -> (scaled) global (A+, A-, G)
     out = np.array([a * M**2 / ph_d_out, a * M**2 / ph_u_out,
                     M / (1j * kappa * row.spacing * np.cos(xi) * ph_v_out)])            # (3, W)
 
@@ -255,12 +280,25 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
     moment_in = np.zeros((3, W), complex)
     for c, idx in enumerate(classes):
         idx = np.asarray(idx)
-        phases = tuple(float(x) for x in m[idx] * row.spacing)
-        res = _isolated.respond(model, row, float(lam[c]), phases, phases, n_points)
         p = len(idx)
+        # the isolated row is asked only for the modes whose acoustic slots are kept (the
+        # gust and the wake are the same for every mode); if none, for the least-decaying one
+        ac = np.nonzero(a[idx])[0]
+        ask = ac if ac.size else np.array([int(np.argmin(np.abs(m[idx])))])
+        phases = tuple(float(x) for x in m[idx[ask]] * row.spacing)
+        res = _isolated.respond(model, row, float(lam[c]), phases, phases, n_points)
+        n_col = 2 + 2 * p
+        take = np.concatenate([[0, 1], np.ravel(np.column_stack([2 + 2 * ask, 3 + 2 * ask]))])
+        full = [np.zeros((p, n_col), complex), np.zeros((p, n_col), complex), np.zeros(n_col, complex)]
+        if ac.size:
+            full[0][np.ix_(ac, take)] = res.down
+            full[1][np.ix_(ac, take)] = res.up
+        full[2][take] = res.wake
+        moment = np.zeros(n_col, complex)
+        moment[take] = res.moment
         cols_down = 2 + 2 * np.arange(p)
         # local outgoing per excitation column: (3, p_out, n_col)
-        loc = np.stack([res.down, res.up, np.broadcast_to(res.wake, (p, res.wake.size))])
+        loc = np.stack([full[0], full[1], np.broadcast_to(full[2], (p, n_col))])
         glob = out[:, idx, None] * loc                                                  # (3, p, n_col)
         block = np.stack([glob[:, :, cols_down] * to_local[0, idx],
                           glob[:, :, cols_down + 1] * to_local[1, idx],
@@ -269,11 +307,14 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
         if c == 0:
             motion[:, idx] = glob[:, :, 0]
             gust[:, idx] = glob[:, :, 1]
-            moment_in[:, idx] = np.stack([res.moment[cols_down] * to_local[0, idx],
-                                          res.moment[cols_down + 1] * to_local[1, idx],
-                                          res.moment[1] * to_local[2, idx]])
-            moment_motion, moment_gust = complex(res.moment[0]), complex(res.moment[1])
-    scatter = scatter.reshape(3 * W, 3 * W) + np.diag(np.concatenate([a, a, np.ones(W)]))
+            moment_in[:, idx] = np.stack([moment[cols_down] * to_local[0, idx],
+                                          moment[cols_down + 1] * to_local[1, idx],
+                                          moment[1] * to_local[2, idx]])
+            moment_motion, moment_gust = complex(moment[0]), complex(moment[1])
+    # the incident wave itself is transmitted: d_out/d_in in the scaled amplitudes
+    through = np.concatenate([a, a, np.ones(W)]) * np.exp(np.where(np.concatenate([a, a, np.ones(W)]) > 0,
+                                                                   (ls_out - ls_in).reshape(-1), 0.0))
+    scatter = scatter.reshape(3 * W, 3 * W) + np.diag(through)
     return RowScattering(scatter, motion.reshape(-1), gust.reshape(-1), moment_in.reshape(-1),
                          moment_motion, moment_gust)
 
@@ -356,6 +397,9 @@ class CoupledSystem:
         Every kept wave leaving the system.
     acoustic : (W,) bool
         Whether each wave's acoustic slots were kept (cut on, or ``include_decaying``).
+    log_scale : tuple of two (n, 3, W) arrays or None
+        With several waves, log of the scales of every row's incoming and outgoing
+        slots in which ``rows`` are written (:func:`_solve`); None for one wave.
     """
 
     C: np.ndarray
@@ -373,6 +417,7 @@ class CoupledSystem:
     leaving_upstream_modes: np.ndarray = None
     leaving_downstream_modes: np.ndarray = None
     acoustic: np.ndarray = None
+    log_scale: tuple = None
 
     @property
     def n_waves(self) -> int:
@@ -493,20 +538,33 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
             one = wave_kinematics(system, kin.reference_row, lam_j[i], m=lattice.m[i])
             check_wave(system, dataclasses.replace(one, reduced_frequency=lam[:, i]))
     cut = np.all(np.asarray(kins.cut_on).reshape(n, -1), axis=0)
-    acoustic = cut | include_decaying
     kd, ku, kv = (np.asarray(k, complex).reshape(-1) for k in (kins.k_down, kins.k_up, kins.k_vort))
+    acoustic = cut | include_decaying
+    if len(lattice) > 1 and include_decaying:
+        # a cut-off wave that dies out over the narrowest gap cannot reach a neighbour
+        rate = np.maximum(np.abs(kd.imag), np.abs(ku.imag))
+        g_min = float(np.min(system.gaps)) if n > 1 else np.inf
+        acoustic = cut | ((rate * g_min <= NEGLIGIBLE_DECAY) & (rate <= MAX_DECAY_RATE))
+    W = len(lattice)
+    if W > 1:
+        # log of each incoming slot's |phase factor| where the wave first reaches its row:
+        # A+ at the leading edge, A- at the trailing edge, G (never evanescent) 0
+        le = np.array([row.le_x for row in system])[:, None]
+        te = np.array([row.te_x for row in system])[:, None]
+        ls_in = np.stack([-kd.imag[None, :] * le, -ku.imag[None, :] * te, np.zeros((n, W))], axis=1)
+        # outgoing slots are scaled as the slot they feed; waves leaving the system at the edge row
+        ls_out = np.zeros_like(ls_in)
+        ls_out[:-1, 0] = ls_in[1:, 0]
+        ls_out[-1, 0] = -kd.imag * te[-1]
+        ls_out[1:, 1] = ls_in[:-1, 1]
+        ls_out[0, 1] = -ku.imag * le[0]
     rows = []
     for l, row in enumerate(system):
         classes = lattice.row_classes(row)
+        scales = (ls_in[l], ls_out[l]) if W > 1 else (None, None)
         rows.append(_row_scattering(row, [lam[l, c[0]] for c in classes], lattice.m, kd, ku, kv, y0[l],
-                                    acoustic, n_points, variant, classes, model))
-    scale = None
-    if len(lattice) > 1:
-        # magnitude of each incoming slot's phase factor where the wave first reaches the row:
-        # A+ at the leading edge, A- at the trailing edge, G (never evanescent) anywhere
-        x_in = np.array([[row.le_x, row.te_x] for row in system])
-        scale = np.concatenate([np.exp(-kd.imag[None, :] * x_in[:, :1]), np.exp(-ku.imag[None, :] * x_in[:, 1:]),
-                                np.ones((n, len(lattice)))], axis=1)
+                                    acoustic, n_points, variant, classes, model, *scales))
+    scale = (ls_in, ls_out) if W > 1 else None
     return _solve(tuple(rows), kin, lattice, kins, acoustic, scale)
 
 
@@ -536,13 +594,16 @@ def _solve(rows, kin, lattice=None, kins=None, acoustic=None, scale=None) -> Cou
     runs downstream and :math:`I - T` is unit lower triangular: forward
     substitution keeps the rows upstream of a source exactly unaffected.
 
-    With several waves (``scale`` given) the system is solved for
-    :math:`D x`, D the magnitude of each incoming wave's phase factor
-    :math:`|e^{ikx}|` at the point where it first reaches its row (A+ at the
-    leading edge, A- at the trailing edge): a cut-off wave's global amplitude
-    grows like :math:`e^{|\mathrm{Im}\,k|\,|x|}` away from the origin, and
-    without this diagonal scaling the system loses every digit for gaps of a
-    chord (the answer would depend on the axial origin).
+    With several waves (``scale`` = (log d_in, log d_out) given) the rows'
+    matrices act on :math:`d\,A`, d the magnitude of each incoming wave's
+    phase factor :math:`|e^{ikx}|` at the point where it first reaches its row
+    (A+ at the leading edge, A- at the trailing edge; outgoing slots scaled as
+    the slot they feed): a cut-off wave's global amplitude grows like
+    :math:`e^{|\mathrm{Im}\,k|\,|x|}` away from the origin, and without this
+    diagonal scaling the system loses every digit for gaps of a chord (the
+    answer would depend on the axial origin) and overflows at high orders.
+    ``rows[l].scatter`` etc. are then in these scaled amplitudes; the reported
+    ``incoming_modes`` and ``leaving_*_modes`` are global again.
     """
     n = len(rows)
     W = 1 if lattice is None else len(lattice)
@@ -561,20 +622,12 @@ def _solve(rows, kin, lattice=None, kins=None, acoustic=None, scale=None) -> Cou
             src[N * (l - 1) + up_slots, l] = rs.motion[up_slots]
             src[N * (l - 1) + up_slots, n + l] = rs.gust[up_slots]
     up_rows = (N * np.arange(n)[:, None] + up_slots[None, :]).ravel()
-    if scale is not None:
-        # solve for d x: the decaying waves' global amplitudes span exp(|Im k| x) over the
-        # machine; scaled to where each wave first reaches its row they are of order one
-        d = np.asarray(scale, float).reshape(-1)
-        T = d[:, None] * T / d[None, :]
-        src = d[:, None] * src
     if not np.any(T[up_rows]):
         # no acoustic waves kept: waves only run downstream and I - T is unit lower
         # triangular; forward substitution keeps the upstream rows exactly unaffected
         x = scipy.linalg.solve_triangular(np.eye(n * N) - T, src, lower=True, unit_diagonal=True)
     else:
         x = np.linalg.solve(np.eye(n * N) - T, src)
-    if scale is not None:
-        x = x / d[:, None]
     inc = x.reshape(n, N, 2 * n)
     moments = np.array([rs.moment_in @ inc[l] for l, rs in enumerate(rows)])
     iso_C = np.array([rs.moment_motion for rs in rows])
@@ -591,6 +644,13 @@ def _solve(rows, kin, lattice=None, kins=None, acoustic=None, scale=None) -> Cou
     src_last[:, 2 * n - 1] = last.gust[down_slots]
     down = (last.scatter[down_slots] @ inc[-1] + src_last).reshape(2, W, 2 * n)
     inc_modes = inc.reshape(n, 3, W, 2 * n)
+    if scale is not None:
+        # back to global amplitudes (a decaying wave's may overflow to inf: it is then nil in the rows)
+        ls_in, ls_out = scale
+        with np.errstate(over="ignore", invalid="ignore"):
+            inc_modes = inc_modes * np.exp(-ls_in)[:, :, :, None]
+            up = up * np.exp(-ls_out[0, 1])[:, None]
+            down = down * np.exp(-ls_out[-1][[0, 2]])[:, :, None]
     return CoupledSystem(C, CG, iso_C, iso_CG, np.ascontiguousarray(inc_modes[:, :, 0, :]), up[0],
                          down[:, 0, :], kin, rows, lattice, kin if kins is None else kins, inc_modes, up, down,
-                         np.ones(W, bool) if acoustic is None else np.asarray(acoustic))
+                         np.ones(W, bool) if acoustic is None else np.asarray(acoustic), scale)

@@ -78,13 +78,15 @@ def test_general_branch_agrees_with_the_scalar_one_mode_branch():
         one = couple(system, 1, 1.0, ibpa_deg=beta, include_decaying=True)
         many = couple(system, 1, 1.0, ibpa_deg=beta, modes=1, include_decaying=True)
         W = many.n_waves
+        ls_in, ls_out = many.log_scale  # the many-wave rows act on scaled amplitudes
         for l in range(len(system)):
             s1, sK = one.rows[l], many.rows[l]
+            d_in, d_out = np.exp(ls_in[l][:, 0]), np.exp(ls_out[l][:, 0])
+            block = sK.scatter.reshape(3, W, 3, W)[:, 0, :, 0] / d_out[:, None] * d_in[None, :]
             big = np.max(np.abs(s1.scatter))  # the decaying waves' global entries reach 1e4
-            np.testing.assert_allclose(sK.scatter.reshape(3, W, 3, W)[:, 0, :, 0], s1.scatter, rtol=0,
-                                       atol=1e-15 * big)
-            np.testing.assert_allclose(sK.moment_in.reshape(3, W)[:, 0], s1.moment_in, rtol=0, atol=1e-13)
-            np.testing.assert_allclose(sK.motion.reshape(3, W)[:, 0], s1.motion, rtol=0, atol=1e-13)
+            np.testing.assert_allclose(block, s1.scatter, rtol=0, atol=1e-15 * big)
+            np.testing.assert_allclose(sK.moment_in.reshape(3, W)[:, 0] * d_in, s1.moment_in, rtol=0, atol=1e-13)
+            np.testing.assert_allclose(sK.motion.reshape(3, W)[:, 0] / d_out, s1.motion, rtol=0, atol=1e-13)
             assert sK.moment_motion == s1.moment_motion
 
 
@@ -304,3 +306,19 @@ def test_stator_second_mode_cuts_on_above_rotor_solidity_1_48(solidity, cut_on):
             flux.append(sum(abs(_flux(P, exc.frequency, k, m, st.mach_axial, st.mach_tangential_relative))
                             for k, P in ((kd, res.down[q, 1]), (ku, res.up[q, 1]))))
         assert flux[1] > 3 * flux[0]
+
+
+@pytest.mark.filterwarnings("error")
+@pytest.mark.parametrize("solidity_b", [1.0, 2.0])
+def test_two_stationary_rows_converge_at_high_order_without_overflow(solidity_b):
+    """Two stators of equal stagger, s_B = s_A or s_A/2, quarter-chord gap: every lattice wave
+    up to order 64 (129 or 193 waves), no overflow, Delta C = C_AA - C_A settled to 1e-6."""
+    a = BladeRow(chord=1.0, solidity=1.0, stagger_deg=30.0, mach=0.5, blade_mach=0.0, le_x=0.0, name="A")
+    b = dataclasses.replace(a, solidity=solidity_b, le_x=a.te_x + 0.25, name="B")
+    pair = RowSystem.of(a, b)
+    d = []
+    for K in (32, 64):
+        cs = couple(pair, 0, 1.0, ibpa_deg=40.0, modes=K, include_decaying=True)
+        assert np.all(np.isfinite(cs.C))
+        d.append(cs.C[0, 0] - cs.C_isolated[0])
+    assert abs(d[1] - d[0]) < 1e-6
