@@ -161,6 +161,7 @@ from .kinematics import wave_kinematics
 from .modes import acoustic_discriminant, axial_wavenumbers, resonant_ibpa_rad
 
 __all__ = [
+    "downstream_modes",
     "ROTOR",
     "STATOR",
     "REDUCED_FREQUENCY",
@@ -436,16 +437,16 @@ def _isolated(mach):
     return complex(loc[2, 1])  # scattered down wave per unit gust, LINSUB normalisation
 
 
-def _coupled(mach, gap):
+def _coupled(mach, gap, **couple_options):
     pair = kaji_okazaki_pair(mach, gap)
     n = len(pair)
-    cs = couple(pair, STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER)
+    cs = couple(pair, STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
     k_down = complex(np.ravel(cs.kinematics.k_down)[0])
     stator = pair[STATOR]
     return complex(cs.leaving_downstream[0, n + STATOR] * np.exp(1j * k_down * stator.le_x) / stator.mach**2)
 
 
-def downstream_amplitude(mach: float, gap: float, coupled: bool = True) -> complex:
+def downstream_amplitude(mach: float, gap: float, coupled: bool = True, **couple_options) -> complex:
     r"""Downstream-running m = 0 sound leaving the pair, per unit stator gust upwash.
 
     Parameters
@@ -457,6 +458,10 @@ def downstream_amplitude(mach: float, gap: float, coupled: bool = True) -> compl
     coupled : bool, optional
         True: both rows interact (:func:`rowcouple.coupling.couple`); False: the
         isolated stator (independent of ``gap``).
+    **couple_options
+        Passed to :func:`rowcouple.coupling.couple` when ``coupled`` (e.g.
+        ``modes=K, include_decaying=True`` for the coupled-mode model; the value
+        is then still the m = 0 wave's share of the sound).
 
     Returns
     -------
@@ -479,7 +484,47 @@ def downstream_amplitude(mach: float, gap: float, coupled: bool = True) -> compl
     mach = _user_mach(mach)
     gap = _checks.nonnegative("gap", gap)
     _refuse_resonance(mach)
-    return _coupled(mach, gap) if _checks.flag("coupled", coupled) else _isolated(mach)
+    return _coupled(mach, gap, **couple_options) if _checks.flag("coupled", coupled) else _isolated(mach)
+
+
+def downstream_modes(mach: float, gap: float, **couple_options) -> list[dict]:
+    r"""Every propagating downstream-running wave leaving the pair, per unit stator gust upwash.
+
+    With the paper's model (no options) this is the m = 0 wave alone; with
+    ``modes=K`` (:func:`rowcouple.coupling.couple`) it lists every kept wave that
+    is cut on, e.g. m = -2 pi above M = 0.577, which the paper's model drops.
+
+    Returns
+    -------
+    list of dict
+        ``m`` [1/c], ``omega`` (absolute frequency [a/c]), ``amplitude`` (pressure
+        over the stator's :math:`\rho V^2`, referred to the stator's leading edge)
+        and ``flux``: the axial disturbance-energy flux
+        :math:`\tfrac12|p|^2(U_x - k/\Omega)` of the wave, pressure over
+        :math:`\rho a^2` (:math:`\Omega = \omega + U_x k + U_y m`, absolute frame,
+        which is the stator's).
+    """
+    mach = _user_mach(mach)
+    gap = _checks.nonnegative("gap", gap)
+    _refuse_resonance(mach)
+    pair = kaji_okazaki_pair(mach, gap)
+    n = len(pair)
+    cs = couple(pair, STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
+    stator = pair[STATOR]
+    kin = cs.wave_kinematics
+    kd = np.asarray(kin.k_down, complex).reshape(-1)
+    on = np.asarray(kin.cut_on).reshape(n, -1)[STATOR]
+    ux, uy = stator.mach_axial, stator.mach_tangential_absolute
+    out = []
+    for i, (m, om) in enumerate(zip(np.atleast_1d(np.asarray(kin.m, float).reshape(-1)),
+                                    np.atleast_1d(np.asarray(kin.omega_abs, float).reshape(-1)))):
+        if not on[i]:
+            continue
+        p = complex(cs.leaving_downstream_modes[0, i, n + STATOR] * np.exp(1j * kd[i] * stator.le_x))
+        big_om = om + ux * kd[i].real + uy * m
+        out.append({"m": float(m), "omega": float(om), "amplitude": p / stator.mach**2,
+                    "flux": float(0.5 * abs(p) ** 2 * (ux - kd[i].real / big_om))})
+    return out
 
 
 def fig2_machs(step: float = 0.01, refine: float = 0.002, halfwidth: float = 0.012,
@@ -505,7 +550,7 @@ def fig2_machs(step: float = 0.01, refine: float = 0.002, halfwidth: float = 0.0
 
 
 def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
-              mach_for_gap_sweep: float = 0.5) -> list[dict]:
+              mach_for_gap_sweep: float = 0.5, **couple_options) -> list[dict]:
     r"""The data of Fig. 2: downstream sound vs relative Mach number and vs gap.
 
     Parameters
@@ -520,6 +565,8 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         Gaps of the gap sweep, [chord] (default 0 to 2 in steps of 0.01).
     mach_for_gap_sweep : float, optional
         Relative Mach number of the gap sweep (default 0.5, below the r' = -1 cut-on).
+    **couple_options
+        Passed to :func:`rowcouple.coupling.couple` for the coupled rows.
 
     Returns
     -------
@@ -549,12 +596,12 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         if is_resonant(M):
             continue
         add(M, g0, "isolated", _isolated(M))
-        add(M, g0, "coupled", _coupled(M, g0))
+        add(M, g0, "coupled", _coupled(M, g0, **couple_options))
     if is_resonant(m0):
         raise ValueError(f"mach_for_gap_sweep = {m0!r} lies on an acoustic resonance")
     iso = _isolated(m0)
     for g in np.ravel(gaps):
         g = _checks.nonnegative("gap", g)
         add(m0, g, "isolated", iso)
-        add(m0, g, "coupled", _coupled(m0, g))
+        add(m0, g, "coupled", _coupled(m0, g, **couple_options))
     return rows

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from rowcouple import coupling, noise
+from rowcouple import coupling, isolated, noise
 from rowcouple.configurations import kaji_okazaki_pair
 from rowcouple.coupling import couple
 from rowcouple.kinematics import wave_kinematics
@@ -139,19 +139,19 @@ def long_sweep():
 def test_gap_sweep_reuses_the_cached_row_coefficients(monkeypatch):
     made = []
 
-    class Counting(coupling.FlatPlateCascade):
+    class Counting(isolated.FlatPlateCascade):
         def __init__(self, *args, **kw):
             made.append(args)
             super().__init__(*args, **kw)
 
-    monkeypatch.setattr(coupling, "FlatPlateCascade", Counting)
+    monkeypatch.setattr(isolated, "FlatPlateCascade", Counting)
     noise.downstream_amplitude(MACH_GAP, 0.0)  # solves (or finds) the two cascades
     made.clear()
-    misses = coupling.isolated_row_coefficients.cache_info().misses
+    misses = isolated.cache_info().misses
     rows = noise.fig2_data(machs=[], gaps=np.linspace(0.0, 2.0, 41))
     assert len(rows) == 82
     assert made == []
-    assert coupling.isolated_row_coefficients.cache_info().misses == misses
+    assert isolated.cache_info().misses == misses
 
 
 def test_coupled_amplitude_oscillates_about_the_isolated_one(long_sweep):
@@ -233,3 +233,14 @@ def test_bad_input():
         noise.downstream_amplitude(0.5, -0.1)
     with pytest.raises(ValueError, match="gap"):
         noise.fig2_data(machs=[0.5], gap_for_mach_sweep=-1.0, gaps=[])
+
+
+def test_downstream_modes_one_mode_is_downstream_amplitude_and_coupled_modes_add_m_minus_2pi():
+    one = noise.downstream_modes(0.6, 0.5)
+    assert len(one) == 1 and one[0]["m"] == 0.0
+    assert abs(one[0]["amplitude"] - noise.downstream_amplitude(0.6, 0.5)) < 1e-15  # same wave, same solve
+    for mach, present in ((0.5, False), (0.6, True)):
+        many = noise.downstream_modes(mach, 0.5, modes=1, include_decaying=True)
+        same_frequency = [w for w in many if abs(w["omega"] - many[0]["omega"]) < 1e-9]
+        assert any(abs(w["m"] + 2 * np.pi) < 1e-9 for w in same_frequency) is present
+        assert all(w["flux"] > 0 for w in many)  # every listed wave carries energy downstream
