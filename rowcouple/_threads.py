@@ -6,7 +6,7 @@ and, on a small machine where several processes share the cores, makes every sol
 several times slower (one configuration-I table: 103 ms with two BLAS threads against
 28 ms with one, with one other busy process on two cores). So the policy is chosen
 inside the package, not left to the caller's environment: the public entry points
-(cascade construction and its IBPA batch, :func:`rowcouple.linsub_table`, the root
+(cascade construction and its IBPA batch, :func:`rowcouple.linsub_table`, :func:`rowcouple.coupling.couple`, the root
 solvers of :mod:`rowcouple.stability`, the forced response) are wrapped in
 :func:`one_blas_thread`.
 

@@ -97,6 +97,7 @@ import scipy.linalg
 
 from . import _checks
 from . import isolated as _isolated
+from ._threads import one_blas_thread
 from .kinematics import check_wave, wave_kinematics
 from .lattice import Lattice, build_lattice
 from .rows import RowSystem
@@ -440,6 +441,7 @@ class CoupledSystem:
         return np.asarray(self.kinematics.cut_on).reshape(len(self.rows))
 
 
+@one_blas_thread
 def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, *,
            modes=None, include_decaying=False, tangential_offsets=None, n_points=None,
            variant="faithful", model=None) -> CoupledSystem:

@@ -67,6 +67,7 @@ STUDY_PLAN = {
     "09": ("optional", "3 h"),
     "10": ("optional", "45 min"),
     "11": ("optional", "2 h"),
+    "12": ("optional", "1.5 h"),
 }
 DEFAULT_PLAN = ("optional", "—")
 
