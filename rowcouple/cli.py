@@ -34,6 +34,8 @@ CONFIG_I_ROTOR = {
 }
 
 # Rows of the table are the responses, columns the excitations.
+# The same labels as rowcouple.linsub.ROWS / COLUMNS (a test holds them equal); spelled
+# out here so that `rowcouple --help` and `--version` do not import numpy and scipy.
 ROW_LABELS = ("force", "moment", "wake", "up wave", "down wave")
 COLUMN_LABELS = ("bending", "torsion", "wake", "wave up", "wave down")
 
@@ -98,12 +100,7 @@ def run_demo(
     ibpa_deg: float,
 ) -> int:
     """Print the isolated-cascade table and the resonant inter-blade phase angles."""
-    try:
-        from rowcouple import linsub_table, resonant_ibpa_deg
-    except ImportError as exc:
-        raise CommandError(
-            f"the LINSUB cascade functions are not available in this version ({exc})"
-        ) from None
+    from .linsub import linsub_table, resonant_ibpa_deg
 
     table = linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg)
     resonant = resonant_ibpa_deg(space_chord, stagger_deg, mach, reduced_frequency)

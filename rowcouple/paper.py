@@ -66,7 +66,7 @@ import numpy as np
 from . import forced as _forced
 from . import plotting, schematic, wavefield
 from .configurations import configuration_I, configuration_II
-from .modes import resonant_ibpa_rad
+from .kinematics import cut_on_window_deg
 from .stability import coupled_sweep, dc_roots, nc_roots, ac_roots, stability_sweep
 
 __all__ = [
@@ -145,8 +145,7 @@ def _table(columns, rows):
 
 def _window_deg(row, lam=LAMBDA):
     """Cut-on window of the r = 0 mode of ``row`` at reduced frequency ``lam``, [deg]."""
-    b1, b2 = resonant_ibpa_rad(row.spacing / row.chord, row.stagger, row.mach, lam)
-    return float(np.degrees(b1)), float(np.degrees(b2))
+    return cut_on_window_deg(row, lam)
 
 
 # ------------------------------------------------------------------ sweeps (cached)

@@ -221,3 +221,10 @@ def test_demo_prints_no_negative_zero(capsys):
     assert cli.main(["demo", "--mach", "0"]) == 0
     line = [l for l in capsys.readouterr().out.splitlines() if l.startswith("Resonant IBPAs")][0]
     assert line == "Resonant IBPAs [deg]: 0, 0"
+
+
+def test_table_labels_are_linsubs():
+    """The CLI spells out linsub's labels (to start without numpy); they must not drift."""
+    from rowcouple import linsub
+
+    assert cli.ROW_LABELS == linsub.ROWS and cli.COLUMN_LABELS == linsub.COLUMNS
