@@ -6,8 +6,9 @@
   isolated rotor of Buffum's configuration I (s/c = 1/1.4, stagger 60 deg,
   M = 0.8, reduced frequency 1, inter-blade phase angle 90 deg) and the
   inter-blade phase angles at which an acoustic mode is resonant.
-* ``rowcouple figures --out DIR [--variant paper] [--jobs N]`` writes the
-  paper's figures into ``DIR`` (:mod:`rowcouple.figures`).
+* ``rowcouple figures --out DIR [--variant paper | --modes K] [--jobs N]`` writes
+  the paper's figures into ``DIR`` (:mod:`rowcouple.figures`); ``--modes K`` with
+  the coupled-mode model of order K (:func:`rowcouple.paper.modes_variant`).
 * ``rowcouple --version``.
 
 Physics modules are imported inside the commands, so ``rowcouple --help`` works
@@ -155,6 +156,21 @@ def _jobs(text: str) -> int:
     return value
 
 
+#: Largest K of ``figures --modes K`` (:data:`rowcouple.paper.MAX_FIGURE_MODES`; spelled
+#: out so that the parser does not import numpy).
+MAX_MODES = 8
+
+
+def _modes(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number 0..{MAX_MODES}, got {text!r}") from None
+    if not 0 <= value <= MAX_MODES:
+        raise argparse.ArgumentTypeError(f"must be a whole number 0..{MAX_MODES}, got {value}")
+    return value
+
+
 def _version() -> str:
     return importlib.import_module("rowcouple").__version__
 
@@ -206,9 +222,14 @@ def build_parser() -> argparse.ArgumentParser:
                      help="output directory, created if needed (default: figures)")
     fig.add_argument("--jobs", type=_jobs, default=2, metavar="N",
                      help="worker processes, 1 = serial (default: 2)")
-    fig.add_argument("--variant", choices=("faithful", "paper"), default="faithful",
-                     help="faithful: the paper's method as stated (default); paper: the labelled "
-                          "reconstruction of the published figures (rowcouple.variants)")
+    model = fig.add_mutually_exclusive_group()
+    model.add_argument("--variant", choices=("faithful", "paper"), default="faithful",
+                       help="faithful: the paper's method as stated (default); paper: the labelled "
+                            "reconstruction of the published figures (rowcouple.variants)")
+    model.add_argument("--modes", type=_modes, default=None, metavar="K",
+                       help="beyond the paper's single mode: the coupled-mode model keeping every "
+                            f"scattered wave up to order K (0..{MAX_MODES}) with its decaying waves; "
+                            "same files and columns (slower: about a minute at K = 2)")
     return parser
 
 
@@ -231,7 +252,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "demo":
             return run_demo(args.space_chord, args.stagger_deg, args.mach,
                             args.reduced_frequency, args.ibpa_deg)
-        return run_figures(args.out, args.jobs, args.variant)
+        variant = args.variant if args.modes is None else f"modes{args.modes}"
+        return run_figures(args.out, args.jobs, variant)
     except ValueError as exc:
         _error(exc)
         return 2

@@ -71,7 +71,7 @@ from .stability import coupled_sweep, dc_roots, nc_roots, ac_roots, stability_sw
 
 __all__ = [
     "COLUMNS", "PAPER_FIGURES", "PICTURES", "CLAIM_COLUMNS", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
-    "FIG7_BETAS", "FIG9_RATIOS", "FIG10_GAPS", "FIG10_SOLIDITIES", "VARIANTS", "DEFAULT_VARIANT",
+    "FIG7_BETAS", "FIG9_RATIOS", "FIG10_GAPS", "FIG10_SOLIDITIES", "VARIANTS", "DEFAULT_VARIANT", "MAX_FIGURE_MODES", "modes_variant",
     "FigureSpec", "FIGURES", "Claim", "claim_table", "judge",
     "fig2", "fig3", "fig4", "fig4_modes", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
     "claims", "config_I_data", "config_II_data", "all_data",
@@ -111,13 +111,38 @@ VARIANTS = {
     "paper": {"couple": {"variant": "paper"}, "normalisation": "baseline"},
 }
 DEFAULT_VARIANT = "faithful"
+#: Largest scattering order of :func:`modes_variant` offered for the figures.
+MAX_FIGURE_MODES = 8
+
+
+def modes_variant(order) -> str:
+    """Name of the coupled-mode model of order K for the figures (``"modesK"``).
+
+    Beyond the paper's single mode: every lattice wave up to scattering order K in
+    each row (:func:`rowcouple.lattice.build_lattice`), with their decaying waves,
+    is kept (``couple(..., modes=K, include_decaying=True)``; Fig. 2 likewise). The
+    faithful reference point and Fig. 10's own normalisation are kept, so
+    ``modes_variant(K)`` differs from ``"faithful"`` only by the waves it keeps.
+    Registered in :data:`VARIANTS` on first use.
+    """
+    if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or not 0 <= order <= MAX_FIGURE_MODES:
+        raise ValueError(f"modes must be an integer 0..{MAX_FIGURE_MODES} (the scattering order K), "
+                         f"got {order!r}")
+    name = f"modes{int(order)}"
+    if name not in VARIANTS:
+        opts = {"modes": int(order), "include_decaying": True}
+        VARIANTS[name] = {"couple": opts, "normalisation": "own", "noise": opts}
+    return name
 
 
 def _variant(variant):
     if variant is None:
         return DEFAULT_VARIANT
+    if isinstance(variant, str) and variant.startswith("modes") and variant[5:].isdigit():
+        return modes_variant(int(variant[5:]))
     if variant not in VARIANTS:
-        raise ValueError(f"variant must be one of {tuple(VARIANTS)}, got {variant!r}")
+        raise ValueError(f"variant must be one of {tuple(VARIANTS)} or 'modesK' "
+                         f"(K = 0..{MAX_FIGURE_MODES}), got {variant!r}")
     return variant
 
 
@@ -176,11 +201,12 @@ def _dc_rows(dc):
 def fig2(variant=DEFAULT_VARIANT, **options):
     """Fig. 2 data from :func:`rowcouple.noise.fig2_data` (columns relative_mach,
     gap_over_c, solution, amplitude). ``options`` are passed to ``fig2_data`` (e.g.
-    ``machs``). The noise problem has no variant: ``variant`` is only checked."""
+    ``machs``). The noise problem has no reference-point variant; a coupled-mode
+    variant (:func:`modes_variant`) keeps its waves here too."""
     from . import noise
 
-    _variant(variant)
-    data = noise.fig2_data(**options)
+    noise_options = dict(VARIANTS[_variant(variant)].get("noise", {}))
+    data = noise.fig2_data(**options, **noise_options)
     return _table(COLUMNS["fig2"], [tuple(row[c] for c in COLUMNS["fig2"]) for row in data])
 
 

@@ -228,3 +228,17 @@ def test_table_labels_are_linsubs():
     from rowcouple import linsub
 
     assert cli.ROW_LABELS == linsub.ROWS and cli.COLUMN_LABELS == linsub.COLUMNS
+
+
+def test_modes_option_names_the_coupled_mode_variant(tmp_path, monkeypatch):
+    """``--modes K`` runs the figures with the coupled-mode variant ``modesK``; bad K is
+    one error line and exit 2; it excludes ``--variant``."""
+    seen = {}
+    monkeypatch.setattr(cli, "run_figures", lambda out, jobs, variant: seen.update(variant=variant) or 0)
+    assert cli.main(["figures", "--out", str(tmp_path), "--modes", "2"]) == 0
+    assert seen["variant"] == "modes2"
+    for bad in (["--modes", "-1"], ["--modes", "9"], ["--modes", "x"], ["--modes", "1", "--variant", "paper"]):
+        with pytest.raises(SystemExit) as exc:
+            cli.main(["figures", "--out", str(tmp_path), *bad])
+        assert exc.value.code == 2
+    assert cli.MAX_MODES == paper.MAX_FIGURE_MODES

@@ -1,0 +1,43 @@
+"""The paper's figures with the coupled-mode model (``rowcouple figures --modes K``)."""
+
+import numpy as np
+import pytest
+
+from rowcouple import paper
+from rowcouple.configurations import configuration_I
+from rowcouple.stability import ac_roots
+
+
+def test_modes_variant_names_and_refuses_bad_orders():
+    assert paper.modes_variant(2) == "modes2"
+    assert paper._variant("modes3") == "modes3"
+    assert paper.VARIANTS["modes2"]["couple"] == {"modes": 2, "include_decaying": True}
+    for bad in (-1, paper.MAX_FIGURE_MODES + 1, 1.5, True, "2"):
+        with pytest.raises(ValueError, match="modes"):
+            paper.modes_variant(bad)
+    with pytest.raises(ValueError, match="modesK"):
+        paper._variant("modes")
+
+
+def test_order_zero_is_the_one_mode_model_with_its_decaying_waves():
+    """K = 0 keeps only the excitation's wave: Fig. 3 equals the one-mode model with
+    decaying waves, computed directly."""
+    table = paper.fig3(variant=paper.modes_variant(0))
+    ac = table["solution"] == "AC"
+    direct = ac_roots(configuration_I(), paper.MIDDLE, paper.LAMBDA, paper.FIG3_BETAS,
+                      include_decaying=True).root
+    np.testing.assert_allclose(table["re"][ac], direct.real, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(table["im"][ac], direct.imag, rtol=0, atol=1e-12)
+
+
+def test_fig3_converges_in_the_scattering_order():
+    """Each order adds waves scattered into modes further from cut-on, which decay faster
+    across the gaps: the change from K = 1 to 2 is under a tenth of that from 0 to 1
+    (measured: 2.1e-2 then 8.0e-4, then 4.0e-4 to K = 3)."""
+    roots = []
+    for order in (0, 1, 2):
+        table = paper.fig3(variant=paper.modes_variant(order))
+        ac = table["solution"] == "AC"
+        roots.append(table["re"][ac] + 1j * table["im"][ac])
+    first, second = (np.abs(b - a).max() for a, b in zip(roots, roots[1:]))
+    assert 1e-3 < first and second < 0.1 * first
