@@ -152,6 +152,13 @@ def _couple_options(variant):
     return dict(VARIANTS[_variant(variant)]["couple"])
 
 
+def _reference_point_options(variant):
+    """Only the reference-point part of a variant's couple options: the wave-field
+    picture draws the paper's single wave in every variant (a coupled-mode variant
+    keeps more waves than the picture shows)."""
+    return {k: v for k, v in _couple_options(variant).items() if k == "variant"}
+
+
 def _table(columns, rows):
     """Dict of arrays from a list of row tuples (in column order)."""
     if not rows:
@@ -416,8 +423,8 @@ _SPECS = (
     FigureSpec("rows", "Rows to scale: configurations I and II", schematic.GEOMETRY_COLUMNS,
                lambda variant=DEFAULT_VARIANT: schematic.gallery_data(), "pictures",
                "schematic.gallery_draw", size=(12.0, 4.8), caption="Rows to scale (Fig. 1)"),
-    FigureSpec("wavefield", "Wave field of configuration I: rotor torsion at β₂ = 90°, absolute frame",
-               wavefield.FIELD_COLUMNS, lambda variant=DEFAULT_VARIANT: wavefield.gallery_data(variant=variant),
+    FigureSpec("wavefield", "Wave field of configuration I (the paper's single wave): rotor torsion at β₂ = 90°, absolute frame",
+               wavefield.FIELD_COLUMNS, lambda variant=DEFAULT_VARIANT: wavefield.gallery_data(**_reference_point_options(variant)),
                "pictures", "wavefield.gallery_draw", size=(8.5, 6.6),
                caption="Wave field between the rows"),
 )

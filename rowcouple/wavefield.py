@@ -290,6 +290,9 @@ def wave_field(system, coupled=None, source=None, **couple_args) -> WaveField:
     elif couple_args:
         raise ValueError("give either a solved coupled system or the arguments of couple(), not both")
     n = len(system)
+    if getattr(coupled, "n_waves", 1) != 1:
+        raise ValueError(f"the field is drawn for one kept wave (couple with modes=None); this coupled "
+                         f"system keeps {coupled.n_waves} waves")
     if coupled.incoming.shape[0] != n:
         raise ValueError(f"the coupled system has {coupled.incoming.shape[0]} rows, the system {n}")
     kin = coupled.kinematics
@@ -557,13 +560,13 @@ def field_from_table(system, table) -> WaveField:
 GALLERY_CASE = dict(j=1, reduced_frequency=1.0, ibpa_deg=90.0)
 
 
-def gallery_data(variant="faithful") -> dict:
+def gallery_data(**couple_options) -> dict:
     """Table (:data:`FIELD_COLUMNS`) of the gallery's wave field: :data:`GALLERY_CASE`.
 
-    ``variant`` is the coupling bookkeeping (:mod:`rowcouple.variants`)."""
+    ``couple_options`` go to :func:`rowcouple.coupling.couple` (e.g. ``variant``)."""
     from .configurations import configuration_I
 
-    return field_table(wave_field(configuration_I(), **GALLERY_CASE, variant=variant))
+    return field_table(wave_field(configuration_I(), **GALLERY_CASE, **couple_options))
 
 
 def gallery_draw(table, fig=None):

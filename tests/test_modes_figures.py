@@ -41,3 +41,13 @@ def test_fig3_converges_in_the_scattering_order():
         roots.append(table["re"][ac] + 1j * table["im"][ac])
     first, second = (np.abs(b - a).max() for a, b in zip(roots, roots[1:]))
     assert 1e-3 < first and second < 0.1 * first
+
+
+def test_the_wave_field_picture_refuses_several_kept_waves():
+    """The field is drawn for one kept wave; with more it says so instead of drawing part."""
+    from rowcouple import wavefield
+
+    with pytest.raises(ValueError, match="one kept wave"):
+        wavefield.gallery_data(modes=1, include_decaying=True)
+    assert paper._reference_point_options("modes2") == {}
+    assert paper._reference_point_options("paper") == {"variant": "paper"}
