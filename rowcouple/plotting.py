@@ -563,11 +563,11 @@ def noise_amplitude(data, ax=None, title=None):
     return axs if len(axs) > 1 else axs[0]
 
 
-_DC_ROW_NAMES = {"fig4": ("stator 1", "rotor", "stator 2"), "fig8": ("rotor 1", "stator", "rotor 3")}
-
-
 def draw_figure(name, data, ax=None, title=None):
     """Draw one of the paper's figures by name, with the paper's stated values on it.
+
+    The drawing function and its options come from the figure registry
+    (:data:`rowcouple.paper.FIGURES`), the one place that maps a figure to them.
 
     Parameters
     ----------
@@ -583,18 +583,9 @@ def draw_figure(name, data, ax=None, title=None):
     -------
     Axes (or list of two for Fig. 2)
     """
-    if name == "fig2":
-        return noise_amplitude(data, ax, title=title)
-    if name == "fig3":
-        return root_locus(data, ax, title=title, paper_flutter_band=PAPER_FIG3_FLUTTER_BETA_DEG)
-    if name in ("fig5", "fig7"):
-        return root_locus(data, ax, title=title)
-    if name in ("fig4", "fig8"):
-        return dc_root_locus(data, ax, row_names=_DC_ROW_NAMES[name], title=title)
-    if name == "fig6":
-        return least_stable_vs_gap(data, ax, title=title, paper_thresholds=True)
-    if name == "fig9":
-        return response_ratio(data, ax, title=title, paper_levels=True)
-    if name == "fig10":
-        return peak_ratio_vs_gap(data, ax, title=title, paper_levels=True)
-    raise ValueError(f"name must be one of fig2 .. fig10, got {name!r}")
+    from . import paper  # the registry imports this module
+
+    if name not in paper.PAPER_FIGURES:
+        raise ValueError(f"name must be one of {', '.join(paper.PAPER_FIGURES)}, got {name!r}")
+    spec = paper.FIGURES[name]
+    return globals()[spec.draw](data, ax, title=title, **spec.draw_options)
