@@ -733,12 +733,6 @@ class FlatPlateCascade:
         cache[side] = tab
         return tab
 
-    def _tail_coefficients(self, side, sigma):
-        cache = self.__dict__.setdefault("_tail_c", {})
-        if (side, sigma) not in cache:
-            cache[side, sigma] = self._tail_series(side, sigma)[0]
-        return cache[side, sigma]
-
     def _tail_series(self, side, sigma):
         """Coefficients C[p, q] of the term ~ exp(i(kappa0 m + kappa1) d) sum C[p,q] d^q n^-p."""
         P = _TAIL_ORDER
@@ -888,10 +882,11 @@ class FlatPlateCascade:
 @lru_cache(maxsize=32)
 def _quadrature(N, Q=None):
     """Collocation angles and graded Gauss-Legendre nodes on both sides of each
-    (``Q`` per side, default ``max(40, N // 2 + 24)``: the reference kernel's rule)."""
+    (``Q`` per side, default :func:`rowcouple.domain.quadrature_points`: the reference
+    kernel's rule, measured: < 1e-8 change against Q = 120, tests)."""
     theta = (2 * np.arange(1, N + 1) - 1) * np.pi / (2 * N)
     if Q is None:
-        Q = max(40, N // 2 + 24)  # measured: < 1e-8 change against Q = 120 (tests)
+        Q = domain.quadrature_points(N)
     v, wv = np.polynomial.legendre.leggauss(Q)
     v = 0.5 * (v + 1)
     wv = 0.5 * wv
@@ -1154,6 +1149,5 @@ def _build_product(cascades):
     cau, z = _cauchy_matrix(N)
     for c, m in zip(cascades, mats):
         c._z = z
-        c._cheb_nodes = Q
         c.kernel_used = "product"
         c._lu = scipy.linalg.lu_factor(m + c._P * cau)

@@ -111,13 +111,11 @@ def check_mach(mach, name="mach"):
     return mach
 
 
-def check_cascade(space_chord, mach, reduced_frequency, n_points, n_modes, *, allow_large=False,
-                  where=""):
+def check_cascade(space_chord, mach, reduced_frequency, n_points, n_modes, *, allow_large=False):
     """Refuse an isolated-cascade computation outside the supported domain.
 
     The arguments are already validated numbers (s/c > 0, 0 <= M < 1, λ >= 0,
-    integers N and R); ``where`` is appended to the message (e.g. which row of a
-    system). Raises :class:`~rowcouple.errors.DomainError`.
+    integers N and R). Raises :class:`~rowcouple.errors.DomainError`.
     """
     check_mach(mach)
     if not MIN_SPACE_CHORD <= space_chord <= MAX_SPACE_CHORD:
@@ -126,20 +124,20 @@ def check_cascade(space_chord, mach, reduced_frequency, n_points, n_modes, *, al
                 "is below the supported minimum" if limit == MIN_SPACE_CHORD
                 else "exceeds the supported maximum",
                 f"s/c must lie in [{MIN_SPACE_CHORD:g}, {MAX_SPACE_CHORD:g}] (closer blades "
-                "overflow the modal kernel; wider ones need ever more modes)" + where)
+                "overflow the modal kernel; wider ones need ever more modes)")
     if allow_large:
         return
     if reduced_frequency > MAX_REDUCED_FREQUENCY:
         _refuse("reduced_frequency", reduced_frequency, MAX_REDUCED_FREQUENCY,
                 "exceeds the supported maximum",
                 "the collocation points grow like lambda/(1 - M) and the modes like "
-                "lambda s/c" + where, _OVERRIDE)
+                "lambda s/c", _OVERRIDE)
     if n_points > MAX_POINTS:
         _refuse("n_points", n_points, MAX_POINTS, "exceeds the supported maximum",
-                "the influence matrix and its quadrature grow like N^2" + where, _OVERRIDE)
+                "the influence matrix and its quadrature grow like N^2", _OVERRIDE)
     if n_modes > MAX_MODES:
         _refuse("n_modes", n_modes, MAX_MODES, "exceeds the supported maximum",
-                "the kernel sums 2R + 1 modes at every quadrature point" + where, _OVERRIDE)
+                "the kernel sums 2R + 1 modes at every quadrature point", _OVERRIDE)
     work = kernel_elements(n_points, n_modes)
     if work > MAX_KERNEL_ELEMENTS:
         raise DomainError(
@@ -147,5 +145,5 @@ def check_cascade(space_chord, mach, reduced_frequency, n_points, n_modes, *, al
             f"for n_points = {n_points} and n_modes = {n_modes} (mach = {mach:.6g}, "
             f"reduced_frequency = {reduced_frequency:.6g}, space_chord = {space_chord:.6g}), more "
             f"than the supported {MAX_KERNEL_ELEMENTS:.3g}: lower the reduced frequency, Mach "
-            f"number or s/c{where}{_OVERRIDE}",
+            f"number or s/c{_OVERRIDE}",
             parameter="n_points", value=work, limit=MAX_KERNEL_ELEMENTS)

@@ -291,7 +291,6 @@ def row_index(system, j, name="j"):
     return _checks.index(name, j, len(system))
 
 
-_row_index = row_index  # the name stability imports
 
 
 def wave_kinematics(system: RowSystem, j: int, reduced_frequency_j, ibpa_deg_j=None, m=None):
@@ -339,7 +338,7 @@ def wave_kinematics(system: RowSystem, j: int, reduced_frequency_j, ibpa_deg_j=N
     >>> kin.cut_on[1].tolist()
     [False, True, False]
     """
-    j = _row_index(system, j)
+    j = row_index(system, j)
     if (ibpa_deg_j is None) == (m is None):
         raise ValueError("give exactly one of ibpa_deg_j and m")
     ref = system[j]

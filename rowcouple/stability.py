@@ -87,7 +87,7 @@ from ._threads import one_blas_thread
 from . import _checks
 from . import aeroelastic as ae
 from .coupling import couple
-from .kinematics import _row_index
+from .kinematics import row_index
 from .rows import RowSystem
 
 __all__ = [
@@ -140,7 +140,7 @@ def row_structure(system: RowSystem):
     r = np.array([row.radius_of_gyration for row in system])
     mu = np.array([row.mass_ratio for row in system])
     g = np.array([row.damping for row in system])
-    nu = np.array([row.frequency_ratio for row in system])
+    nu = np.array([row.natural_frequency_ratio for row in system])
     return r, mu, g, nu
 
 
@@ -167,7 +167,7 @@ def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_
     """
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
-    j = _row_index(system, j)
+    j = row_index(system, j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
     return tuple(couple(system, j, lam, ibpa_deg=float(b), **couple_options) for b in _betas(betas))
 
@@ -220,7 +220,7 @@ class SingleRowRoots:
 def _single_row(solution, system, j, reduced_frequency, betas, couplings, couple_options):
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
-    j = _row_index(system, j)
+    j = row_index(system, j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
     b = _betas(betas)
     if couplings is None:
@@ -534,7 +534,7 @@ def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis=
     """
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
-    j = _row_index(system, j)
+    j = row_index(system, j)
     lam_j = _checks.positive("reduced_frequency", reduced_frequency)
     hysteresis = _check_hysteresis(hysteresis)
     b = _betas(betas)
