@@ -41,7 +41,7 @@ import numpy as np
 from . import plotting, schematic, wavefield
 from .coupling import couple
 from .stability import dc_roots
-from .widgets import MIDDLE, ROOT_LOCUS_REDUCED_FREQUENCY, root_locus_data
+from .widgets import MIDDLE, ROOT_LOCUS_REDUCED_FREQUENCY, _choice, root_locus_data
 
 __all__ = ["LinkedData", "linked_data", "plot_linked", "linked_explorer", "LINKED_COUPLINGS", "FRAMES"]
 
@@ -49,7 +49,6 @@ __all__ = ["LinkedData", "linked_data", "plot_linked", "linked_explorer", "LINKE
 LINKED_COUPLINGS = ("AC", "DC")
 #: Frames offered by the explorer: the absolute frame and each row's.
 FRAMES = ("absolute", 0, 1, 2)
-_ROW_NAMES = {"I": ("stator 1", "rotor", "stator 2"), "II": ("rotor 1", "stator", "rotor 3")}
 
 
 @dataclass(frozen=True)
@@ -79,12 +78,6 @@ class LinkedData:
     dominant_row: int
     mode: np.ndarray
     field: object
-
-
-def _choice(name, value, options):
-    if value not in options:
-        raise ValueError(f"{name} must be one of {options}, got {value!r}")
-    return value
 
 
 def linked_data(configuration="I", gap=None, coupling="AC", beta=90.0, row=None, rotor_solidity=None,
@@ -204,7 +197,7 @@ def plot_linked(configuration="I", gap=None, coupling="AC", beta=90.0, row=None,
         both = {k: np.concatenate([loc.nc[k], loc.ac[k]]) for k in loc.nc}
         plotting.root_locus(both, ax_locus, solutions=["NC", "AC"])
     else:
-        plotting.dc_root_locus(data.locus.dc, ax_locus, row_names=_ROW_NAMES[configuration])
+        plotting.dc_root_locus(data.locus.dc, ax_locus, row_names=names)
     what = names[data.dominant_row]
     ax_locus.set_title(f"Configuration {configuration}, {coupling}: root at $\\beta$ = {data.beta_deg:g} deg, "
                        f"{data.root.real:+.4f} {data.root.imag:+.4f}i ({what} mode)", fontsize=plotting.FONT_SIZE)

@@ -134,7 +134,6 @@ MESSAGE_GID = "rowcouple-message"
 FORCED_RATIOS = np.linspace(0.95, 1.05, 401)
 
 _GAP_NAME = {"I": r"$\delta$", "II": "upstream gap"}
-_ROW_NAMES = {"I": ("stator 1", "rotor", "stator 2"), "II": ("rotor 1", "stator", "rotor 3")}
 #: What a bad parameter combination raises inside the package.
 _MODEL_ERRORS = (ValueError, ArithmeticError, RuntimeError, np.linalg.LinAlgError)
 
@@ -345,9 +344,8 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
     cs_b = np.array(cs_b, float)
     cut = np.array([bool(c.excitation_cut_on[j]) for c in cs], bool)
     if cs:
-        nc_res = nc_roots(system, j, lam, cs_b, couplings=cs)
-        ac_res = ac_roots(system, j, lam, cs_b, couplings=cs)
-        nc_root, ac_root = nc_res.root, ac_res.root
+        nc_root = nc_roots(system, j, lam, cs_b, couplings=cs).root
+        ac_root = ac_roots(system, j, lam, cs_b, couplings=cs).root if coupling != "NC" else None
     else:
         nc_root = ac_root = np.array([], complex)
     nc = _root_table(cs_b, nc_root, "NC")
@@ -473,7 +471,8 @@ def plot_root_locus(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
         ax.plot(data.nc["re"], data.nc["im"], ls="none", marker="o", ms=4, mfc="none", color="0.6",
                 label="NC (isolated)")
         if len(data.dc["re"]):
-            plotting.dc_root_locus(data.dc, ax, row_names=_ROW_NAMES[configuration])
+            plotting.dc_root_locus(data.dc, ax, row_names=[r.name or f"row {k}"
+                                                            for k, r in enumerate(data.system)])
         else:
             plotting._neutral_line(ax)
             ax.legend(loc="best", fontsize=8)
