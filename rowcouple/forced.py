@@ -418,7 +418,8 @@ def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, normalisation="own", **couple_op
     ac, dc = np.empty(len(gaps)), np.empty(len(gaps))
     base = None
     if normalisation == "baseline":
-        base = peak_ratio(configuration_II(0.5, BASELINE_ROTOR_SOLIDITY), **couple_options)["NC_peak"][0]
+        # only the isolated (NC) peak is used: no DC peak search
+        base = peak_ratio(configuration_II(0.5, BASELINE_ROTOR_SOLIDITY), dc=False, **couple_options)["NC_peak"][0]
     for k, gap in enumerate(gaps):
         res = peak_ratio(configuration_II(float(gap), rotor_solidity), **couple_options)
         if base is None:

@@ -511,6 +511,7 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     G = np.zeros((nc * N, nc * N), complex)
     rhs = np.zeros(nc * N, complex)
     n_modes = {}
+    T, ls = loading_transform(np.array([-lam]), N)   # the shed wake's loading transform (any pair)
     for u, (row_u, j_u, _, _, n_u, cas_u) in enumerate(comps):
         if row_u == moving and j_u == 0:
             u0 = u
@@ -537,7 +538,6 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
             n_modes[(u, v)] = modal["p"].size
             X = cross_kernel(z, dx0, dy0, modal, side, pre, N)
             if side == "down":
-                T, ls = loading_transform(np.array([-lam]), N)
                 eta = dy0 - dx0 * math.tan(xi)
                 s_sub = S / lcm
                 if vortical == "modes":

@@ -9,7 +9,7 @@ again; tests that use it are marked ``slow``.
 
 import pytest
 
-from rowcouple import figures
+from rowcouple import figures, paper
 
 
 @pytest.fixture(scope="session")
@@ -19,9 +19,12 @@ def figure_run(tmp_path_factory):
     def get(variant="faithful"):
         if variant not in runs:
             out = tmp_path_factory.mktemp(f"figures-{variant}")
-            # Fig. 2 (rotor-stator noise) has no variant: the reconstruction reuses it
-            reuse = {"fig2": runs["faithful"].data["fig2"]} if variant != "faithful" and "faithful" in runs \
-                else None
+            # Fig. 2 (rotor-stator noise) depends only on a variant's noise options (none
+            # for the reconstruction): reuse the faithful run's table when they agree
+            same_noise = paper.VARIANTS[paper._variant(variant)].get("noise") == \
+                paper.VARIANTS["faithful"].get("noise")
+            reuse = {"fig2": runs["faithful"].data["fig2"]} \
+                if variant != "faithful" and "faithful" in runs and same_noise else None
             runs[variant] = figures.generate(out, verbose=False, variant=variant, reuse=reuse)
         return runs[variant]
 
