@@ -11,8 +11,8 @@
   the coupled-mode model of order K (:func:`rowcouple.paper.modes_variant`).
 * ``rowcouple --version``.
 
-Physics modules are imported inside the commands, so ``rowcouple --help`` works
-without importing numpy, scipy or matplotlib.
+The figure machinery (:mod:`rowcouple.paper`, :mod:`rowcouple.figures`, matplotlib)
+is imported inside the commands, so ``rowcouple --help`` starts quickly.
 """
 
 from __future__ import annotations
@@ -35,10 +35,9 @@ CONFIG_I_ROTOR = {
 }
 
 # Rows of the table are the responses, columns the excitations.
-# The same labels as rowcouple.linsub.ROWS / COLUMNS (a test holds them equal); spelled
-# out here so that `rowcouple --help` and `--version` do not import numpy and scipy.
-ROW_LABELS = ("force", "moment", "wake", "up wave", "down wave")
-COLUMN_LABELS = ("bending", "torsion", "wake", "wave up", "wave down")
+# The table's labels are linsub's (the package import has loaded linsub already).
+from .linsub import COLUMNS as COLUMN_LABELS  # noqa: E402
+from .linsub import ROWS as ROW_LABELS  # noqa: E402
 
 
 class CommandError(Exception):
@@ -156,8 +155,8 @@ def _jobs(text: str) -> int:
     return value
 
 
-#: Largest K of ``figures --modes K`` (:data:`rowcouple.paper.MAX_FIGURE_MODES`; spelled
-#: out so that the parser does not import numpy).
+#: Largest K of ``figures --modes K`` (:data:`rowcouple.paper.MAX_FIGURE_MODES`, held
+#: equal by a test; spelled out so that the parser does not import the figure machinery).
 MAX_MODES = 8
 
 

@@ -56,7 +56,6 @@ recorded per variant -- are data, in ``rowcouple/paper_claims.csv``
 from __future__ import annotations
 
 import csv
-import time
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
@@ -74,7 +73,7 @@ __all__ = [
     "FIG7_BETAS", "FIG9_RATIOS", "FIG10_GAPS", "FIG10_SOLIDITIES", "VARIANTS", "DEFAULT_VARIANT", "MAX_FIGURE_MODES", "modes_variant",
     "FigureSpec", "FIGURES", "Claim", "claim_table", "judge",
     "fig2", "fig3", "fig4", "fig4_modes", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
-    "claims", "config_I_data", "config_II_data", "all_data",
+    "claims",
 ]
 
 #: Real reduced frequency of the row studied in Figs. 3-8, [-].
@@ -438,46 +437,6 @@ PAPER_FIGURES = tuple(n for n in COLUMNS if FIGURES[n].number)
 #: Pictures of the model itself (rows to scale, wave field): no claim of the paper.
 PICTURES = tuple(n for n in COLUMNS if not FIGURES[n].number)
 CLAIM_COLUMNS = ("figure", "claim", "paper", "reproduced", "variant")
-
-
-# --------------------------------------------------------------- grouped drivers
-def _group_data(group, variant=DEFAULT_VARIANT, options=None):
-    """Data and timings [s] of every entry of one group of :data:`FIGURES`."""
-    data, timings = {}, {}
-    for spec in FIGURES.values():
-        if spec.group == group:
-            t = time.perf_counter()
-            data[spec.name] = spec.data(variant=variant, **(options or {}).get(spec.name, {}))
-            if spec.columns:
-                timings[spec.name] = time.perf_counter() - t
-    return data, timings
-
-
-def config_I_data(variant=DEFAULT_VARIANT):
-    """Figs. 4, 3, 5, 6 (Fig. 4 timed from a cold cache) and ``"modes4"``
-    (:func:`fig4_modes`); returns ``(data, timings)``, timings in seconds."""
-    data, timings = _group_data("I", variant)
-    d, t = _group_data("I-gap", variant)
-    data.update(d)
-    timings.update(t)
-    return data, timings
-
-
-def config_II_data(variant=DEFAULT_VARIANT):
-    """Figs. 7, 8, 9, 10; returns ``(data, timings)``."""
-    return _group_data("II", variant)
-
-
-def all_data(include_fig2=True, variant=DEFAULT_VARIANT):
-    """Every figure's data, serially; returns ``(data, timings)``."""
-    data, timings = {}, {}
-    for group in dict.fromkeys(s.group for s in _SPECS):
-        if group == "noise" and not include_fig2:
-            continue
-        d, t = _group_data(group, variant)
-        data.update(d)
-        timings.update(t)
-    return data, timings
 
 
 # ------------------------------------------------------------------ claims table

@@ -223,13 +223,6 @@ def test_demo_prints_no_negative_zero(capsys):
     assert line == "Resonant IBPAs [deg]: 0, 0"
 
 
-def test_table_labels_are_linsubs():
-    """The CLI spells out linsub's labels (to start without numpy); they must not drift."""
-    from rowcouple import linsub
-
-    assert cli.ROW_LABELS == linsub.ROWS and cli.COLUMN_LABELS == linsub.COLUMNS
-
-
 def test_modes_option_names_the_coupled_mode_variant(tmp_path, monkeypatch):
     """``--modes K`` runs the figures with the coupled-mode variant ``modesK``; bad K is
     one error line and exit 2; it excludes ``--variant``."""
