@@ -536,9 +536,9 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         # arrives there at zero frequency up to rounding: make it exactly steady
         lam = np.where(np.abs(lam) <= ZERO_FRAME_FREQUENCY * (1.0 + np.max(np.abs(lam))), 0.0, lam)
         lam[:, 0] = np.real(kin.reduced_frequency).reshape(n)
-        for i in range(1, len(lattice)):
-            one = wave_kinematics(system, kin.reference_row, lam_j[i], m=lattice.m[i])
-            check_wave(system, dataclasses.replace(one, reduced_frequency=lam[:, i]))
+        # every other kept wave, as the rows will see it (the excitation was checked above)
+        check_wave(system, dataclasses.replace(kins, m=kins.m[1:], reduced_frequency=lam[:, 1:],
+                                               ibpa_reduced_deg=kins.ibpa_reduced_deg[:, 1:]))
     cut = np.all(np.asarray(kins.cut_on).reshape(n, -1), axis=0)
     kd, ku, kv = (np.asarray(k, complex).reshape(-1) for k in (kins.k_down, kins.k_up, kins.k_vort))
     acoustic = cut | include_decaying

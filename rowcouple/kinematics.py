@@ -402,8 +402,9 @@ def _row_label(system, l):
 def check_wave(system: RowSystem, kin: WaveKinematics, ibpa_deg_j=None):
     r"""Refuse a wave that no row's isolated cascade can take, naming the row.
 
-    Called by :func:`rowcouple.coupling.couple` before any cascade is built, for
-    one wave (scalar m):
+    Called by :func:`rowcouple.coupling.couple` (one wave, scalar m) and by
+    :func:`rowcouple.sweep.couple_sweep` (an array of waves, checked in order; the
+    first wave that fails raises) before any cascade is built:
 
     * a row whose own reduced frequency (Eq. (11), which grows with |m|) exceeds
       :data:`rowcouple.domain.MAX_REDUCED_FREQUENCY` raises
@@ -411,7 +412,8 @@ def check_wave(system: RowSystem, kin: WaveKinematics, ibpa_deg_j=None):
     * a row whose mode lies within :data:`RESONANCE_TOL_DEG` of its cut-on
       boundary raises :class:`~rowcouple.errors.ResonanceError` with the row,
       the mode r and the boundary. The reference row is checked first, so the
-      error is stated in the IBPA the caller gave (``ibpa_deg_j``).
+      error is stated in the IBPA the caller gave (``ibpa_deg_j``, a float or
+      one per wave).
 
     Examples
     --------
@@ -425,21 +427,33 @@ def check_wave(system: RowSystem, kin: WaveKinematics, ibpa_deg_j=None):
     ...     print(exc.row, exc.r, round(exc.boundary_deg, 2))
     rotor 0 -20.34
     """
-    j = kin.reference_row
     n = len(system)
-    lam = np.real(np.ravel(kin.reduced_frequency.reshape(n, -1)[:, 0]))
-    m = float(np.ravel(kin.m)[0])
-    for l in [j] + [l for l in range(n) if l != j]:
-        if abs(lam[l]) > MAX_REDUCED_FREQUENCY:
-            raise DomainError(
-                f"{_row_label(system, l)} would see reduced_frequency = {lam[l]:.6g} (Eq. (11) with "
-                f"m = {m:.6g}), beyond the supported maximum {MAX_REDUCED_FREQUENCY:g}: the cascade "
-                "work grows with it; lower the reduced frequency or |m| (the IBPA)",
-                parameter="m" if ibpa_deg_j is None else "ibpa_deg", value=float(lam[l]),
-                limit=MAX_REDUCED_FREQUENCY)
-    for l in [j] + [l for l in range(n) if l != j]:
+    lam = np.real(np.asarray(kin.reduced_frequency).reshape(n, -1))
+    ms = np.ravel(kin.m)
+    red = np.asarray(kin.ibpa_reduced_deg).reshape(n, -1)
+    given = None if ibpa_deg_j is None else np.broadcast_to(np.asarray(ibpa_deg_j, float), ms.shape)
+    order = [kin.reference_row] + [l for l in range(n) if l != kin.reference_row]
+    bad = np.abs(lam) > MAX_REDUCED_FREQUENCY
+    for k in range(ms.size):
+        _check_one(system, order, lam[:, k], float(ms[k]), red[:, k],
+                   None if given is None else float(given[k]), bool(bad[:, k].any()))
+
+
+def _check_one(system, order, lam, m, beta_red_deg, ibpa_deg_j, beyond):
+    """:func:`check_wave` for one wave: ``lam``, ``beta_red_deg`` per row, ``order`` of the rows."""
+    j = order[0]
+    if beyond:
+        for l in order:
+            if abs(lam[l]) > MAX_REDUCED_FREQUENCY:
+                raise DomainError(
+                    f"{_row_label(system, l)} would see reduced_frequency = {lam[l]:.6g} (Eq. (11) with "
+                    f"m = {m:.6g}), beyond the supported maximum {MAX_REDUCED_FREQUENCY:g}: the cascade "
+                    "work grows with it; lower the reduced frequency or |m| (the IBPA)",
+                    parameter="m" if ibpa_deg_j is None else "ibpa_deg", value=float(lam[l]),
+                    limit=MAX_REDUCED_FREQUENCY)
+    for l in order:
         row = system[l]
-        beta_l = math.radians(float(np.ravel(kin.ibpa_reduced_deg[l])[0]))
+        beta_l = math.radians(float(beta_red_deg[l]))
         hit = resonance(row.spacing / row.chord, row.stagger, row.mach, float(lam[l]), beta_l)
         if hit is None or hit[2] >= RESONANCE_TOL_DEG:
             continue

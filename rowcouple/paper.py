@@ -66,7 +66,7 @@ from . import forced as _forced
 from . import plotting, schematic, wavefield
 from .configurations import configuration_I, configuration_II
 from .kinematics import cut_on_window_deg
-from .stability import coupled_sweep, dc_roots, nc_roots, ac_roots, stability_sweep
+from .stability import coupled_sweeps, dc_roots, dc_roots_many, nc_roots, ac_roots, stability_sweep
 
 __all__ = [
     "COLUMNS", "PAPER_FIGURES", "PICTURES", "CLAIM_COLUMNS", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
@@ -276,14 +276,15 @@ def fig6(deltas=None, betas=None, variant=DEFAULT_VARIANT):
     betas = FIG6_BETAS if betas is None else np.asarray(betas, float)
     opts = _couple_options(variant)
     rows = []
-    for d in deltas:
-        system = configuration_I(float(d))
-        cs = coupled_sweep(system, MIDDLE, LAMBDA, betas, **opts)
+    systems = [configuration_I(float(d)) for d in deltas]
+    # every gap at once: the rows' kinematics and isolated coefficients do not depend on it
+    sweeps = coupled_sweeps(systems, MIDDLE, LAMBDA, betas, **opts)
+    dcs = dc_roots_many(systems, MIDDLE, LAMBDA, betas, couplings=sweeps)
+    for d, system, cs, dc in zip(deltas, systems, sweeps, dcs):
         for name, res in (("NC", nc_roots(system, MIDDLE, LAMBDA, betas, couplings=cs)),
                           ("AC", ac_roots(system, MIDDLE, LAMBDA, betas, couplings=cs))):
             root, beta = res.least_stable()
             rows.append((float(d), name, root.real, root.imag, beta))
-        dc = dc_roots(system, MIDDLE, LAMBDA, betas, couplings=cs)
         for name, which in (("DC", MIDDLE), ("DC_all", None)):
             root, _ = dc.least_stable(which)
             k = int(np.nanargmax(np.where(np.isfinite(root.real), root.real, -np.inf)))

@@ -54,9 +54,8 @@ import numpy as np
 
 from . import aeroelastic as ae
 from .configurations import configuration_I, configuration_II
-from .coupling import couple, isolated_row_coefficients
 from .kinematics import wave_kinematics
-from .stability import dc_roots
+from .stability import coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many
 from .variants import SLOT_LABELS, SLOTS, all_assignments, resolve_variant
 
 __all__ = ["ScanGrid", "COARSE", "FINE", "PAPER_CLAIMS", "FIG3_NEAR", "fig3_roots", "fig6_least_stable", "fig7_roots",
@@ -127,27 +126,22 @@ def _transform(dc, how):
     raise ValueError(f"delta_transform must be None or one of {DELTA_TRANSFORMS}, got {how!r}")
 
 
-def _nc_ac(system, betas, variant, delta_transform=None):
-    """NC and AC roots of the middle row (arrays over ``betas``) and the cut-on mask."""
+def _nc_ac(system, betas, variant, delta_transform=None, sweep=None):
+    r"""NC and AC roots of the middle row (arrays over ``betas``) and the cut-on mask.
+
+    ``sweep``: the system's :func:`~rowcouple.stability.coupled_sweep` over ``betas``
+    if already solved. Below resonance nothing returns to the row and ``C_jj`` is
+    its isolated coefficient exactly, so a transform of :math:`\Delta C` acts only
+    where the wave is cut on.
+    """
     betas = np.asarray(betas, float)
-    kin = wave_kinematics(system, MIDDLE, LAMBDA, ibpa_deg_j=betas)
-    cut = np.asarray(kin.cut_on[MIDDLE], bool).reshape(-1)
-    lam = np.asarray(kin.reduced_frequency[MIDDLE], float).reshape(-1)
-    ms = np.asarray(kin.m, float).reshape(-1)
+    if sweep is None:
+        sweep = coupled_sweep(system, MIDDLE, LAMBDA, betas, variant=variant)
+    c_iso = np.array(sweep.C_isolated[:, MIDDLE])
+    c_jj = np.array(sweep.C[:, MIDDLE, MIDDLE])
+    cut = np.array(sweep.excitation_cut_on[:, MIDDLE], bool)
+    c_ac = np.where(cut, c_iso + _transform(c_jj - c_iso, delta_transform), c_iso)
     row = system[MIDDLE]
-    c_iso = np.empty(len(betas), complex)
-    c_ac = np.empty(len(betas), complex)
-    for k, b in enumerate(betas):
-        if not cut[k]:
-            # below resonance nothing returns to the row: C_jj is the isolated coefficient
-            # exactly (the entry couple() would use; tests/test_variants.py checks it)
-            c_iso[k] = c_ac[k] = isolated_row_coefficients(row.spacing / row.chord, row.stagger_deg, row.mach,
-                                                           float(lam[k]), float(ms[k] * row.spacing),
-                                                           row.elastic_axis, None)[0, 0]
-            continue
-        cs = couple(system, MIDDLE, LAMBDA, ibpa_deg=float(b), variant=variant)
-        c_iso[k] = cs.C_isolated[MIDDLE]
-        c_ac[k] = c_iso[k] + _transform(cs.C[MIDDLE, MIDDLE] - cs.C_isolated[MIDDLE], delta_transform)
     args = (LAMBDA, row.radius_of_gyration, row.mass_ratio, row.damping)
     nc = ae.isolated_roots(c_iso, *args).root
     ac = ae.aerodynamic_coupling_roots(c_ac, *args).root
@@ -184,14 +178,15 @@ def fig6_least_stable(variant="faithful", deltas=COARSE.fig6_deltas, betas=COARS
     """
     betas = np.asarray(betas, float)
     rows = []
-    for d in deltas:
-        system = configuration_I(float(d))
-        nc, ac, _ = _nc_ac(system, betas, variant, delta_transform)
+    systems = [configuration_I(float(d)) for d in deltas]
+    sweeps = coupled_sweeps(systems, MIDDLE, LAMBDA, betas, variant=variant)
+    dcs = dc_roots_many(systems, MIDDLE, LAMBDA, betas, couplings=sweeps) if dc else [None] * len(systems)
+    for d, system, sweep, res in zip(deltas, systems, sweeps, dcs):
+        nc, ac, _ = _nc_ac(system, betas, variant, delta_transform, sweep)
         for name, r in (("NC", nc), ("AC", ac)):
             k = int(np.argmax(r.real))
             rows.append((float(d), name, complex(r[k]), float(betas[k])))
         if dc:
-            res = dc_roots(system, MIDDLE, LAMBDA, betas, variant=variant)
             for name, which in (("DC", MIDDLE), ("DC_all", None)):
                 root, _ = res.least_stable(which)
                 k = int(np.nanargmax(np.where(np.isfinite(root.real), root.real, -np.inf)))

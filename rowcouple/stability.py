@@ -89,15 +89,18 @@ from . import aeroelastic as ae
 from .coupling import couple
 from .kinematics import row_index
 from .rows import RowSystem
+from .sweep import CoupledSweep, couple_sweeps
 
 __all__ = [
     "ZERO_FREQUENCY",
     "SingleRowRoots",
     "DCRoots",
     "coupled_sweep",
+    "coupled_sweeps",
     "nc_roots",
     "ac_roots",
     "dc_roots",
+    "dc_roots_many",
     "stability_sweep",
     "reference_frame_root",
     "row_structure",
@@ -144,9 +147,16 @@ def row_structure(system: RowSystem):
     return r, mu, g, nu
 
 
+_SWEEP_OPTIONS = ("include_decaying", "tangential_offsets", "n_points", "variant", "model")
+
+
 @one_blas_thread
-def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_options):
-    r"""One :class:`~rowcouple.coupling.CoupledSystem` per IBPA of row j.
+def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_options) -> CoupledSweep:
+    r"""The coupled system of every IBPA of row j, as one :class:`~rowcouple.sweep.CoupledSweep`.
+
+    The paper's one-wave model (no ``modes``) is solved for all IBPAs at once
+    (:func:`rowcouple.sweep.couple_sweep`); with ``modes`` each IBPA is solved by
+    :func:`rowcouple.coupling.couple` and the results are stacked.
 
     Parameters
     ----------
@@ -159,17 +169,49 @@ def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_
         IBPAs :math:`\beta_j` of row j, [deg].
     **couple_options
         Passed to :func:`rowcouple.coupling.couple` (``include_decaying``,
-        ``n_points``, ...).
+        ``n_points``, ``variant``, ``modes``, ...).
 
     Returns
     -------
-    tuple of CoupledSystem
+    CoupledSweep
+        A sequence of :class:`~rowcouple.coupling.CoupledSystem`, one per IBPA,
+        with the stacked arrays (``C``, ``C_isolated``, ``frame_frequency`` ...).
     """
-    if not isinstance(system, RowSystem):
-        system = RowSystem(tuple(system))
-    j = row_index(system, j)
+    return coupled_sweeps([system], j, reduced_frequency, betas, **couple_options)[0]
+
+
+@one_blas_thread
+def coupled_sweeps(systems, j: int, reduced_frequency, betas, **couple_options):
+    r""":func:`coupled_sweep` for several systems at once (a gap study), one per system.
+
+    Systems whose rows differ only in their axial positions share the wave
+    kinematics and the isolated-row coefficients, and their one-wave systems
+    are solved in one batched call (:func:`rowcouple.sweep.couple_sweeps`).
+
+    Returns
+    -------
+    tuple of CoupledSweep
+    """
+    systems = [s if isinstance(s, RowSystem) else RowSystem(tuple(s)) for s in systems]
+    if not systems:
+        raise ValueError("systems must hold at least one RowSystem")
+    j = row_index(systems[0], j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
-    return tuple(couple(system, j, lam, ibpa_deg=float(b), **couple_options) for b in _betas(betas))
+    b = _betas(betas)
+    if couple_options.get("modes") is None and set(couple_options) <= set(_SWEEP_OPTIONS) | {"modes"}:
+        opts = {k: v for k, v in couple_options.items() if k != "modes"}
+        return couple_sweeps(systems, j, lam, b, **opts)
+    return tuple(CoupledSweep.from_couplings(
+        s, j, lam, b, (couple(s, j, lam, ibpa_deg=float(x), **couple_options) for x in b)) for s in systems)
+
+
+def _as_sweep(system, j, lam, b, couplings):
+    """``couplings`` (a CoupledSweep or a sequence of CoupledSystem, one per beta) as a CoupledSweep."""
+    if len(couplings) != len(b):
+        raise ValueError(f"couplings must hold one CoupledSystem per beta ({len(b)}), got {len(couplings)}")
+    if isinstance(couplings, CoupledSweep):
+        return couplings
+    return CoupledSweep.from_couplings(system, j, lam, b, couplings)
 
 
 @dataclass(frozen=True)
@@ -225,16 +267,12 @@ def _single_row(solution, system, j, reduced_frequency, betas, couplings, couple
     b = _betas(betas)
     if couplings is None:
         couplings = coupled_sweep(system, j, lam, b, **couple_options)
-    elif len(couplings) != len(b):
-        raise ValueError(f"couplings must hold one CoupledSystem per beta ({len(b)}), got {len(couplings)}")
-    if solution == "NC":
-        coef = np.array([cs.C_isolated[j] for cs in couplings])
-    else:
-        coef = np.array([cs.C[j, j] for cs in couplings])
+    sweep = _as_sweep(system, j, lam, b, couplings)
+    coef = np.array(sweep.C_isolated[:, j] if solution == "NC" else sweep.C[:, j, j])
     row = system[j]
     res = ae.RowRoots.from_gamma(ae.single_row_gamma(coef, lam, row.radius_of_gyration, row.mass_ratio,
                                                      row.damping))
-    cut = np.array([bool(cs.excitation_cut_on[j]) for cs in couplings])
+    cut = np.array(sweep.excitation_cut_on[:, j], bool)
     return SingleRowRoots(solution, j, lam, _freeze(b), _freeze(cut), _freeze(coef), res.gamma,
                           res.root, res.stable, res.frequency_ratio)
 
@@ -447,18 +485,18 @@ def signed_hysteresis(coefficients, reduced_frequency, radius_of_gyration, mass_
 
     Parameters
     ----------
-    coefficients : array, (n, n)
-        :math:`C_{lk}`, [-].
-    reduced_frequency : array, (n,)
+    coefficients : array, (..., n, n)
+        :math:`C_{lk}`, [-]; a stack of systems is scaled case by case.
+    reduced_frequency : array, (..., n)
         :math:`\lambda_l` (sign = sign of the frame frequency), [-].
-    radius_of_gyration, mass_ratio, damping : array, (n,)
+    radius_of_gyration, mass_ratio, damping : array, (n,) or (..., n)
         Per-row structure, [-].
 
     Returns
     -------
-    coefficients : ndarray of complex, (n, n)
+    coefficients : ndarray of complex, (..., n, n)
         :math:`C'`.
-    row_scale : ndarray of complex, (n,)
+    row_scale : ndarray of complex, (..., n)
         :math:`\kappa_l` (1 for rows at positive frequency).
 
     Examples
@@ -469,19 +507,21 @@ def signed_hysteresis(coefficients, reduced_frequency, radius_of_gyration, mass_
     """
     c = np.array(coefficients, dtype=complex)
     n = c.shape[-1]
-    lam = np.broadcast_to(np.asarray(reduced_frequency, dtype=float), (n,))
-    r = np.broadcast_to(np.asarray(radius_of_gyration, dtype=float), (n,))
-    mu = np.broadcast_to(np.asarray(mass_ratio, dtype=float), (n,))
-    g = np.broadcast_to(np.asarray(damping, dtype=float), (n,))
-    scale = np.ones(n, complex)
+    batch = c.shape[:-1]
+    lam = np.broadcast_to(np.asarray(reduced_frequency, dtype=float), batch)
+    r = np.broadcast_to(np.asarray(radius_of_gyration, dtype=float), batch)
+    mu = np.broadcast_to(np.asarray(mass_ratio, dtype=float), batch)
+    g = np.broadcast_to(np.asarray(damping, dtype=float), batch)
+    scale = np.ones(batch, complex)
     neg = lam < 0.0
     if not np.any(neg):
         return c, scale
-    p = ae.inertia_parameter(lam[neg], r[neg], mu[neg])
     scale[neg] = (1.0 + 2j * g[neg]) / (1.0 - 2j * g[neg])
-    for l, pl in zip(np.nonzero(neg)[0], p):
-        c[l, :] *= scale[l]
-        c[l, l] += (scale[l] - 1.0) * pl
+    shift = np.zeros(batch, complex)
+    shift[neg] = (scale[neg] - 1.0) * ae.inertia_parameter(lam[neg], r[neg], mu[neg])
+    rows = np.nonzero(neg)
+    c[rows] *= scale[rows][..., None]                      # row l of A times kappa_l
+    c[rows + (rows[-1],)] += shift[rows]                   # C'_ll = kappa_l C_ll + (kappa_l - 1) P_l
     return c, scale
 
 
@@ -540,70 +580,133 @@ def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis=
     b = _betas(betas)
     if couplings is None:
         couplings = coupled_sweep(system, j, lam_j, b, **couple_options)
-    elif len(couplings) != len(b):
-        raise ValueError(f"couplings must hold one CoupledSystem per beta ({len(b)}), got {len(couplings)}")
-    n, K = len(system), len(b)
+    problem = _dc_problem(system, j, _as_sweep(system, j, lam_j, b, couplings), hysteresis)
+    _dc_solve([problem], j, tol, max_iter)
+    return _dc_result(problem, j, lam_j, b, hysteresis)
+
+
+@one_blas_thread
+def dc_roots_many(systems, j, reduced_frequency, betas, *, couplings=None, hysteresis="signed",
+                  tol=1e-10, max_iter=300, **couple_options):
+    r""":func:`dc_roots` of several systems (a gap study), with one DC iteration for all.
+
+    Parameters
+    ----------
+    systems : sequence of RowSystem
+    couplings : sequence of CoupledSweep, optional
+        One per system (:func:`coupled_sweeps`); solved here if None.
+    j, reduced_frequency, betas, hysteresis, tol, max_iter, **couple_options
+        As in :func:`dc_roots`.
+
+    Returns
+    -------
+    tuple of DCRoots
+        One per system; each equal to what :func:`dc_roots` gives for that system
+        (the iteration follows every root on its own; if the joint iteration
+        fails to converge, each system is solved as :func:`dc_roots` does).
+    """
+    systems = [s if isinstance(s, RowSystem) else RowSystem(tuple(s)) for s in systems]
+    if not systems:
+        raise ValueError("systems must hold at least one RowSystem")
+    j = row_index(systems[0], j)
+    lam_j = _checks.positive("reduced_frequency", reduced_frequency)
+    hysteresis = _check_hysteresis(hysteresis)
+    b = _betas(betas)
+    if couplings is None:
+        couplings = coupled_sweeps(systems, j, lam_j, b, **couple_options)
+    elif len(couplings) != len(systems):
+        raise ValueError(f"couplings must hold one sweep per system ({len(systems)}), got {len(couplings)}")
+    problems = [_dc_problem(s, j, _as_sweep(s, j, lam_j, b, cs), hysteresis)
+                for s, cs in zip(systems, couplings)]
+    _dc_solve(problems, j, tol, max_iter)
+    return tuple(_dc_result(p, j, lam_j, b, hysteresis) for p in problems)
+
+
+def _dc_problem(system, j, sweep, hysteresis):
+    """The DC inputs of one system over its IBPAs (Eqs. (9)-(12)), and room for the roots."""
+    n, K = len(system), len(sweep)
     r, mu, g, nu = row_structure(system)
-
-    lam = np.empty((K, n))
-    shift = np.empty((K, n))
-    cut = np.empty(K, bool)
+    omega = np.asarray(sweep.frame_frequency, float)
+    lam = np.array(sweep.row_reduced_frequency, float)
+    shift = omega / omega[:, j:j + 1] - 1.0
+    shift[:, j] = 0.0
     reasons = [""] * K
-    coeffs = np.empty((K, n, n), complex)
-    for k, cs in enumerate(couplings):
-        omega = cs.frame_frequency
-        lam[k] = cs.row_reduced_frequency
-        shift[k] = omega / omega[j] - 1.0
-        shift[k, j] = 0.0
-        cut[k] = bool(cs.excitation_cut_on[j])
-        zero = [l for l in range(n) if abs(omega[l]) <= ZERO_FREQUENCY * abs(omega[j])]
-        if zero:
-            reasons[k] = "; ".join(
-                f"{system[l].label(l)} is at zero frame frequency (omega_l = {omega[l]:.3g}, "
-                f"Eq. (10)): Eq. (12) is singular"
-                for l in zero)
-        c = np.asarray(cs.C, dtype=complex)
-        coeffs[k] = signed_hysteresis(c, lam[k], r, mu, g)[0] if hysteresis == "signed" else c
+    coeffs = np.array(sweep.C, dtype=complex)
+    for k in np.nonzero(np.any(np.abs(omega) <= ZERO_FREQUENCY * np.abs(omega[:, j:j + 1]), axis=1))[0]:
+        reasons[k] = "; ".join(
+            f"{system[l].label(l)} is at zero frame frequency (omega_l = {omega[k, l]:.3g}, "
+            f"Eq. (10)): Eq. (12) is singular"
+            for l in range(n) if abs(omega[k, l]) <= ZERO_FREQUENCY * abs(omega[k, j]))
+    if hysteresis == "signed":
+        coeffs = signed_hysteresis(coeffs, lam, r, mu, g)[0]
+    return dict(lam=lam, shift=shift, cut=np.array(sweep.excitation_cut_on[:, j], bool), reasons=reasons,
+                coeffs=coeffs, structure=(r, mu, g, nu), solved=np.array([not x for x in reasons], bool),
+                gamma=np.full((K, n), np.nan + 0j), vec=np.full((K, n, n), np.nan + 0j),
+                dom=np.full((K, n), -1, int), rg=np.full((K, n, n), np.nan + 0j), iters=np.zeros((K, n), int))
 
-    solved = np.array([not s for s in reasons])
-    gamma = np.full((K, n), np.nan + 0j)
-    vec = np.full((K, n, n), np.nan + 0j)
-    dom = np.full((K, n), -1, int)
-    rg = np.full((K, n, n), np.nan + 0j)
-    iters = np.zeros((K, n), int)
-    idx = np.nonzero(solved)[0]
-    opts = dict(reference_row=j, natural_frequency=nu, tol=tol, max_iter=max_iter)
 
-    def store(ks, res):
-        gamma[ks] = res.gamma
-        vec[ks] = res.eigenvector
-        dom[ks] = res.dominant_row
-        rg[ks] = res.row_gammas
-        iters[ks] = res.iterations
+def _dc_store(p, ks, res, offset=0):
+    sl = slice(offset, offset + len(ks))
+    p["gamma"][ks] = res.gamma[sl]
+    p["vec"][ks] = res.eigenvector[sl]
+    p["dom"][ks] = res.dominant_row[sl]
+    p["rg"][ks] = res.row_gammas[sl]
+    p["iters"][ks] = res.iterations[sl]
 
-    if idx.size:
-        try:
-            store(idx, ae.dynamic_coupling_roots_batch(
-                coeffs[idx], lam[idx], r, mu, g, frequency_shift=shift[idx], **opts))
-        except ae.ConvergenceError:
-            for k in idx:
-                try:
-                    store([k], ae.dynamic_coupling_roots_batch(
-                        coeffs[k:k + 1], lam[k:k + 1], r, mu, g, frequency_shift=shift[k:k + 1],
-                        **opts))
-                except ae.ConvergenceError as exc:
-                    solved[k] = False
-                    reasons[k] = f"DC iteration did not converge: {exc}"
 
+def _dc_batch(problems, parts, j, tol, max_iter):
+    """One DC iteration over the cases ``parts`` [(problem, case indices)]."""
+    def cat(f):
+        return np.concatenate([f(p, ks) for p, ks in parts])
+
+    return ae.dynamic_coupling_roots_batch(
+        cat(lambda p, ks: p["coeffs"][ks]), cat(lambda p, ks: p["lam"][ks]),
+        *(cat(lambda p, ks, i=i: np.broadcast_to(p["structure"][i], (len(ks), p["lam"].shape[1])))
+          for i in range(3)),
+        frequency_shift=cat(lambda p, ks: p["shift"][ks]), reference_row=j,
+        natural_frequency=cat(lambda p, ks: np.broadcast_to(p["structure"][3], (len(ks), p["lam"].shape[1]))),
+        tol=tol, max_iter=max_iter)
+
+
+def _dc_solve(problems, j, tol, max_iter):
+    """Fill the roots of every problem: all solvable cases in one batch, else system by system
+    and then case by case (recording the cases that do not converge)."""
+    parts = [(p, np.nonzero(p["solved"])[0]) for p in problems]
+    parts = [(p, ks) for p, ks in parts if ks.size]
+    if not parts:
+        return
+    try:
+        res = _dc_batch(problems, parts, j, tol, max_iter)
+    except ae.ConvergenceError:
+        if len(parts) > 1:
+            for p, _ in parts:
+                _dc_solve([p], j, tol, max_iter)
+            return
+        p, ks = parts[0]
+        for k in ks:
+            try:
+                _dc_store(p, [k], _dc_batch(problems, [(p, np.array([k]))], j, tol, max_iter))
+            except ae.ConvergenceError as exc:
+                p["solved"][k] = False
+                p["reasons"][k] = f"DC iteration did not converge: {exc}"
+        return
+    offset = 0
+    for p, ks in parts:
+        _dc_store(p, ks, res, offset)
+        offset += len(ks)
+
+
+def _dc_result(p, j, lam_j, b, hysteresis):
+    solved, gamma = p["solved"], p["gamma"]
     root = np.where(solved[:, None], ae.eigen_root(np.where(solved[:, None], gamma, 1.0)), np.nan + 0j)
-    coupling = tuple("acoustic+vorticity" if c else "vorticity (one-way, downstream)" for c in cut)
+    coupling = tuple("acoustic+vorticity" if c else "vorticity (one-way, downstream)" for c in p["cut"])
     return DCRoots(
-        row=j, reduced_frequency=lam_j, beta_deg=_freeze(b), cut_on=_freeze(cut), coupling=coupling,
-        solved=_freeze(solved), reason=tuple(reasons), row_reduced_frequency=_freeze(lam),
-        frequency_shift=_freeze(shift), hysteresis=hysteresis, gamma=_freeze(gamma),
+        row=j, reduced_frequency=lam_j, beta_deg=_freeze(b), cut_on=_freeze(p["cut"]), coupling=coupling,
+        solved=_freeze(solved), reason=tuple(p["reasons"]), row_reduced_frequency=_freeze(p["lam"]),
+        frequency_shift=_freeze(p["shift"]), hysteresis=hysteresis, gamma=_freeze(gamma),
         root=_freeze(root), stable=_freeze(solved[:, None] & (root.real <= 0.0)),
-        frequency_ratio=_freeze(root.imag), eigenvector=_freeze(vec), dominant_row=_freeze(dom),
-        row_gammas=_freeze(rg), iterations=_freeze(iters))
+        frequency_ratio=_freeze(root.imag), eigenvector=_freeze(p["vec"]), dominant_row=_freeze(p["dom"]),
+        row_gammas=_freeze(p["rg"]), iterations=_freeze(p["iters"]))
 
 
 @one_blas_thread

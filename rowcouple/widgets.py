@@ -95,6 +95,7 @@ from .errors import ResonanceError
 from .kinematics import cut_on_window_deg
 from .rows import RowSystem
 from .stability import ac_roots, coupled_sweep, dc_roots, nc_roots
+from .sweep import CoupledSweep
 from .variants import resolve_variant
 from ._threads import single_threaded_blas
 
@@ -299,8 +300,8 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
 
     The studied row j (index 1) has :math:`\mathrm{Re}(\bar\omega_j) = 1`; its IBPA
     runs from -180 deg in steps of ``beta_step``. The rows are coupled with
-    :func:`rowcouple.stability.coupled_sweep` one IBPA at a time (an IBPA that
-    cannot be solved is skipped, not fatal) and the roots come from
+    :func:`rowcouple.stability.coupled_sweep`, all IBPAs at once (if an IBPA
+    cannot be solved, one at a time: that IBPA is skipped, not fatal) and the roots come from
     :func:`~rowcouple.stability.nc_roots` (Eq. (24)), :func:`~rowcouple.stability.ac_roots`
     (Eq. (23); equal to NC below resonance, decaying waves neglected) and, at the
     cut-on IBPAs only, :func:`~rowcouple.stability.dc_roots` (below resonance the DC
@@ -333,17 +334,24 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
     j, lam = MIDDLE, ROOT_LOCUS_REDUCED_FREQUENCY
     window = cut_on_window_deg(system[j], lam)
 
-    skipped, cs, cs_b = [], [], []
-    for b in betas:
-        try:
-            cs.extend(coupled_sweep(system, j, lam, [b], **couple_options))
-        except _MODEL_ERRORS as exc:
-            skipped.append((float(b), _short(exc)))
-            continue
-        cs_b.append(float(b))
-    cs_b = np.array(cs_b, float)
-    cut = np.array([bool(c.excitation_cut_on[j]) for c in cs], bool)
-    if cs:
+    skipped = []
+    try:
+        # every IBPA in one batched solve; only if one cannot be solved, one at a time
+        cs = coupled_sweep(system, j, lam, betas, **couple_options)
+        cs_b = np.array(betas, float)
+    except _MODEL_ERRORS:
+        cs, cs_b = [], []
+        for b in betas:
+            try:
+                cs.extend(coupled_sweep(system, j, lam, [b], **couple_options))
+            except _MODEL_ERRORS as exc:
+                skipped.append((float(b), _short(exc)))
+                continue
+            cs_b.append(float(b))
+        cs_b = np.array(cs_b, float)
+        cs = CoupledSweep.from_couplings(system, j, lam, cs_b, cs)
+    cut = np.array(cs.excitation_cut_on[:, j], bool)
+    if len(cs):
         nc_root = nc_roots(system, j, lam, cs_b, couplings=cs).root
         ac_root = ac_roots(system, j, lam, cs_b, couplings=cs).root if coupling != "NC" else None
     else:
@@ -355,7 +363,7 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
         rows_ = []
         on = np.flatnonzero(cut)
         if on.size:
-            res = dc_roots(system, j, lam, cs_b[on], couplings=[cs[k] for k in on])
+            res = dc_roots(system, j, lam, cs_b[on], couplings=cs.take(on))
             for k, b in enumerate(cs_b[on]):
                 if not res.solved[k]:
                     skipped.append((float(b), res.reason[k]))

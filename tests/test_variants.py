@@ -120,16 +120,20 @@ def test_variant_passes_through_stability_drivers():
     system, betas = configuration_I(), np.array([0.0, 90.0, 105.0])
     direct = [couple(system, 1, 1.0, ibpa_deg=b, variant="paper") for b in betas]
     sw = stability.coupled_sweep(system, 1, 1.0, betas, variant="paper")
-    assert all(_same(a, b) for a, b in zip(sw, direct))
+    # the batched sweep equals couple() up to the rounding of vectorised products
+    for a, b in zip(sw, direct):
+        for f in _FIELDS:
+            np.testing.assert_allclose(getattr(a, f), getattr(b, f), rtol=1e-13, atol=1e-15)
     ac = stability.ac_roots(system, 1, 1.0, betas, variant="paper")
     ac_f = stability.ac_roots(system, 1, 1.0, betas)
-    np.testing.assert_array_equal(ac.coefficient, [cs.C[1, 1] for cs in direct])
+    np.testing.assert_allclose(ac.coefficient, [cs.C[1, 1] for cs in direct], rtol=1e-14)
     assert np.all(np.abs(ac.coefficient[1:] - ac_f.coefficient[1:]) > 1e-4)
     nc = stability.nc_roots(system, 1, 1.0, betas, variant="paper")
     np.testing.assert_array_equal(nc.root, stability.nc_roots(system, 1, 1.0, betas).root)
     dc = stability.dc_roots(system, 1, 1.0, betas, variant="paper")
     dc_ref = stability.dc_roots(system, 1, 1.0, betas, couplings=direct)
-    np.testing.assert_array_equal(dc.root, dc_ref.root)
+    np.testing.assert_allclose(dc.root, dc_ref.root, rtol=1e-12)
+    np.testing.assert_array_equal(dc.root, stability.dc_roots(system, 1, 1.0, betas, couplings=sw).root)
     full = stability.stability_sweep(system, 1, 1.0, betas, variant="paper")
     np.testing.assert_array_equal(full["AC"].root, ac.root)
     np.testing.assert_array_equal(full["DC"].root, dc.root)
