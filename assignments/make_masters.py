@@ -658,10 +658,10 @@ A4 = [config("a4_flutter_project"), md(r"""
     short report. The package does the wave system; the physics and the interpretation are yours.
     """), code(SETUP.format(n=4)), code("""
     from rowcouple import stability
-    from rowcouple.configurations import configuration_I
+    from rowcouple.configurations import I_ROTOR, configuration_I
 
     system = configuration_I(delta=params["delta"])
-    ROTOR = 1
+    ROTOR = I_ROTOR   # the rotor's row index in configuration I (stator 1, rotor, stator 2)
     lam = 1.0
     betas = np.arange(-60.0, 181.0, 30.0)   # IBPAs of the rotor, [deg]
     """)]

@@ -35,6 +35,11 @@ def _rotor(le_x, solidity, elastic_axis, name):
                     blade_mach=ROTOR_BLADE_MACH, le_x=le_x, elastic_axis=elastic_axis, name=name)
 
 
+#: Row indices of :func:`configuration_I` (upstream first): stator 1, the rotor
+#: (the row studied in Figs. 3-6; the paper's row 2), stator 2.
+I_STATOR_1, I_ROTOR, I_STATOR_2 = 0, 1, 2
+
+
 def configuration_I(delta: float = 0.1) -> RowSystem:
     r"""Configuration I (Table 1): stator 1, rotor, stator 2.
 
@@ -59,6 +64,8 @@ def configuration_I(delta: float = 0.1) -> RowSystem:
     --------
     >>> configuration_I().gaps.round(12).tolist()
     [0.1, 0.9]
+    >>> configuration_I()[I_ROTOR].name
+    'rotor'
     """
     delta = _unit_interval("delta", delta)
     return RowSystem.of(
@@ -66,6 +73,12 @@ def configuration_I(delta: float = 0.1) -> RowSystem:
         _rotor(delta, 1.4, 0.4, "rotor"),
         _stator(1.5, 1.5, 0.4, "stator 2"),
     )
+
+
+#: Row indices of :func:`configuration_II` (upstream first): rotor 1 (the wake
+#: source of Fig. 9), the stator (the row studied in Figs. 7-10; the paper's
+#: row 2), rotor 3.
+II_ROTOR_1, II_STATOR, II_ROTOR_3 = 0, 1, 2
 
 
 def configuration_II(upstream_gap: float = 0.5, rotor_solidity: float = 1.5) -> RowSystem:
@@ -95,6 +108,8 @@ def configuration_II(upstream_gap: float = 0.5, rotor_solidity: float = 1.5) -> 
     --------
     >>> configuration_II().gaps.round(12).tolist()
     [0.5, 0.5]
+    >>> configuration_II()[II_STATOR].name
+    'stator'
     """
     upstream_gap = _unit_interval("upstream_gap", upstream_gap)
     rotor_solidity = _checks.positive("rotor_solidity", rotor_solidity)
@@ -104,6 +119,11 @@ def configuration_II(upstream_gap: float = 0.5, rotor_solidity: float = 1.5) -> 
         _stator(rotor_1.te_x + upstream_gap, 1.3, 0.5, "stator"),
         _rotor(1.5, rotor_solidity, 0.5, "rotor 3"),
     )
+
+
+#: Row indices of :func:`kaji_okazaki_pair`: the upstream "rotor" (the wake
+#: source), the downstream "stator" (the row that radiates the noise of Fig. 2).
+PAIR_ROTOR, PAIR_STATOR = 0, 1
 
 
 def kaji_okazaki_pair(mach: float, gap: float) -> RowSystem:
@@ -127,6 +147,11 @@ def kaji_okazaki_pair(mach: float, gap: float) -> RowSystem:
     -------
     RowSystem
         Rotor leading edge at 0, stator leading edge at ``cos 30 deg + gap``.
+
+    Examples
+    --------
+    >>> kaji_okazaki_pair(0.5, 0.5)[PAIR_STATOR].name
+    'stator'
     """
     mach = _checks.in_open_interval("mach", mach, 0.0, 1.0)
     gap = _checks.nonnegative("gap", gap)

@@ -384,25 +384,25 @@ def _ex_02_2():
            "and Eq. (10) shifts the frequency by m times the difference of frame speeds; the stator's blade "
            "phase is m s_stator.", ["omega_stator_1", "ibpa_stator_1"], rtol=1e-3)
 def _ex_02_3():
-    from .configurations import configuration_I
+    from .configurations import I_ROTOR, I_STATOR_1, configuration_I
     from .kinematics import wave_kinematics
-    k = wave_kinematics(configuration_I(), 1, 1.0, ibpa_deg_j=90.0)
-    return (float(np.ravel(k.omega)[0]), float(np.ravel(k.ibpa_deg)[0]))
+    k = wave_kinematics(configuration_I(), I_ROTOR, 1.0, ibpa_deg_j=90.0)
+    return (float(np.ravel(k.omega[I_STATOR_1])[0]), float(np.ravel(k.ibpa_deg[I_STATOR_1])[0]))
 
 
 @_exercise("02.4", "the frequency doubles and so does the width of the cut-on window; list the blade phases "
            "of the modes 2 m_g - 2 pi r'/s_stator and keep those inside the window.", ["cut_on_r_prime"],
            kind="list", done="Several propagating modes, where the paper's model keeps one.")
 def _ex_02_4():
-    from .configurations import configuration_II
+    from .configurations import II_ROTOR_1, II_STATOR, configuration_II
     from .kinematics import wave_kinematics
     sysII = configuration_II()
-    rotor, stator = sysII[0], sysII[1]
+    rotor, stator = sysII[II_ROTOR_1], sysII[II_STATOR]
     m_g = 2 * np.pi / rotor.spacing
     lam_s = m_g * abs(rotor.blade_mach - stator.blade_mach) * stator.chord / stator.relative_speed
     rp = np.arange(-3, 9)
-    kin = wave_kinematics(sysII, 1, 2 * lam_s, m=2 * m_g - 2 * np.pi * rp / stator.spacing)
-    return [int(v) for v in rp[np.ravel(kin.cut_on[1])]]
+    kin = wave_kinematics(sysII, II_STATOR, 2 * lam_s, m=2 * m_g - 2 * np.pi * rp / stator.spacing)
+    return [int(v) for v in rp[np.ravel(kin.cut_on[II_STATOR])]]
 
 
 @_exercise("03.1", "R_s^2 = 0 is a quadratic in m; solve it, then multiply by s to get beta, and convert to "
@@ -434,11 +434,11 @@ def _ex_03_3():
 
 def _rotor_stator_60():
     import dataclasses as _dc
-    from .configurations import configuration_I
+    from .configurations import I_ROTOR, I_STATOR_2, configuration_I
     from .kinematics import wave_kinematics
     from .rows import RowSystem
     sysI = configuration_I()
-    rotor, stator_2 = sysI[1], sysI[2]
+    rotor, stator_2 = sysI[I_ROTOR], sysI[I_STATOR_2]
     pair = RowSystem.of(rotor, _dc.replace(stator_2, le_x=rotor.te_x + 0.9))
     k = wave_kinematics(pair, 0, 1.0, ibpa_deg_j=60.0)
     return tuple(float(np.real(np.ravel(v)[0])) for v in (k.k_down, k.k_up, k.k_vort))
@@ -456,9 +456,9 @@ def _ex_04_1():
            "feels row j's motion only if a wave can get from j to k.", ["zero_entries"], kind="set",
            done="C_31 is not zero: stator 1's wake passes through the rotor and reaches stator 2.")
 def _ex_04_2():
-    from .configurations import configuration_I
+    from .configurations import I_ROTOR, configuration_I
     from .coupling import couple
-    C = couple(configuration_I(), 1, 1.0, ibpa_deg=-60.0).C
+    C = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=-60.0).C
     return {(k + 1, j + 1) for k in range(3) for j in range(3) if C[k, j] == 0}
 
 
@@ -466,20 +466,21 @@ def _ex_04_2():
            "exp(+-i m y), with m = beta_2 / s_rotor.", ["clock_factors"], rtol=1e-6, kind="pair",
            done="The two factors are inverse to each other; a row's own coefficient is unchanged.")
 def _ex_04_3():
-    from .configurations import configuration_I
+    from .configurations import I_ROTOR, I_STATOR_2, configuration_I
     from .coupling import couple
-    base = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0)
-    moved = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0, tangential_offsets=[0.0, 0.0, 0.25])
-    return (complex(moved.C[2, 1] / base.C[2, 1]), complex(moved.C[1, 2] / base.C[1, 2]))
+    base = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0)
+    moved = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0, tangential_offsets=[0.0, 0.0, 0.25])
+    r, s2 = I_ROTOR, I_STATOR_2
+    return (complex(moved.C[s2, r] / base.C[s2, r]), complex(moved.C[r, s2] / base.C[r, s2]))
 
 
 @_exercise("05.1", "the stator's frequency doubles with the harmonic; generalise the discriminant of "
            "Section 3 to the new frequency and keep the modes where it is positive.", ["cut_on_second"],
            kind="list", done="At the second harmonic the pair already exchanges more than one propagating mode.")
 def _ex_05_1():
-    from .configurations import kaji_okazaki_pair
+    from .configurations import PAIR_STATOR, kaji_okazaki_pair
     from .modes import acoustic_discriminant
-    st = kaji_okazaki_pair(0.5, 0.5)[1]
+    st = kaji_okazaki_pair(0.5, 0.5)[PAIR_STATOR]
     rp = np.arange(-6, 7)
     R2 = acoustic_discriminant(2 * 2 * np.pi * 0.5, 2 * np.pi * rp, st.mach_axial, st.mach_tangential_relative)
     return [int(v) for v in rp[R2 > 0]]
@@ -526,20 +527,20 @@ def _ex_10_2():
            done="The first-order formula drops the change of Re(C), which shifts the frequency and, at "
                 "second order, the damping.")
 def _ex_06_1():
-    from .configurations import configuration_I
+    from .configurations import I_ROTOR, configuration_I
     from .coupling import couple
-    cs = couple(configuration_I(), 1, 1.0, ibpa_deg=60.0)
-    rotor = configuration_I()[1]
+    cs = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=60.0)
+    rotor = configuration_I()[I_ROTOR]
     P2 = float(_ae().inertia_parameter(1.0, rotor.radius_of_gyration, rotor.mass_ratio))
-    return float((cs.C[1, 1] - cs.C_isolated[1]).imag / (2 * P2))
+    return float((cs.C[I_ROTOR, I_ROTOR] - cs.C_isolated[I_ROTOR]).imag / (2 * P2))
 
 
 @_exercise("06.2", "a stator vibrating at its own natural frequency is seen by the rotor shifted by Eq. (10); "
            "the ratio is one over one plus the relative frequency shift d_l.", ["my_stator_ratio_45"],
            rtol=0.0, atol=2e-3, done="A faster rotor raises d_l, so the stator group moves down.")
 def _ex_06_2():
-    from .configurations import configuration_I
-    rotor = configuration_I()[1]
+    from .configurations import I_ROTOR, configuration_I
+    rotor = configuration_I()[I_ROTOR]
     m45 = np.radians(45.0) / rotor.spacing
     return float(1.0 / (1.0 + m45 * (0.0 - rotor.blade_mach) / (1.0 * rotor.relative_speed)))
 
@@ -561,9 +562,9 @@ def _ex_06_3():
            "(Eq. (10)); set it to zero and convert m to the stator's blade phase.", ["beta_frozen"], rtol=1e-3,
            done="Both the frozen-pattern IBPA and the window grow in proportion to the frequency.")
 def _ex_07_1():
-    from .configurations import configuration_II
+    from .configurations import II_ROTOR_1, II_STATOR, configuration_II
     system = configuration_II()
-    rotor, stator = system[0], system[1]
+    rotor, stator = system[II_ROTOR_1], system[II_STATOR]
     omega_s = 2.0 * stator.relative_speed / stator.chord
     m = -omega_s / (rotor.blade_mach - stator.blade_mach)
     return float(np.degrees(m * stator.spacing))
@@ -573,11 +574,12 @@ def _ex_07_1():
            "their structural terms do; solve the DC problem at 15 deg and pick the stator-dominated root.",
            ["stator_re_detuned"], rtol=0.0, atol=2e-4, done="Detuning helps the stator, not the rotors.")
 def _ex_07_2():
-    from .configurations import configuration_II
+    from .configurations import II_ROTOR_1, II_ROTOR_3, II_STATOR, configuration_II
     from .stability import dc_roots
-    detuned = configuration_II().replace_row(0, natural_frequency_ratio=1.5).replace_row(2, natural_frequency_ratio=1.5)
-    res = dc_roots(detuned, 1, 1.0, [15.0])
-    st = np.asarray(res.root[0])[np.asarray(res.dominant_row[0]) == 1]
+    detuned = (configuration_II().replace_row(II_ROTOR_1, natural_frequency_ratio=1.5)
+               .replace_row(II_ROTOR_3, natural_frequency_ratio=1.5))
+    res = dc_roots(detuned, II_STATOR, 1.0, [15.0])
+    st = np.asarray(res.root[0])[np.asarray(res.dominant_row[0]) == II_STATOR]
     return float(st[0].real)
 
 
@@ -585,13 +587,13 @@ def _ex_07_2():
            "to the nearest root of the other, IBPA by IBPA, and take the largest distance.", ["formal_shift"],
            rtol=0.05, done="The shift is about 2g: the sign flips the structural damping term.")
 def _ex_07_3():
-    from .configurations import configuration_II
+    from .configurations import II_STATOR, configuration_II
     from . import paper
     from .stability import dc_roots, stability_sweep
     system = configuration_II()
-    sweep = stability_sweep(system, 1, paper.LAMBDA, paper.FIG7_BETAS)
+    sweep = stability_sweep(system, II_STATOR, paper.LAMBDA, paper.FIG7_BETAS)
     beta, dc = sweep["NC"].beta_deg, sweep["DC"]
-    formal = dc_roots(system, 1, paper.LAMBDA, beta, couplings=sweep["couplings"], hysteresis="formal")
+    formal = dc_roots(system, II_STATOR, paper.LAMBDA, beta, couplings=sweep["couplings"], hysteresis="formal")
     return float(max(np.min(np.abs(np.asarray(formal.root[k])[:, None] - np.asarray(dc.root[k])[None, :]),
                             axis=1).max() for k in range(len(beta))))
 
@@ -620,11 +622,13 @@ def _ex_08_1():
 def _ex_08_2():
     import scipy.optimize
     from .forced import single_row_peak
+    from .configurations import II_STATOR
     system, exc = _stator_II()
-    cs, st = exc.coupled, system[1]
+    j = II_STATOR
+    cs, st = exc.coupled, system[j]
     args = (exc.reduced_frequency, st.radius_of_gyration, st.mass_ratio, st.damping)
-    nc_peak = single_row_peak(cs.C_isolated[1], cs.CG_isolated[1], *args)[0]
-    f = lambda d: single_row_peak(cs.C[1, 1] + 1j * d, cs.CG[1, 1], *args)[0] / nc_peak - 1.45
+    nc_peak = single_row_peak(cs.C_isolated[j], cs.CG_isolated[j], *args)[0]
+    f = lambda d: single_row_peak(cs.C[j, j] + 1j * d, cs.CG[j, j], *args)[0] / nc_peak - 1.45
     grid = np.linspace(0.0, 20.0, 401)
     vals = np.array([f(d) for d in grid])
     k = int(np.flatnonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))[0])
@@ -635,15 +639,15 @@ def _ex_08_2():
            "rotors add aerodynamic damping.", ["peak_ratio_low_g"], rtol=0.0, atol=1e-3,
            done="Further from the paper's 1.45 than with g = 0.005.")
 def _ex_08_3():
-    from .configurations import configuration_II
+    from .configurations import II_STATOR, configuration_II
     from .forced import peak_ratio
-    return float(peak_ratio(configuration_II().replace_row(1, damping=0.001))["AC"])
+    return float(peak_ratio(configuration_II().replace_row(II_STATOR, damping=0.001))["AC"])
 
 
 def _k_down_rotor_I(beta):
-    from .configurations import configuration_I
+    from .configurations import I_ROTOR, configuration_I
     from .kinematics import wave_kinematics
-    return complex(np.ravel(wave_kinematics(configuration_I(), 1, 1.0, ibpa_deg_j=beta).k_down)[0])
+    return complex(np.ravel(wave_kinematics(configuration_I(), I_ROTOR, 1.0, ibpa_deg_j=beta).k_down)[0])
 
 
 @_exercise("09.1", "a cut-off wave decays as exp(-|Im k| g); set that to 0.1 and solve for g.",
@@ -669,21 +673,21 @@ def _ex_09_2():
            ["clocking_phase"], kind="angle", atol=1e-6,
            done="C_22 collects the phase once on the way out and once, reversed, on the way back.")
 def _ex_09_3():
-    from .configurations import configuration_I
+    from .configurations import I_ROTOR, I_STATOR_1, configuration_I
     from .coupling import couple
-    base = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0)
-    shifted = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0, tangential_offsets=[0.25, 0.0, 0.0])
-    return float(np.angle(shifted.C[0, 1] / base.C[0, 1]))
+    base = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0)
+    shifted = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0, tangential_offsets=[0.25, 0.0, 0.0])
+    return float(np.angle(shifted.C[I_STATOR_1, I_ROTOR] / base.C[I_STATOR_1, I_ROTOR]))
 
 
 @_exercise("09.4", "to first order the neutral line is Im(C) = 2g(P + Re C); for the exact value solve "
            "Re(root) = 0 for Im(C) with Re(C) held.", ["im_c_neutral"], rtol=0.0, atol=2e-3)
 def _ex_09_4():
     import scipy.optimize
-    from .configurations import configuration_I
+    from .configurations import I_ROTOR, configuration_I
     from .coupling import couple
-    rotor = configuration_I()[1]
-    c22 = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0).C[1, 1]
+    rotor = configuration_I()[I_ROTOR]
+    c22 = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0).C[I_ROTOR, I_ROTOR]
     ae = _ae()
     root = lambda x: complex(ae.eigen_root(ae.single_row_gamma(c22.real + 1j * x, 1.0, rotor.radius_of_gyration,
                                                                rotor.mass_ratio, rotor.damping))).real
@@ -694,7 +698,7 @@ def _ex_09_4():
 # Notebook 11 (why the published figures differ): checkers that compute the scan
 # themselves and say what differs, never the expected values.
 from . import reconstruction as _rc  # noqa: E402  (after the light helpers above)
-from .configurations import configuration_I  # noqa: E402
+from .configurations import I_ROTOR, configuration_I  # noqa: E402
 from .kinematics import wave_kinematics  # noqa: E402
 from .variants import resolve_variant  # noqa: E402
 
@@ -778,8 +782,8 @@ def check_trailing_edge_phases(tangential_deg, axial_deg, beta_deg=90.0):
         return ("Not answered yet. The trailing edge sits c cos(xi) downstream and c sin(xi) along y of the "
                 "leading edge; m = beta/s and k+ come from the wave kinematics.")
     system = configuration_I()
-    rotor = system[1]
-    kin = wave_kinematics(system, 1, 1.0, ibpa_deg_j=beta_deg)
+    rotor = system[I_ROTOR]
+    kin = wave_kinematics(system, I_ROTOR, 1.0, ibpa_deg_j=beta_deg)
     m = float(np.ravel(kin.m)[0])
     k = float(np.real(np.ravel(kin.k_down)[0]))
     want_t = np.degrees(m * rotor.chord * np.sin(rotor.stagger))

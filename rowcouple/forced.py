@@ -74,6 +74,7 @@ import scipy.optimize
 from ._threads import one_blas_thread
 from . import _checks
 from . import aeroelastic as ae
+from .configurations import II_ROTOR_1, II_STATOR, configuration_II
 from .coupling import CoupledSystem, couple
 from .kinematics import row_index
 from .rows import RowSystem
@@ -88,9 +89,6 @@ __all__ = [
     "peak_ratio",
     "peak_ratio_vs_gap",
 ]
-
-#: Row indices in configuration II: rotor 1, stator, rotor 3.
-ROTOR, STATOR = 0, 1
 
 
 @dataclass(frozen=True)
@@ -130,8 +128,8 @@ class WakeExcitation:
 
 
 @one_blas_thread
-def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = ROTOR,
-                    stator: int = STATOR, **couple_options) -> WakeExcitation:
+def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = II_ROTOR_1,
+                    stator: int = II_STATOR, **couple_options) -> WakeExcitation:
     r"""Wake harmonic ``harmonic`` of row ``source`` forcing row ``stator``.
 
     Parameters
@@ -141,7 +139,10 @@ def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = ROTOR
     harmonic : int, optional
         Wake harmonic n (1 = blade-passing), [-].
     source, stator : int, optional
-        Indices of the wake-shedding row and of the row whose response is wanted.
+        Indices of the wake-shedding row and of the row whose response is wanted;
+        default configuration II's rotor 1 and stator
+        (:data:`~rowcouple.configurations.II_ROTOR_1`,
+        :data:`~rowcouple.configurations.II_STATOR`).
     **couple_options
         Passed to :func:`rowcouple.coupling.couple`.
 
@@ -241,7 +242,7 @@ def _dc_problem(system, exc, upwash, stator):
 
 @one_blas_thread
 def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitation=None,
-                    stator: int = STATOR, **couple_options) -> ForcedResponse:
+                    stator: int = II_STATOR, **couple_options) -> ForcedResponse:
     r"""Isolated, AC and DC response of the stator over :math:`\omega_2/\omega_{u2}`.
 
     Parameters
@@ -255,7 +256,8 @@ def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitatio
     excitation : WakeExcitation, optional
         Precomputed :func:`wake_excitation` of ``system``.
     stator : int, optional
-        Index of the forced row.
+        Index of the forced row; default configuration II's stator
+        (:data:`~rowcouple.configurations.II_STATOR`).
 
     Returns
     -------
@@ -352,7 +354,7 @@ def _dc_peak_search(system, exc, stator, guess, upwash=1.0):
 
 
 @one_blas_thread
-def peak_ratio(system: RowSystem, *, stator: int = STATOR, excitation=None, dc: bool = True,
+def peak_ratio(system: RowSystem, *, stator: int = II_STATOR, excitation=None, dc: bool = True,
                **couple_options):
     r"""Peak stator response over the natural-frequency sweep, coupled over isolated.
 
@@ -410,8 +412,6 @@ def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, normalisation="own", **couple_op
     dict of ndarray
         ``{"gap": gaps, "AC": ratios, "DC": ratios}``.
     """
-    from .configurations import configuration_II
-
     if normalisation not in NORMALISATIONS:
         raise ValueError(f"normalisation must be one of {NORMALISATIONS}, got {normalisation!r}")
     gaps = np.atleast_1d(_checks.finite_array("gaps", gaps))

@@ -41,7 +41,7 @@ import numpy as np
 from . import plotting, schematic, wavefield
 from .coupling import couple
 from .stability import dc_roots
-from .widgets import MIDDLE, ROOT_LOCUS_REDUCED_FREQUENCY, _choice, root_locus_data
+from .widgets import ROOT_LOCUS_REDUCED_FREQUENCY, _choice, root_locus_data
 
 __all__ = ["LinkedData", "linked_data", "plot_linked", "linked_explorer", "LINKED_COUPLINGS", "FRAMES"]
 
@@ -121,7 +121,7 @@ def linked_data(configuration="I", gap=None, coupling="AC", beta=90.0, row=None,
     if not np.any(betas == beta):
         valid = ", ".join(f"{b:g}" for b in np.unique(betas))
         raise ValueError(f"beta must be one of the solved IBPAs of this locus ({valid}) [deg], got {beta:g}")
-    system, j = locus.system, MIDDLE
+    system, j = locus.system, locus.row
     cs = couple(system, j, ROOT_LOCUS_REDUCED_FREQUENCY, ibpa_deg=beta)
     n = len(system)
     if coupling == "AC":

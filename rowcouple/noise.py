@@ -155,15 +155,13 @@ import scipy.optimize
 from . import _checks
 from . import domain
 from .errors import ResonanceError
-from .configurations import kaji_okazaki_pair
+from .configurations import PAIR_ROTOR, PAIR_STATOR, kaji_okazaki_pair
 from .coupling import couple, isolated_row_coefficients
 from .kinematics import wave_kinematics
 from .modes import acoustic_discriminant, axial_wavenumbers, resonant_ibpa_rad
 
 __all__ = [
     "downstream_modes",
-    "ROTOR",
-    "STATOR",
     "REDUCED_FREQUENCY",
     "SEMICHORD_REDUCED_FREQUENCY",
     "COUPLING_WAVENUMBER",
@@ -182,8 +180,6 @@ __all__ = [
     "fig2_machs",
 ]
 
-#: Row indices in :func:`rowcouple.configurations.kaji_okazaki_pair`.
-ROTOR, STATOR = 0, 1
 #: Chord-based reduced frequency of both rows for the first wake harmonic, [-].
 REDUCED_FREQUENCY = 2.0 * math.pi
 #: The same, semichord based: the paper's "reduced frequency pi", [-].
@@ -207,7 +203,7 @@ def _user_mach(mach, name="mach"):
 
 def _stator_frame(mach):
     """(omega/a, M_x, M_y) of the first wake harmonic in the stator's frame."""
-    stator = kaji_okazaki_pair(mach, 0.0)[STATOR]
+    stator = kaji_okazaki_pair(mach, 0.0)[PAIR_STATOR]
     return wake_harmonic(mach).stator_frequency, stator.mach_axial, stator.mach_tangential_relative
 
 
@@ -275,21 +271,21 @@ def wake_harmonic(mach: float) -> WakeHarmonic:
     """
     mach = _mach(mach)
     pair = kaji_okazaki_pair(mach, 0.0)
-    m_g = 2.0 * math.pi / pair[ROTOR].spacing
-    kin = wave_kinematics(pair, ROTOR, 0.0, m=m_g)
-    r = int(kin.mode_index[STATOR])
+    m_g = 2.0 * math.pi / pair[PAIR_ROTOR].spacing
+    kin = wave_kinematics(pair, PAIR_ROTOR, 0.0, m=m_g)
+    r = int(kin.mode_index[PAIR_STATOR])
     return WakeHarmonic(
         mach=mach,
         wavenumber=m_g,
-        rotor_frequency=float(kin.omega[ROTOR]),
-        stator_frequency=float(kin.omega[STATOR]),
-        reduced_frequency=float(kin.reduced_frequency[STATOR]),
-        semichord_reduced_frequency=0.5 * float(kin.reduced_frequency[STATOR]),
-        stator_ibpa_deg=float(kin.ibpa_deg[STATOR]),
-        stator_ibpa_reduced_deg=float(kin.ibpa_reduced_deg[STATOR]),
+        rotor_frequency=float(kin.omega[PAIR_ROTOR]),
+        stator_frequency=float(kin.omega[PAIR_STATOR]),
+        reduced_frequency=float(kin.reduced_frequency[PAIR_STATOR]),
+        semichord_reduced_frequency=0.5 * float(kin.reduced_frequency[PAIR_STATOR]),
+        stator_ibpa_deg=float(kin.ibpa_deg[PAIR_STATOR]),
+        stator_ibpa_reduced_deg=float(kin.ibpa_reduced_deg[PAIR_STATOR]),
         stator_mode_index=r,
-        cut_on=bool(kin.cut_on[STATOR]),
-        coupling_wavenumber=m_g - 2.0 * math.pi * r / pair[STATOR].spacing,
+        cut_on=bool(kin.cut_on[PAIR_STATOR]),
+        coupling_wavenumber=m_g - 2.0 * math.pi * r / pair[PAIR_STATOR].spacing,
     )
 
 
@@ -311,7 +307,7 @@ def mode_cut_on_mach(r: int):
     (0.755929, None)
     """
     r = int(r)
-    m = 2.0 * math.pi * r / kaji_okazaki_pair(0.5, 0.0)[STATOR].spacing
+    m = 2.0 * math.pi * r / kaji_okazaki_pair(0.5, 0.0)[PAIR_STATOR].spacing
     lo, hi = 1e-6, 1.0 - 1e-9
     f_lo, f_hi = _discriminant(lo, m), _discriminant(hi, m)
     if f_lo * f_hi > 0.0 or f_lo > 0.0:
@@ -430,7 +426,7 @@ def gap_period(mach: float) -> dict:
 
 
 def _isolated(mach):
-    stator = kaji_okazaki_pair(mach, 0.0)[STATOR]
+    stator = kaji_okazaki_pair(mach, 0.0)[PAIR_STATOR]
     loc = isolated_row_coefficients(stator.spacing / stator.chord, stator.stagger_deg, mach,
                                     REDUCED_FREQUENCY, COUPLING_WAVENUMBER * stator.spacing,
                                     stator.elastic_axis)
@@ -440,10 +436,10 @@ def _isolated(mach):
 def _coupled(mach, gap, **couple_options):
     pair = kaji_okazaki_pair(mach, gap)
     n = len(pair)
-    cs = couple(pair, STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
+    cs = couple(pair, PAIR_STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
     k_down = complex(np.ravel(cs.kinematics.k_down)[0])
-    stator = pair[STATOR]
-    return complex(cs.leaving_downstream[0, n + STATOR] * np.exp(1j * k_down * stator.le_x) / stator.mach**2)
+    stator = pair[PAIR_STATOR]
+    return complex(cs.leaving_downstream[0, n + PAIR_STATOR] * np.exp(1j * k_down * stator.le_x) / stator.mach**2)
 
 
 def downstream_amplitude(mach: float, gap: float, coupled: bool = True, **couple_options) -> complex:
@@ -509,18 +505,18 @@ def downstream_modes(mach: float, gap: float, **couple_options) -> list[dict]:
     _refuse_resonance(mach)
     pair = kaji_okazaki_pair(mach, gap)
     n = len(pair)
-    cs = couple(pair, STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
-    stator = pair[STATOR]
+    cs = couple(pair, PAIR_STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
+    stator = pair[PAIR_STATOR]
     kin = cs.wave_kinematics
     kd = np.asarray(kin.k_down, complex).reshape(-1)
-    on = np.asarray(kin.cut_on).reshape(n, -1)[STATOR]
+    on = np.asarray(kin.cut_on).reshape(n, -1)[PAIR_STATOR]
     ux, uy = stator.mach_axial, stator.mach_tangential_absolute
     out = []
     for i, (m, om) in enumerate(zip(np.atleast_1d(np.asarray(kin.m, float).reshape(-1)),
                                     np.atleast_1d(np.asarray(kin.omega_abs, float).reshape(-1)))):
         if not on[i]:
             continue
-        p = complex(cs.leaving_downstream_modes[0, i, n + STATOR] * np.exp(1j * kd[i] * stator.le_x))
+        p = complex(cs.leaving_downstream_modes[0, i, n + PAIR_STATOR] * np.exp(1j * kd[i] * stator.le_x))
         big_om = om + ux * kd[i].real + uy * m
         out.append({"m": float(m), "omega": float(om), "amplitude": p / stator.mach**2,
                     "flux": float(0.5 * abs(p) ** 2 * (ux - kd[i].real / big_om))})

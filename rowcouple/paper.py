@@ -64,7 +64,7 @@ import numpy as np
 
 from . import forced as _forced
 from . import plotting, schematic, wavefield
-from .configurations import configuration_I, configuration_II
+from .configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 from .kinematics import cut_on_window_deg
 from .stability import coupled_sweeps, dc_roots, dc_roots_many, nc_roots, ac_roots, stability_sweep
 
@@ -78,8 +78,6 @@ __all__ = [
 
 #: Real reduced frequency of the row studied in Figs. 3-8, [-].
 LAMBDA = 1.0
-#: Middle row (rotor in configuration I, stator in configuration II).
-MIDDLE = 1
 FIG3_BETAS = np.arange(-180.0, 180.1, 15.0)
 FIG6_BETAS = np.arange(-180.0, 179.9, 5.0)
 FIG6_DELTAS = np.round(np.arange(101) * 0.01, 2)
@@ -182,12 +180,12 @@ def _window_deg(row, lam=LAMBDA):
 # ------------------------------------------------------------------ sweeps (cached)
 @lru_cache(maxsize=None)
 def _sweep_I(variant=DEFAULT_VARIANT):
-    return stability_sweep(configuration_I(), MIDDLE, LAMBDA, FIG3_BETAS, **_couple_options(variant))
+    return stability_sweep(configuration_I(), I_ROTOR, LAMBDA, FIG3_BETAS, **_couple_options(variant))
 
 
 @lru_cache(maxsize=None)
 def _sweep_II(variant=DEFAULT_VARIANT):
-    return stability_sweep(configuration_II(), MIDDLE, LAMBDA, FIG7_BETAS, **_couple_options(variant))
+    return stability_sweep(configuration_II(), II_STATOR, LAMBDA, FIG7_BETAS, **_couple_options(variant))
 
 
 def _root_rows(betas, roots, solution):
@@ -241,10 +239,10 @@ def fig4_modes(variant=DEFAULT_VARIANT):
     sw = _sweep_I(_variant(variant))["DC"]
     cut = sw.cut_on & sw.solved
     ev = np.abs(sw.eigenvector[cut])
-    rotor_roots = sw.dominant_row[cut] == MIDDLE
-    others = np.arange(sw.n_rows) != MIDDLE
+    rotor_roots = sw.dominant_row[cut] == I_ROTOR
+    others = np.arange(sw.n_rows) != I_ROTOR
     return {"stator_in_rotor": float(np.max(np.where(rotor_roots[..., None] & others, ev, 0.0))),
-            "rotor_in_stator": float(np.max(np.where(~rotor_roots, ev[..., MIDDLE], 0.0)))}
+            "rotor_in_stator": float(np.max(np.where(~rotor_roots, ev[..., I_ROTOR], 0.0)))}
 
 
 def fig5(variant=DEFAULT_VARIANT):
@@ -254,7 +252,7 @@ def fig5(variant=DEFAULT_VARIANT):
     cut = np.nonzero(dc.cut_on)[0]
     rows = _root_rows(FIG3_BETAS[cut], sw["AC"].root[cut], "AC")
     for k in cut:
-        for i in np.nonzero(dc.dominant_row[k] == MIDDLE)[0]:
+        for i in np.nonzero(dc.dominant_row[k] == I_ROTOR)[0]:
             r = dc.root[k, i]
             rows.append((float(dc.beta_deg[k]), "DC", float(r.real), float(r.imag)))
     return _table(COLUMNS["fig5"], rows)
@@ -278,14 +276,14 @@ def fig6(deltas=None, betas=None, variant=DEFAULT_VARIANT):
     rows = []
     systems = [configuration_I(float(d)) for d in deltas]
     # every gap at once: the rows' kinematics and isolated coefficients do not depend on it
-    sweeps = coupled_sweeps(systems, MIDDLE, LAMBDA, betas, **opts)
-    dcs = dc_roots_many(systems, MIDDLE, LAMBDA, betas, couplings=sweeps)
+    sweeps = coupled_sweeps(systems, I_ROTOR, LAMBDA, betas, **opts)
+    dcs = dc_roots_many(systems, I_ROTOR, LAMBDA, betas, couplings=sweeps)
     for d, system, cs, dc in zip(deltas, systems, sweeps, dcs):
-        for name, res in (("NC", nc_roots(system, MIDDLE, LAMBDA, betas, couplings=cs)),
-                          ("AC", ac_roots(system, MIDDLE, LAMBDA, betas, couplings=cs))):
+        for name, res in (("NC", nc_roots(system, I_ROTOR, LAMBDA, betas, couplings=cs)),
+                          ("AC", ac_roots(system, I_ROTOR, LAMBDA, betas, couplings=cs))):
             root, beta = res.least_stable()
             rows.append((float(d), name, root.real, root.imag, beta))
-        for name, which in (("DC", MIDDLE), ("DC_all", None)):
+        for name, which in (("DC", I_ROTOR), ("DC_all", None)):
             root, _ = dc.least_stable(which)
             k = int(np.nanargmax(np.where(np.isfinite(root.real), root.real, -np.inf)))
             rows.append((float(d), name, float(root[k].real), float(root[k].imag), float(betas[k])))
@@ -587,7 +585,7 @@ def _(d, t):
 
 @_measures("fig3_rotor_window")
 def _(d, t):
-    w1, w2 = _window_deg(configuration_I()[MIDDLE])
+    w1, w2 = _window_deg(configuration_I()[I_ROTOR])
     return f"{w1:.1f} < beta < {w2:.1f} deg", (w1, w2)
 
 
@@ -595,7 +593,7 @@ def _fig3(d):
     f3 = d["fig3"]
     nc, ac = _sel(f3, solution="NC"), _sel(f3, solution="AC")
     b3 = f3["beta_deg"][nc]
-    w1, w2 = _window_deg(configuration_I()[MIDDLE])
+    w1, w2 = _window_deg(configuration_I()[I_ROTOR])
     return (b3, f3["re"][nc], f3["re"][ac], f3["re"][nc] + 1j * f3["im"][nc],
             f3["re"][ac] + 1j * f3["im"][ac], (b3 > w1) & (b3 < w2))
 
@@ -634,7 +632,7 @@ def _(d, t):
 @_measures("fig45_rotor_group")
 def _(d, t):
     f4, f5 = d["fig4"], d["fig5"]
-    rot = f4["row"] == MIDDLE
+    rot = f4["row"] == I_ROTOR
     ac5, dc5 = _sel(f5, solution="AC"), _sel(f5, solution="DC")
     dev = []
     for b in np.unique(f5["beta_deg"][dc5]):
@@ -649,7 +647,7 @@ def _(d, t):
 @_measures("fig4_stator_group")
 def _(d, t):
     f4 = d["fig4"]
-    st = f4["row"] != MIDDLE
+    st = f4["row"] != I_ROTOR
     return (f"{int(st.sum())} stator-dominated roots, Re {f4['re'][st].min():.4f}..{f4['re'][st].max():.4f}, "
             f"Im {f4['im'][st].min():.2f}..{f4['im'][st].max():.2f}"), f4["re"][st]
 
@@ -709,7 +707,7 @@ def _(d, t):
 
 @_measures("fig7_stator_window")
 def _(d, t):
-    v1, v2 = _window_deg(configuration_II()[MIDDLE])
+    v1, v2 = _window_deg(configuration_II()[II_STATOR])
     return f"{v1:.1f} < beta < {v2:.1f} deg", (v1, v2)
 
 

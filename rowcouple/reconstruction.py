@@ -53,7 +53,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import aeroelastic as ae
-from .configurations import configuration_I, configuration_II
+from .configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 from .kinematics import wave_kinematics
 from .stability import coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many
 from .variants import SLOT_LABELS, SLOTS, all_assignments, resolve_variant
@@ -63,8 +63,6 @@ __all__ = ["ScanGrid", "COARSE", "FINE", "PAPER_CLAIMS", "FIG3_NEAR", "fig3_root
 
 #: Real reduced frequency of the row studied, [-].
 LAMBDA = 1.0
-#: Middle row (rotor in configuration I, stator in configuration II).
-MIDDLE = 1
 #: The two non-bookkeeping slips scanned for the AC claims.
 DELTA_TRANSFORMS = ("conjugate", "negate")
 
@@ -126,22 +124,24 @@ def _transform(dc, how):
     raise ValueError(f"delta_transform must be None or one of {DELTA_TRANSFORMS}, got {how!r}")
 
 
-def _nc_ac(system, betas, variant, delta_transform=None, sweep=None):
-    r"""NC and AC roots of the middle row (arrays over ``betas``) and the cut-on mask.
+def _nc_ac(system, j, betas, variant, delta_transform=None, sweep=None):
+    r"""NC and AC roots of row ``j`` (arrays over ``betas``) and the cut-on mask.
 
-    ``sweep``: the system's :func:`~rowcouple.stability.coupled_sweep` over ``betas``
+    ``j``: the row studied, :data:`~rowcouple.configurations.I_ROTOR` or
+    :data:`~rowcouple.configurations.II_STATOR`. ``sweep``: the system's
+    :func:`~rowcouple.stability.coupled_sweep` over ``betas``
     if already solved. Below resonance nothing returns to the row and ``C_jj`` is
     its isolated coefficient exactly, so a transform of :math:`\Delta C` acts only
     where the wave is cut on.
     """
     betas = np.asarray(betas, float)
     if sweep is None:
-        sweep = coupled_sweep(system, MIDDLE, LAMBDA, betas, variant=variant)
-    c_iso = np.array(sweep.C_isolated[:, MIDDLE])
-    c_jj = np.array(sweep.C[:, MIDDLE, MIDDLE])
-    cut = np.array(sweep.excitation_cut_on[:, MIDDLE], bool)
+        sweep = coupled_sweep(system, j, LAMBDA, betas, variant=variant)
+    c_iso = np.array(sweep.C_isolated[:, j])
+    c_jj = np.array(sweep.C[:, j, j])
+    cut = np.array(sweep.excitation_cut_on[:, j], bool)
     c_ac = np.where(cut, c_iso + _transform(c_jj - c_iso, delta_transform), c_iso)
-    row = system[MIDDLE]
+    row = system[j]
     args = (LAMBDA, row.radius_of_gyration, row.mass_ratio, row.damping)
     nc = ae.isolated_roots(c_iso, *args).root
     ac = ae.aerodynamic_coupling_roots(c_ac, *args).root
@@ -158,14 +158,14 @@ def _root_table(betas, nc, ac):
 def fig3_roots(variant="faithful", betas=COARSE.fig3_betas, delta_transform=None):
     """Configuration I rotor, NC and AC roots (columns beta_deg, solution, re, im, as Fig. 3)."""
     betas = np.asarray(betas, float)
-    nc, ac, _ = _nc_ac(configuration_I(), betas, variant, delta_transform)
+    nc, ac, _ = _nc_ac(configuration_I(), I_ROTOR, betas, variant, delta_transform)
     return _root_table(betas, nc, ac)
 
 
 def fig7_roots(variant="faithful", betas=COARSE.fig7_betas, delta_transform=None):
     """Configuration II stator, NC and AC roots (columns as Fig. 7)."""
     betas = np.asarray(betas, float)
-    nc, ac, _ = _nc_ac(configuration_II(), betas, variant, delta_transform)
+    nc, ac, _ = _nc_ac(configuration_II(), II_STATOR, betas, variant, delta_transform)
     return _root_table(betas, nc, ac)
 
 
@@ -179,15 +179,15 @@ def fig6_least_stable(variant="faithful", deltas=COARSE.fig6_deltas, betas=COARS
     betas = np.asarray(betas, float)
     rows = []
     systems = [configuration_I(float(d)) for d in deltas]
-    sweeps = coupled_sweeps(systems, MIDDLE, LAMBDA, betas, variant=variant)
-    dcs = dc_roots_many(systems, MIDDLE, LAMBDA, betas, couplings=sweeps) if dc else [None] * len(systems)
+    sweeps = coupled_sweeps(systems, I_ROTOR, LAMBDA, betas, variant=variant)
+    dcs = dc_roots_many(systems, I_ROTOR, LAMBDA, betas, couplings=sweeps) if dc else [None] * len(systems)
     for d, system, sweep, res in zip(deltas, systems, sweeps, dcs):
-        nc, ac, _ = _nc_ac(system, betas, variant, delta_transform, sweep)
+        nc, ac, _ = _nc_ac(system, I_ROTOR, betas, variant, delta_transform, sweep)
         for name, r in (("NC", nc), ("AC", ac)):
             k = int(np.argmax(r.real))
             rows.append((float(d), name, complex(r[k]), float(betas[k])))
         if dc:
-            for name, which in (("DC", MIDDLE), ("DC_all", None)):
+            for name, which in (("DC", I_ROTOR), ("DC_all", None)):
                 root, _ = res.least_stable(which)
                 k = int(np.nanargmax(np.where(np.isfinite(root.real), root.real, -np.inf)))
                 rows.append((float(d), name, complex(root[k]), float(betas[k])))
@@ -201,9 +201,9 @@ def fig8_unstable(variant="faithful", betas=COARSE.fig7_betas):
     """Configuration II DC: (cut-on betas, least stable Re of the three roots at each)."""
     system = configuration_II()
     betas = np.asarray(betas, float)
-    kin = wave_kinematics(system, MIDDLE, LAMBDA, ibpa_deg_j=betas)
-    cut = np.asarray(kin.cut_on[MIDDLE], bool).reshape(-1)
-    res = dc_roots(system, MIDDLE, LAMBDA, betas[cut], variant=variant)
+    kin = wave_kinematics(system, II_STATOR, LAMBDA, ibpa_deg_j=betas)
+    cut = np.asarray(kin.cut_on[II_STATOR], bool).reshape(-1)
+    res = dc_roots(system, II_STATOR, LAMBDA, betas[cut], variant=variant)
     root, _ = res.least_stable()
     return betas[cut], root.real
 
@@ -264,7 +264,7 @@ def evaluate_claims(variant="faithful", grid=COARSE, *, delta_transform=None, dc
 
     # Fig. 3
     b3 = np.asarray(grid.fig3_betas, float)
-    nc3, ac3, _ = _nc_ac(configuration_I(), b3, use, delta_transform)
+    nc3, ac3, _ = _nc_ac(configuration_I(), I_ROTOR, b3, use, delta_transform)
     unstable = b3[ac3.real > 0]
     target = set(PAPER_CLAIMS["fig3_unstable_15"])
     in_t = np.isin(b3, sorted(target))
@@ -281,7 +281,7 @@ def evaluate_claims(variant="faithful", grid=COARSE, *, delta_transform=None, dc
     out["pass_fig3_near"] = bool(shortfall < separation and shortfall <= FIG3_NEAR
                                  and np.all(nc3.real < 0))
     b5 = np.asarray(grid.fig3_fine_betas, float)
-    _, ac5, _ = _nc_ac(configuration_I(), b5, use, delta_transform)
+    _, ac5, _ = _nc_ac(configuration_I(), I_ROTOR, b5, use, delta_transform)
     u5 = b5[ac5.real > 0]
     out["fig3_band_5"] = (" ; ".join(f"{b5[a]:g}..{b5[e]:g}" for a, e in _runs(ac5.real > 0))
                           if u5.size else "none")
@@ -310,7 +310,7 @@ def evaluate_claims(variant="faithful", grid=COARSE, *, delta_transform=None, dc
 
     # Fig. 7
     b7 = np.asarray(grid.fig7_betas, float)
-    nc7, ac7, cut7 = _nc_ac(configuration_II(), b7, use, delta_transform)
+    nc7, ac7, cut7 = _nc_ac(configuration_II(), II_STATOR, b7, use, delta_transform)
     less = b7[cut7 & (ac7.real > nc7.real + 1e-12)]
     out["fig7_less_stable"] = _fmt(less)
     out["pass_fig7"] = bool(np.all(nc7.real < 0) and np.all(ac7.real < 0) and np.any(np.abs(less) <= 15.0))

@@ -319,6 +319,32 @@ class RowSystem:
         tg = [r.mach_tangential_absolute for r in self.rows]
         return float(max(np.ptp(ax), np.ptp(tg)))
 
+    def index(self, name: str) -> int:
+        """Index of the row called ``name`` (:attr:`BladeRow.name`).
+
+        Raises
+        ------
+        ValueError
+            If no row, or more than one, has that name; the message lists the names.
+
+        Examples
+        --------
+        >>> s = BladeRow(1.0, 1.5, 0.0, 0.4, 0.0, le_x=0.0, name="stator 1")
+        >>> system = RowSystem.of(s, dataclasses.replace(s, le_x=2.0, name="stator 2"))
+        >>> system.index("stator 2")
+        1
+        >>> system.index("rotor")
+        Traceback (most recent call last):
+        ...
+        ValueError: name must be the name of one row of this system: 'stator 1' (row 0), 'stator 2' (row 1); got 'rotor'
+        """
+        hits = [k for k, row in enumerate(self.rows) if row.name == name]
+        if len(hits) == 1:
+            return hits[0]
+        names = ", ".join(f"{row.name!r} (row {k})" for k, row in enumerate(self.rows))
+        why = f"{len(hits)} rows are called {name!r}" if hits else f"got {name!r}"
+        raise ValueError(f"name must be the name of one row of this system: {names}; {why}")
+
     def replace_row(self, index: int, **changes) -> "RowSystem":
         """Return a new, re-validated system with ``rows[index]`` changed.
 

@@ -90,7 +90,7 @@ import numpy as np
 
 from . import forced as _forced
 from . import plotting
-from .configurations import configuration_I, configuration_II
+from .configurations import I_ROTOR, II_ROTOR_1, II_ROTOR_3, II_STATOR, configuration_I, configuration_II
 from .errors import ResonanceError
 from .kinematics import cut_on_window_deg
 from .rows import RowSystem
@@ -122,8 +122,8 @@ COUPLINGS = ("NC", "AC", "DC")
 FORCED_COUPLINGS = ("AC", "DC", "AC+DC")
 #: Real reduced frequency of the studied row, as in Figs. 3-8, [-].
 ROOT_LOCUS_REDUCED_FREQUENCY = 1.0
-#: Index of the studied (middle) row: the rotor (I) or the stator (II).
-MIDDLE = 1
+#: Index of the studied (middle) row per configuration: the rotor (I), the stator (II).
+STUDIED_ROW = {"I": I_ROTOR, "II": II_STATOR}
 #: The paper's values of the sliders, per configuration (Tables 1 and 2).
 PAPER_VALUES = {
     "I": {"gap": 0.1, "rotor_solidity": 1.4, "mach": 0.8},
@@ -192,7 +192,7 @@ def explorer_system(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8) ->
     configuration = _choice("configuration", configuration, CONFIGURATIONS)
     gap, sigma, mach = _slider(gap), _slider(rotor_solidity), _slider(mach)
     base = configuration_I() if configuration == "I" else configuration_II()
-    rotors = (1,) if configuration == "I" else (0, 2)
+    rotors = (I_ROTOR,) if configuration == "I" else (II_ROTOR_1, II_ROTOR_3)
     xi = base[rotors[0]].stagger
     rows = []
     for k, row in enumerate(base):
@@ -202,7 +202,8 @@ def explorer_system(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8) ->
         else:
             rows.append(dataclasses.replace(row, mach=round(mach * math.cos(xi), 12)))
     # the middle row moves; the outer rows stay where the paper puts them
-    rows[1] = dataclasses.replace(rows[1], le_x=rows[0].te_x + gap)
+    j = STUDIED_ROW[configuration]
+    rows[j] = dataclasses.replace(rows[j], le_x=rows[j - 1].te_x + gap)
     return RowSystem(tuple(rows))
 
 
@@ -228,7 +229,7 @@ class LocusData:
     configuration, coupling : str
     system : RowSystem
     row : int
-        Index j of the studied row (1).
+        Index j of the studied row (:data:`STUDIED_ROW`).
     reduced_frequency : float
         :math:`\mathrm{Re}(\bar\omega_j)`, [-].
     window_deg : tuple of float
@@ -331,7 +332,7 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
     coupling = _choice("coupling", coupling, COUPLINGS)
     system = explorer_system(configuration, gap, rotor_solidity, mach)
     betas = _beta_grid(beta_step)
-    j, lam = MIDDLE, ROOT_LOCUS_REDUCED_FREQUENCY
+    j, lam = STUDIED_ROW[configuration], ROOT_LOCUS_REDUCED_FREQUENCY
     window = cut_on_window_deg(system[j], lam)
 
     skipped = []

@@ -10,10 +10,10 @@ import pytest
 
 from rowcouple import aeroelastic as ae
 from rowcouple import forced
-from rowcouple.configurations import configuration_II
+from rowcouple.configurations import II_STATOR, configuration_II
 from rowcouple.kinematics import wave_kinematics
 
-STATOR = 1
+STATOR = II_STATOR
 
 
 @pytest.fixture(scope="module")

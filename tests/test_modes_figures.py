@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from rowcouple import paper
-from rowcouple.configurations import configuration_I
+from rowcouple.configurations import I_ROTOR, configuration_I
 from rowcouple.stability import ac_roots
 
 
@@ -24,7 +24,7 @@ def test_order_zero_is_the_one_mode_model_with_its_decaying_waves():
     decaying waves, computed directly."""
     table = paper.fig3(variant=paper.modes_variant(0))
     ac = table["solution"] == "AC"
-    direct = ac_roots(configuration_I(), paper.MIDDLE, paper.LAMBDA, paper.FIG3_BETAS,
+    direct = ac_roots(configuration_I(), I_ROTOR, paper.LAMBDA, paper.FIG3_BETAS,
                       include_decaying=True).root
     np.testing.assert_allclose(table["re"][ac], direct.real, rtol=0, atol=1e-12)
     np.testing.assert_allclose(table["im"][ac], direct.imag, rtol=0, atol=1e-12)

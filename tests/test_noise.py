@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from rowcouple import coupling, isolated, noise
-from rowcouple.configurations import kaji_okazaki_pair
+from rowcouple.configurations import PAIR_ROTOR, PAIR_STATOR, kaji_okazaki_pair
 from rowcouple.coupling import couple
 from rowcouple.kinematics import wave_kinematics
 from rowcouple.linsub import linsub_table
@@ -35,17 +35,17 @@ def test_reduced_frequency_is_2pi_chord_pi_semichord(mach):
     pair = kaji_okazaki_pair(mach, 0.5)
     rotor, stator = pair
     m_g = TWO_PI / rotor.spacing
-    kin = wave_kinematics(pair, noise.ROTOR, 0.0, m=m_g)  # wakes: steady in the rotor frame
-    omega = float(kin.omega[noise.STATOR])
+    kin = wave_kinematics(pair, PAIR_ROTOR, 0.0, m=m_g)  # wakes: steady in the rotor frame
+    omega = float(kin.omega[PAIR_STATOR])
     assert omega == pytest.approx(m_g * abs(rotor.blade_mach - stator.blade_mach), rel=1e-12)
     assert omega == pytest.approx(TWO_PI * mach, rel=1e-12)
-    lam = float(kin.reduced_frequency[noise.STATOR])
+    lam = float(kin.reduced_frequency[PAIR_STATOR])
     assert lam == pytest.approx(TWO_PI, rel=1e-12)                          # omega c / V
     assert omega * (stator.chord / 2) / stator.mach == pytest.approx(math.pi, rel=1e-12)  # the paper's pi
-    assert float(kin.ibpa_deg[noise.STATOR]) == pytest.approx(360.0)
-    assert float(kin.ibpa_reduced_deg[noise.STATOR]) == pytest.approx(0.0, abs=1e-9)
-    assert int(kin.mode_index[noise.STATOR]) == 1
-    assert not bool(kin.cut_on[noise.STATOR])  # the gust's own acoustic mode is cut off
+    assert float(kin.ibpa_deg[PAIR_STATOR]) == pytest.approx(360.0)
+    assert float(kin.ibpa_reduced_deg[PAIR_STATOR]) == pytest.approx(0.0, abs=1e-9)
+    assert int(kin.mode_index[PAIR_STATOR]) == 1
+    assert not bool(kin.cut_on[PAIR_STATOR])  # the gust's own acoustic mode is cut off
 
     h = noise.wake_harmonic(mach)
     assert (h.stator_frequency, h.reduced_frequency) == pytest.approx((omega, lam))
@@ -57,7 +57,7 @@ def test_reduced_frequency_is_2pi_chord_pi_semichord(mach):
 
 def test_the_interaction_mode_is_a_plane_wave_seen_alike_by_both_rows():
     pair = kaji_okazaki_pair(0.5, 0.5)
-    kin = wave_kinematics(pair, noise.STATOR, noise.REDUCED_FREQUENCY, m=noise.COUPLING_WAVENUMBER)
+    kin = wave_kinematics(pair, PAIR_STATOR, noise.REDUCED_FREQUENCY, m=noise.COUPLING_WAVENUMBER)
     np.testing.assert_allclose(kin.ibpa_reduced_deg, 0.0)
     np.testing.assert_array_equal(kin.mode_index, 0)
     np.testing.assert_allclose(kin.reduced_frequency, TWO_PI, rtol=1e-12)
@@ -117,7 +117,7 @@ def test_isolated_amplitude_is_the_stators_linsub_down_wave_due_to_wake(mach):
     for gap in (0.0, 1.3):
         assert noise.downstream_amplitude(mach, gap, coupled=False) == pytest.approx(expected, rel=1e-12)
     # the coupled machinery with the stator alone returns it after the global round trip
-    stator = kaji_okazaki_pair(mach, 0.7)[noise.STATOR]
+    stator = kaji_okazaki_pair(mach, 0.7)[PAIR_STATOR]
     cs = couple(RowSystem.of(stator), 0, TWO_PI, m=0.0)
     k_down = complex(np.ravel(cs.kinematics.k_down)[0])
     local = cs.leaving_downstream[0, 1] * np.exp(1j * k_down * stator.le_x) / stator.mach**2

@@ -222,3 +222,65 @@ def test_the_earlier_field_names_still_read_and_replace():
     assert row.frequency_ratio == row.natural_frequency_ratio == 1.0
     detuned = system.replace_row(0, frequency_ratio=1.5, radius_gyration=0.5)
     assert detuned[0].natural_frequency_ratio == 1.5 and detuned[0].radius_of_gyration == 0.5
+
+
+# --- row indices of the configurations ---------------------------------------------
+
+def test_row_index_constants_name_the_rows_they_claim():
+    """Each configuration's index constants point at the row of that name and kind."""
+    from rowcouple import configurations as cf
+
+    cases = [
+        (configuration_I(), {"stator 1": cf.I_STATOR_1, "rotor": cf.I_ROTOR, "stator 2": cf.I_STATOR_2}),
+        (configuration_II(), {"rotor 1": cf.II_ROTOR_1, "stator": cf.II_STATOR, "rotor 3": cf.II_ROTOR_3}),
+        (kaji_okazaki_pair(0.5, 0.5), {"rotor": cf.PAIR_ROTOR, "stator": cf.PAIR_STATOR}),
+    ]
+    for system, indices in cases:
+        assert sorted(indices.values()) == list(range(len(system)))
+        for name, k in indices.items():
+            assert system[k].name == name and system.index(name) == k
+            # a rotor moves (U != 0), a stator does not
+            assert (system[k].blade_mach != 0.0) == name.startswith("rotor")
+    # upstream first: the pair's rotor sheds the wakes onto the stator downstream of it
+    pair = kaji_okazaki_pair(0.5, 0.5)
+    assert pair[cf.PAIR_ROTOR].te_x <= pair[cf.PAIR_STATOR].le_x
+    # the row studied in Figs. 3-10 is the middle one of both configurations
+    assert cf.I_ROTOR == cf.II_STATOR == 1
+
+
+def test_no_other_module_defines_row_indices():
+    """Row indices are defined once, in rowcouple.configurations, named after their system:
+    no module keeps its own ROTOR/STATOR/MIDDLE integer (two once meant different systems)."""
+    import ast
+    import pathlib
+
+    import rowcouple
+    from rowcouple import forced, noise, paper, reconstruction, widgets
+
+    pattern = ("ROTOR", "STATOR", "MIDDLE")
+    found = []
+    for path in sorted(pathlib.Path(rowcouple.__file__).parent.glob("*.py")):
+        for node in ast.parse(path.read_text()).body:
+            if not isinstance(node, ast.Assign):
+                continue
+            values = node.value.elts if isinstance(node.value, ast.Tuple) else [node.value]
+            if not all(isinstance(v, ast.Constant) and type(v.value) is int for v in values):
+                continue
+            for target in node.targets:
+                names = target.elts if isinstance(target, ast.Tuple) else [target]
+                found += [(path.name, n.id) for n in names
+                          if isinstance(n, ast.Name) and any(p in n.id for p in pattern)]
+    assert found and {f for f, _ in found} == {"configurations.py"}, found
+    for module in (forced, noise, paper, reconstruction, widgets):
+        for old in ("ROTOR", "STATOR", "MIDDLE"):
+            assert not hasattr(module, old), f"{module.__name__}.{old}"
+
+
+def test_row_system_index_by_name():
+    system = configuration_I()
+    assert [system.index(r.name) for r in system] == [0, 1, 2]
+    with pytest.raises(ValueError, match=r"'stator 1' \(row 0\), 'rotor' \(row 1\), 'stator 2' \(row 2\); got 'stator'"):
+        system.index("stator")
+    twins = RowSystem.of(stator(le_x=0.0), stator(le_x=2.0))
+    with pytest.raises(ValueError, match="2 rows are called 'stator'"):
+        twins.index("stator")

@@ -9,10 +9,10 @@ import pytest
 
 from rowcouple import aeroelastic as ae
 from rowcouple import stability as st
-from rowcouple.configurations import configuration_I, configuration_II
+from rowcouple.configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 
 LAM = 1.0
-ROTOR = STATOR = 1
+ROTOR, STATOR = I_ROTOR, II_STATOR  # the rows studied: configuration I's rotor, II's stator
 
 
 @pytest.fixture(scope="module")

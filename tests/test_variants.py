@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from rowcouple import forced, stability
-from rowcouple.configurations import configuration_I, configuration_II
+from rowcouple.configurations import I_ROTOR, configuration_I, configuration_II
 from rowcouple import isolated
 from rowcouple.coupling import couple, isolated_row_coefficients
 from rowcouple.variants import SLOTS, VARIANTS, Variant, all_assignments, resolve_variant
@@ -237,7 +237,7 @@ def test_sub_resonant_shortcut_matches_couple():
     """Below resonance the scan takes the isolated coefficient; couple() gives exactly that for C_jj."""
     system = configuration_I(0.4)
     betas = np.array([-90.0, -30.0, 160.0])
-    nc, ac, cut = rc._nc_ac(system, betas, "paper")
+    nc, ac, cut = rc._nc_ac(system, I_ROTOR, betas, "paper")
     assert not cut.any()
     for b, r in zip(betas, ac):
         cs = couple(system, 1, 1.0, ibpa_deg=b, variant="paper")
