@@ -98,11 +98,20 @@ def run_demo(
     mach: float,
     reduced_frequency: float,
     ibpa_deg: float,
+    allow_large: bool = False,
 ) -> int:
     """Print the isolated-cascade table and the resonant inter-blade phase angles."""
+    from .domain import OVERRIDE_HINT
+    from .errors import DomainError
     from .linsub import linsub_table, resonant_ibpa_deg
 
-    table = linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg)
+    try:
+        table = linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
+                             allow_large=allow_large)
+    except DomainError as exc:
+        # the library's hint names the Python keyword; here it is the option
+        message = str(exc).replace(OVERRIDE_HINT, " (pass --allow-large to compute it anyway)")
+        raise DomainError(message, parameter=exc.parameter, value=exc.value, limit=exc.limit) from None
     resonant = resonant_ibpa_deg(space_chord, stagger_deg, mach, reduced_frequency)
 
     print(
@@ -205,6 +214,9 @@ def build_parser() -> argparse.ArgumentParser:
                       help="reduced frequency lambda, based on chord [-] (default: 1)")
     demo.add_argument("--ibpa", dest="ibpa_deg", type=float, default=c["ibpa_deg"],
                       help="inter-blade phase angle [deg] (default: 90)")
+    demo.add_argument("--allow-large", action="store_true",
+                      help="lift the work limits (reduced frequency <= 100, collocation points, "
+                           "modes); the computation may then take minutes and gigabytes")
 
     fig = sub.add_parser(
         "figures",
@@ -250,7 +262,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.command == "demo":
             return run_demo(args.space_chord, args.stagger_deg, args.mach,
-                            args.reduced_frequency, args.ibpa_deg)
+                            args.reduced_frequency, args.ibpa_deg, args.allow_large)
         variant = args.variant if args.modes is None else f"modes{args.modes}"
         return run_figures(args.out, args.jobs, variant)
     except ValueError as exc:

@@ -123,7 +123,7 @@ _EXC = ("pitch", "gust", "acoustic_down", "acoustic_up")
 
 @lru_cache(maxsize=4096)
 def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency, m_times_s,
-                              elastic_axis, n_points=None):
+                              elastic_axis, n_points=None, *, allow_large=False):
     """Isolated-row coefficients for the mode with phase ``m s`` [rad] between blades.
 
     Returns a (4, 4) complex array: rows (moment about the elastic axis per
@@ -137,10 +137,10 @@ def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency,
     A thin view of the flat-plate :class:`rowcouple.isolated.FlatPlateRowModel`
     for one mode in and out (:func:`rowcouple.isolated.respond_raw`). Cached:
     the result does not depend on the row's axial position, so gap sweeps
-    reuse it.
+    reuse it. ``allow_large`` lifts the work limits (:mod:`rowcouple.domain`).
     """
     res = _isolated.respond_raw(_isolated.FLAT_PLATE, space_chord, stagger_deg, mach, reduced_frequency,
-                                elastic_axis, (m_times_s,), (m_times_s,), n_points)
+                                elastic_axis, (m_times_s,), (m_times_s,), n_points, allow_large=allow_large)
     out = np.empty((4, 4), complex)
     out[0] = res.moment
     out[1], out[2], out[3] = res.up[0], res.down[0], res.wake
@@ -196,7 +196,7 @@ def _reference_phase(row, k, m, y0, point, log_scale=None):
 
 
 def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant=None,
-                    classes=None, model=None, log_scale_in=None, log_scale_out=None):
+                    classes=None, model=None, log_scale_in=None, log_scale_out=None, allow_large=False):
     r"""Row l's scattering matrix, sources and moments in global amplitudes, Eqs. (16)–(21).
 
     For one wave (the paper's model) the row's isolated coefficients, in its own
@@ -238,6 +238,8 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
     :math:`d_i A_i` and outgoing slot o as :math:`d'_o A_o`, :math:`\log d` given
     (see :func:`_solve`); the factors are combined in the exponent, so a
     decaying wave's :math:`e^{|\mathrm{Im}\,k|\,x}` never appears on its own.
+
+    ``allow_large`` goes to the isolated rows (:func:`rowcouple.isolated.respond`).
     """
     model = _isolated.FLAT_PLATE if model is None else model
     m = np.atleast_1d(np.asarray(m, float))
@@ -245,7 +247,7 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
     if W == 1:
         return _one_wave_scattering(row, float(np.ravel(lam)[0]), float(m[0]),
                                     *(complex(np.ravel(k)[0]) for k in (k_down, k_up, k_vort)), y0,
-                                    bool(np.ravel(acoustic)[0]), n_points, variant, model)
+                                    bool(np.ravel(acoustic)[0]), n_points, variant, model, allow_large)
     k_down, k_up, k_vort = (np.atleast_1d(np.asarray(k, complex)) for k in (k_down, k_up, k_vort))
     a = np.where(np.atleast_1d(acoustic), 1.0, 0.0) * np.ones(W)
     if classes is None:
@@ -287,7 +289,7 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
         ac = np.nonzero(a[idx])[0]
         ask = ac if ac.size else np.array([int(np.argmin(np.abs(m[idx])))])
         phases = tuple(float(x) for x in m[idx[ask]] * row.spacing)
-        res = _isolated.respond(model, row, float(lam[c]), phases, phases, n_points)
+        res = _isolated.respond(model, row, float(lam[c]), phases, phases, n_points, allow_large=allow_large)
         n_col = 2 + 2 * p
         take = np.concatenate([[0, 1], np.ravel(np.column_stack([2 + 2 * ask, 3 + 2 * ask]))])
         full = [np.zeros((p, n_col), complex), np.zeros((p, n_col), complex), np.zeros(n_col, complex)]
@@ -320,7 +322,8 @@ def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, v
                          moment_motion, moment_gust)
 
 
-def _one_wave_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant, model):
+def _one_wave_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant, model,
+                         allow_large=False):
     """:func:`_row_scattering` for one wave, in scalar arithmetic.
 
     The same formulas as the general branch with W = 1; written with scalars so
@@ -328,7 +331,7 @@ def _one_wave_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_poin
     complex products may round differently in the last place).
     """
     phase = float(m * row.spacing)
-    res = _isolated.respond(model, row, float(lam), (phase,), (phase,), n_points)
+    res = _isolated.respond(model, row, float(lam), (phase,), (phase,), n_points, allow_large=allow_large)
     loc = np.empty((4, 4), complex)
     loc[0] = res.moment
     loc[1], loc[2], loc[3] = res.up[0], res.down[0], res.wake
@@ -444,7 +447,7 @@ class CoupledSystem:
 @one_blas_thread
 def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, *,
            modes=None, include_decaying=False, tangential_offsets=None, n_points=None,
-           variant="faithful", model=None) -> CoupledSystem:
+           variant="faithful", model=None, allow_large=False) -> CoupledSystem:
     r"""Influence coefficients of a row system, Eqs. (16)–(22), for one or many coupled waves.
 
     Parameters
@@ -481,6 +484,11 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     model : IsolatedRowModel, optional
         The isolated-row model (:mod:`rowcouple.isolated`; default the flat-plate
         cascade).
+    allow_large : bool, optional
+        Lift the work limits of :mod:`rowcouple.domain` (a row's reduced frequency
+        beyond :data:`~rowcouple.domain.MAX_REDUCED_FREQUENCY`, the collocation
+        points, modes and kernel budget of its cascade); passed to a custom
+        ``model`` only when True. Acoustic resonances are refused all the same.
 
     Returns
     -------
@@ -492,7 +500,7 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         For bad input; :class:`~rowcouple.errors.ResonanceError` or
         :class:`~rowcouple.errors.DomainError` (naming the row) when a kept wave
         puts a row on an acoustic resonance or beyond the supported reduced
-        frequency.
+        frequency (the latter unless ``allow_large``).
 
     Examples
     --------
@@ -510,11 +518,13 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     variant = resolve_variant(variant)
     if model is not None and not isinstance(model, _isolated.IsolatedRowModel):
         raise ValueError(f"model must implement rowcouple.isolated.IsolatedRowModel, got {model!r}")
+    allow_large = _checks.flag("allow_large", allow_large)
     kin = wave_kinematics(system, j, reduced_frequency, ibpa_deg_j=ibpa_deg, m=m)
     if kin.m.ndim:
         if kin.m.size != 1:
             raise ValueError("couple() takes one wave at a time; loop over ibpa_deg")
-    check_wave(system, kin, ibpa_deg)  # names the row on a resonance or beyond the domain
+    # names the row on a resonance or beyond the domain
+    check_wave(system, kin, ibpa_deg, allow_large=allow_large)
     mm = float(kin.m.reshape(-1)[0])
     y0 = np.zeros(n) if tangential_offsets is None else _checks.finite_array(
         "tangential_offsets", tangential_offsets)
@@ -538,7 +548,8 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         lam[:, 0] = np.real(kin.reduced_frequency).reshape(n)
         # every other kept wave, as the rows will see it (the excitation was checked above)
         check_wave(system, dataclasses.replace(kins, m=kins.m[1:], reduced_frequency=lam[:, 1:],
-                                               ibpa_reduced_deg=kins.ibpa_reduced_deg[:, 1:]))
+                                               ibpa_reduced_deg=kins.ibpa_reduced_deg[:, 1:]),
+                   allow_large=allow_large)
     cut = np.all(np.asarray(kins.cut_on).reshape(n, -1), axis=0)
     kd, ku, kv = (np.asarray(k, complex).reshape(-1) for k in (kins.k_down, kins.k_up, kins.k_vort))
     acoustic = cut | include_decaying
@@ -565,7 +576,7 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         classes = lattice.row_classes(row)
         scales = (ls_in[l], ls_out[l]) if W > 1 else (None, None)
         rows.append(_row_scattering(row, [lam[l, c[0]] for c in classes], lattice.m, kd, ku, kv, y0[l],
-                                    acoustic, n_points, variant, classes, model, *scales))
+                                    acoustic, n_points, variant, classes, model, *scales, allow_large))
     scale = (ls_in, ls_out) if W > 1 else None
     return _solve(tuple(rows), kin, lattice, kins, acoustic, scale)
 

@@ -29,10 +29,16 @@ Q = max(40, N/2 + 24) is the number of Gauss points on each side of a
 collocation point. In :func:`~rowcouple.coupling.couple` each row sees its own
 reduced frequency (Eq. (11)), which grows with the tangential wavenumber m:
 a large ``m`` is refused through the row's λ. The limits on λ, N and R and the
-work budget can be lifted with ``allow_large=True`` of
-:class:`~rowcouple.cascade.FlatPlateCascade` for a user who really wants a
-bigger computation (the Mach number and s/c limits cannot: outside them the
-results are not accurate).
+work budget can be lifted with ``allow_large=True`` for a user who really wants a
+bigger computation: a keyword of :class:`~rowcouple.cascade.FlatPlateCascade`,
+:func:`~rowcouple.linsub.linsub_table`, :func:`~rowcouple.coupling.couple` (and
+so of everything that passes couple options on: the sweeps of
+:mod:`rowcouple.sweep` and :mod:`rowcouple.stability`, :mod:`rowcouple.forced`,
+:mod:`rowcouple.noise`, :func:`~rowcouple.wavefield.wave_field`), of
+:func:`rowcouple.isolated.respond` and of :func:`rowcouple.tandem.solve`; on the
+command line ``rowcouple demo --allow-large``. The Mach number and s/c limits
+cannot be lifted (outside them the results are not accurate), nor is an acoustic
+resonance ever skipped.
 
 Measured on the development machine (2 shared cores): the largest default
 cascade inside the domain (N = 320, R = 236, λ = 100, M = 0.8, s/c = 0.71)
@@ -63,6 +69,7 @@ __all__ = [
     "quadrature_points",
     "kernel_elements",
     "check_cascade",
+    "OVERRIDE_HINT",
 ]
 
 #: Largest relative Mach number, [-].
@@ -99,7 +106,10 @@ def _refuse(parameter, value, limit, relation, why, hint=""):
                       parameter=parameter, value=value, limit=limit)
 
 
-_OVERRIDE = " (pass allow_large=True to compute it anyway)"
+#: Appended to the message of every limit that ``allow_large=True`` lifts; each entry
+#: point that can print it takes that keyword.
+OVERRIDE_HINT = " (pass allow_large=True to compute it anyway)"
+_OVERRIDE = OVERRIDE_HINT
 
 
 def check_mach(mach, name="mach"):

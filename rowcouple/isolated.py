@@ -65,6 +65,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from . import _checks
 from .cascade import FlatPlateCascade
 from .kinematics import reduce_ibpa_deg
 
@@ -126,13 +127,20 @@ class IsolatedRowModel(Protocol):
 
     Implementations need only handle ``reduced_frequency >= 0``; :func:`respond`
     reduces a negative frame frequency to a positive one by conjugation.
+
+    The keyword ``allow_large`` (lift the work limits of :mod:`rowcouple.domain`)
+    is optional: :func:`respond` passes ``allow_large=True`` to a model only when
+    a caller asked for it, and otherwise calls ``respond`` without it, so a model
+    that knows nothing of the keyword works for every computation inside the
+    supported domain. A model that has work limits of its own should accept it.
     """
 
     def respond(self, space_chord: float, stagger_deg: float, mach: float, reduced_frequency: float,
                 elastic_axis: float, incident: tuple, outgoing: tuple, n_points=None) -> RowResponse:
         """The :class:`RowResponse` of the row (s/c, stagger [deg], relative Mach, λ >= 0,
         elastic axis [chord fraction]) for incident and outgoing modes given by their raw
-        phases ``m_r s`` [rad], all with the same reduced IBPA."""
+        phases ``m_r s`` [rad], all with the same reduced IBPA (optionally also the
+        keyword ``allow_large``, see the class docstring)."""
         ...
 
 
@@ -156,14 +164,16 @@ class FlatPlateRowModel:
 
     One cascade is built (and LU-factorised) per call; the excitations are one
     multi-column back-substitution. Results are cached by :func:`respond`.
+    ``allow_large`` goes to the cascade (:mod:`rowcouple.domain`).
     """
 
     def respond(self, space_chord, stagger_deg, mach, reduced_frequency, elastic_axis, incident,
-                outgoing, n_points=None) -> RowResponse:
+                outgoing, n_points=None, *, allow_large=False) -> RowResponse:
         beta_hat, r_in = _mode_indices(tuple(incident) + tuple(outgoing))
         r_out = r_in[len(incident):]
         r_in = r_in[:len(incident)]
-        cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, beta_hat, n_points=n_points)
+        cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, beta_hat, n_points=n_points,
+                               allow_large=allow_large)
         cols = [cas.upwash("pitch", axis=elastic_axis), cas.upwash("gust", axis=elastic_axis)]
         for r in r_in:
             cols += [cas.upwash("acoustic_down", axis=elastic_axis, r=r),
@@ -190,12 +200,17 @@ FLAT_PLATE = FlatPlateRowModel()
 
 @lru_cache(maxsize=4096)
 def _cached(model, space_chord, stagger_deg, mach, reduced_frequency, elastic_axis, incident, outgoing,
-            n_points):
-    return model.respond(space_chord, stagger_deg, mach, reduced_frequency, elastic_axis, incident,
-                         outgoing, n_points)
+            n_points, allow_large):
+    # allow_large is part of the key: a default call must be refused (DomainError) even
+    # after the same computation was allowed; a model is given the keyword only when True
+    args = (space_chord, stagger_deg, mach, reduced_frequency, elastic_axis, incident, outgoing, n_points)
+    if allow_large:
+        return model.respond(*args, allow_large=True)
+    return model.respond(*args)
 
 
-def respond(model, row, reduced_frequency, incident, outgoing, n_points=None) -> RowResponse:
+def respond(model, row, reduced_frequency, incident, outgoing, n_points=None, *,
+            allow_large=False) -> RowResponse:
     r"""The isolated response of ``row`` (a :class:`~rowcouple.rows.BladeRow`), cached.
 
     Parameters
@@ -211,6 +226,9 @@ def respond(model, row, reduced_frequency, incident, outgoing, n_points=None) ->
         Raw phases :math:`m_r s` [rad] of the incident and outgoing modes.
     n_points : int, optional
         Collocation points (flat-plate model).
+    allow_large : bool, optional
+        Lift the work limits of :mod:`rowcouple.domain`; passed to the model
+        only when True (:class:`IsolatedRowModel`). Part of the cache key.
 
     Notes
     -----
@@ -218,21 +236,22 @@ def respond(model, row, reduced_frequency, incident, outgoing, n_points=None) ->
     sweep over gaps or clocking reuses it (:func:`cache_info`).
     """
     return respond_raw(model, row.spacing / row.chord, row.stagger_deg, row.mach, reduced_frequency,
-                       row.elastic_axis, incident, outgoing, n_points)
+                       row.elastic_axis, incident, outgoing, n_points, allow_large=allow_large)
 
 
 def respond_raw(model, space_chord, stagger_deg, mach, reduced_frequency, elastic_axis, incident, outgoing,
-                n_points=None) -> RowResponse:
+                n_points=None, *, allow_large=False) -> RowResponse:
     """:func:`respond` with the row given by its s/c, stagger [deg], Mach number and elastic axis."""
+    allow_large = _checks.flag("allow_large", allow_large)
     incident = tuple(float(x) for x in incident)
     outgoing = tuple(float(x) for x in outgoing)
     args = (float(space_chord), float(stagger_deg), float(mach))
     lam = float(reduced_frequency)
     if lam < 0:
         res = _cached(model, *args, -lam, float(elastic_axis), tuple(-x for x in incident),
-                      tuple(-x for x in outgoing), n_points)
+                      tuple(-x for x in outgoing), n_points, allow_large)
         return res.conjugate(incident, outgoing)
-    return _cached(model, *args, lam, float(elastic_axis), incident, outgoing, n_points)
+    return _cached(model, *args, lam, float(elastic_axis), incident, outgoing, n_points, allow_large)
 
 
 cache_info = _cached.cache_info

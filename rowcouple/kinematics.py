@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _checks
-from .domain import MAX_REDUCED_FREQUENCY
+from .domain import MAX_REDUCED_FREQUENCY, OVERRIDE_HINT
 from .errors import DomainError, ResonanceError
 from .modes import acoustic_discriminant, axial_wavenumbers, resonant_ibpa_rad
 from .rows import BladeRow, RowSystem
@@ -399,7 +399,7 @@ def _row_label(system, l):
     return f"row {l} ({name!r})" if name else f"row {l}"
 
 
-def check_wave(system: RowSystem, kin: WaveKinematics, ibpa_deg_j=None):
+def check_wave(system: RowSystem, kin: WaveKinematics, ibpa_deg_j=None, *, allow_large=False):
     r"""Refuse a wave that no row's isolated cascade can take, naming the row.
 
     Called by :func:`rowcouple.coupling.couple` (one wave, scalar m) and by
@@ -408,7 +408,8 @@ def check_wave(system: RowSystem, kin: WaveKinematics, ibpa_deg_j=None):
 
     * a row whose own reduced frequency (Eq. (11), which grows with |m|) exceeds
       :data:`rowcouple.domain.MAX_REDUCED_FREQUENCY` raises
-      :class:`~rowcouple.errors.DomainError`;
+      :class:`~rowcouple.errors.DomainError`, unless ``allow_large`` (a work
+      limit, lifted as in :mod:`rowcouple.domain`);
     * a row whose mode lies within :data:`RESONANCE_TOL_DEG` of its cut-on
       boundary raises :class:`~rowcouple.errors.ResonanceError` with the row,
       the mode r and the boundary. The reference row is checked first, so the
@@ -434,6 +435,8 @@ def check_wave(system: RowSystem, kin: WaveKinematics, ibpa_deg_j=None):
     given = None if ibpa_deg_j is None else np.broadcast_to(np.asarray(ibpa_deg_j, float), ms.shape)
     order = [kin.reference_row] + [l for l in range(n) if l != kin.reference_row]
     bad = np.abs(lam) > MAX_REDUCED_FREQUENCY
+    if allow_large:
+        bad = np.zeros_like(bad)
     for k in range(ms.size):
         _check_one(system, order, lam[:, k], float(ms[k]), red[:, k],
                    None if given is None else float(given[k]), bool(bad[:, k].any()))
@@ -448,7 +451,7 @@ def _check_one(system, order, lam, m, beta_red_deg, ibpa_deg_j, beyond):
                 raise DomainError(
                     f"{_row_label(system, l)} would see reduced_frequency = {lam[l]:.6g} (Eq. (11) with "
                     f"m = {m:.6g}), beyond the supported maximum {MAX_REDUCED_FREQUENCY:g}: the cascade "
-                    "work grows with it; lower the reduced frequency or |m| (the IBPA)",
+                    f"work grows with it; lower the reduced frequency or |m| (the IBPA){OVERRIDE_HINT}",
                     parameter="m" if ibpa_deg_j is None else "ibpa_deg", value=float(lam[l]),
                     limit=MAX_REDUCED_FREQUENCY)
     for l in order:

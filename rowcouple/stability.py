@@ -147,7 +147,7 @@ def row_structure(system: RowSystem):
     return r, mu, g, nu
 
 
-_SWEEP_OPTIONS = ("include_decaying", "tangential_offsets", "n_points", "variant", "model")
+_SWEEP_OPTIONS = ("include_decaying", "tangential_offsets", "n_points", "variant", "model", "allow_large")
 
 
 @one_blas_thread

@@ -163,7 +163,8 @@ def _signature(system):
 
 @one_blas_thread
 def couple_sweep(system, j, reduced_frequency, ibpa_deg, *, include_decaying=False,
-                 tangential_offsets=None, n_points=None, variant="faithful", model=None) -> CoupledSweep:
+                 tangential_offsets=None, n_points=None, variant="faithful", model=None,
+                 allow_large=False) -> CoupledSweep:
     r"""The one-wave system of :func:`~rowcouple.coupling.couple` for an array of row j's IBPAs.
 
     Parameters
@@ -175,7 +176,7 @@ def couple_sweep(system, j, reduced_frequency, ibpa_deg, *, include_decaying=Fal
         :math:`\lambda_j > 0`, [-].
     ibpa_deg : array_like, (K,)
         IBPAs of row j, [deg].
-    include_decaying, tangential_offsets, n_points, variant, model
+    include_decaying, tangential_offsets, n_points, variant, model, allow_large
         As in :func:`rowcouple.coupling.couple`.
 
     Returns
@@ -189,12 +190,13 @@ def couple_sweep(system, j, reduced_frequency, ibpa_deg, *, include_decaying=Fal
     """
     return couple_sweeps([system], j, reduced_frequency, ibpa_deg, include_decaying=include_decaying,
                          tangential_offsets=tangential_offsets, n_points=n_points, variant=variant,
-                         model=model)[0]
+                         model=model, allow_large=allow_large)[0]
 
 
 @one_blas_thread
 def couple_sweeps(systems, j, reduced_frequency, ibpa_deg, *, include_decaying=False,
-                  tangential_offsets=None, n_points=None, variant="faithful", model=None):
+                  tangential_offsets=None, n_points=None, variant="faithful", model=None,
+                  allow_large=False):
     r""":func:`couple_sweep` for several row systems, solved together.
 
     Systems whose rows differ only in their axial positions (a gap study) share
@@ -224,6 +226,7 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg, *, include_decaying=F
     if betas.ndim != 1 or betas.size == 0:
         raise ValueError(f"ibpa_deg must be a non-empty 1-d array of IBPAs in degrees, got shape {betas.shape}")
     include_decaying = _checks.flag("include_decaying", include_decaying)
+    allow_large = _checks.flag("allow_large", allow_large)
     variant = resolve_variant(variant)
     model = _isolated.FLAT_PLATE if model is None else model
     if not isinstance(model, _isolated.IsolatedRowModel):
@@ -240,17 +243,18 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg, *, include_decaying=F
     for members in groups.values():
         group = [systems[i] for i in members]
         for i, sw in zip(members, _solve_group(group, j, lam, betas, include_decaying, y0, n_points,
-                                               variant, model)):
+                                               variant, model, allow_large)):
             out[i] = sw
     return tuple(out)
 
 
-def _isolated_table(model, row, lam, phase, n_points):
+def _isolated_table(model, row, lam, phase, n_points, allow_large=False):
     """(K, 4, 4) local coefficient tables of one row (rows: moment, up, down, wake; columns:
     pitch, gust, incident downstream-running, incident upstream-running), cached per wave."""
     loc = np.empty((len(lam), 4, 4), complex)
     for k, (lk, pk) in enumerate(zip(lam, phase)):
-        res = _isolated.respond(model, row, float(lk), (float(pk),), (float(pk),), n_points)
+        res = _isolated.respond(model, row, float(lk), (float(pk),), (float(pk),), n_points,
+                                allow_large=allow_large)
         loc[k, 0] = res.moment
         loc[k, 1], loc[k, 2], loc[k, 3] = res.up[0], res.down[0], res.wake
     return loc
@@ -263,12 +267,12 @@ def _phase(row, x_le, y0, k, m, point):
     return np.exp(1j * (k * (x_le + row.chord * np.cos(row.stagger)) + m * (y0 + row.chord * np.sin(row.stagger))))
 
 
-def _solve_group(systems, j, lam_j, betas, include_decaying, y0, n_points, variant, model):
+def _solve_group(systems, j, lam_j, betas, include_decaying, y0, n_points, variant, model, allow_large=False):
     """Every system of one signature (rows equal but for their axial positions), all IBPAs."""
     base = systems[0]
     n, G, K = len(base), len(systems), len(betas)
     kin = wave_kinematics(base, j, lam_j, ibpa_deg_j=betas)          # arrays (n, K)
-    check_wave(base, kin, betas)
+    check_wave(base, kin, betas, allow_large=allow_large)
     m = np.asarray(kin.m, float)
     kd, ku, kv = (np.asarray(x, complex) for x in (kin.k_down, kin.k_up, kin.k_vort))
     cut = np.all(np.asarray(kin.cut_on), axis=0)
@@ -286,7 +290,7 @@ def _solve_group(systems, j, lam_j, betas, include_decaying, y0, n_points, varia
     iso_C = np.empty((K, n), complex)
     iso_CG = np.empty((K, n), complex)
     for l, row in enumerate(base):
-        loc = _isolated_table(model, row, lam_rows[l], m * row.spacing, n_points)    # (K, 4, 4)
+        loc = _isolated_table(model, row, lam_rows[l], m * row.spacing, n_points, allow_large)    # (K, 4, 4)
         M, xi = row.mach, row.stagger
         kappa = np.hypot(kv.real, m)
         e_n = (m * np.sin(xi) + kv * np.cos(xi)) / kappa

@@ -389,10 +389,10 @@ def _select(modal, keep):
 
 
 @lru_cache(maxsize=64)
-def _cascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points):
+def _cascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, allow_large=False):
     """An isolated row (its influence matrix factorised once; gap sweeps reuse it)."""
     return FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
-                            n_points=n_points)
+                            n_points=n_points, allow_large=allow_large)
 
 
 def _blades(blades):
@@ -409,7 +409,7 @@ def _blades(blades):
 
 def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, blades=(1, 1),
           tangential_offset=0.0, elastic_axis=0.5, excitation="pitch", n_points=None,
-          vortical="modes", modes=None, moving="A", tol=1e-14) -> TandemSolution:
+          vortical="modes", modes=None, moving="A", tol=1e-14, allow_large=False) -> TandemSolution:
     r"""Direct simultaneous solution of two stationary rows (module docstring).
 
     Parameters
@@ -454,6 +454,8 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
         Which row vibrates: ``"A"`` (default) or ``"B"``.
     tol : float
         Truncation of the acoustic cross sums (:func:`acoustic_modes`).
+    allow_large : bool, optional
+        Lift the work limits of the rows' cascades (:mod:`rowcouple.domain`).
 
     Returns
     -------
@@ -487,6 +489,7 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
         raise ValueError(f"vortical must be 'modes', 'all' or 'mode0', got {vortical!r}")
     if moving not in ("A", "B"):
         raise ValueError(f"moving must be 'A' or 'B', got {moving!r}")
+    allow_large = _checks.flag("allow_large", allow_large)
     n_a, n_b = _blades(blades)
     S = n_a * s_a
     s_b = S / n_b
@@ -504,7 +507,7 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     for row, n_l, s_l in (("A", n_a, s_a), ("B", n_b, s_b)):
         for j in range(n_l):
             base = m + j * step
-            cas = _cascade(s_l, xi_deg, M, lam, math.degrees(base * s_l), N)
+            cas = _cascade(s_l, xi_deg, M, lam, math.degrees(base * s_l), N, allow_large)
             comps.append((row, j, base, s_l, n_l, cas))
     z = comps[0][5].collocation_points
     nc = len(comps)

@@ -6,6 +6,7 @@ memory, returned NaN/inf or raised an error naming the wrong thing).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 
@@ -22,7 +23,7 @@ from rowcouple.errors import DomainError, InputTypeError, ResonanceError
 from rowcouple.forced import forced_response
 from rowcouple.kinematics import cut_on_window_deg, reduce_ibpa, reduce_ibpa_deg, wave_kinematics
 from rowcouple.linsub import linsub_table
-from rowcouple.rows import BladeRow
+from rowcouple.rows import BladeRow, RowSystem
 from rowcouple.stability import ac_roots, coupled_sweep, dc_roots, nc_roots, stability_sweep
 
 ROTOR_S = 1 / 1.4  # configuration I rotor: s/c, stagger 60, M 0.8
@@ -69,6 +70,120 @@ def test_allow_large_lifts_the_work_limits_but_not_the_validity_limits():
         FlatPlateCascade(1.0, 0.0, 0.995, 1.0, 10.0, allow_large=True)
     with pytest.raises(DomainError, match="space_chord"):
         FlatPlateCascade(1e-6, 0.0, 0.5, 1.0, 10.0, allow_large=True)
+
+
+# allow_large through the coupled rows: two dense, slow stator rows (s/c 0.2, M 0.1) at a
+# reduced frequency just beyond the limit, cheap for the cascade (N = 144, R = 23, ~0.15 s)
+LARGE_LAM = domain.MAX_REDUCED_FREQUENCY + 1.0
+
+
+def _dense_stators():
+    a = BladeRow(chord=1.0, solidity=5.0, stagger_deg=0.0, mach=0.1, blade_mach=0.0, le_x=0.0, name="stator A")
+    return RowSystem.of(a, dataclasses.replace(a, le_x=1.5, name="stator B"))
+
+
+def test_couple_computes_beyond_the_reduced_frequency_limit_only_when_asked():
+    system = _dense_stators()
+    with pytest.raises(DomainError) as info:
+        couple(system, 0, LARGE_LAM, ibpa_deg=30.0)
+    exc = info.value
+    assert exc.parameter == "ibpa_deg" and exc.value == LARGE_LAM and "stator A" in str(exc)
+    assert domain.OVERRIDE_HINT in str(exc)  # the hint it prints is true:
+    cs = couple(system, 0, LARGE_LAM, ibpa_deg=30.0, allow_large=True)
+    assert np.all(np.isfinite(cs.C)) and np.all(np.isfinite(cs.CG))
+    assert bool(cs.excitation_cut_on.all()) and abs(cs.C[0, 1]) > 0.1   # the rows do couple
+    # the isolated coefficient is the cascade's own (computed here independently)
+    cas = FlatPlateCascade(0.2, 0.0, 0.1, LARGE_LAM, 30.0, allow_large=True)
+    ea = system[0].elastic_axis
+    moment = cas.loads(cas.solve_upwash(cas.upwash("pitch", axis=ea)), ea)[1]
+    np.testing.assert_allclose(cs.C_isolated, [moment, moment], rtol=1e-12)
+    # only the work limit is lifted: a resonance is refused all the same
+    edge, _ = cut_on_window_deg(system[0], LARGE_LAM)
+    with pytest.raises(ResonanceError):
+        couple(system, 0, LARGE_LAM, ibpa_deg=edge, allow_large=True)
+    with pytest.raises(InputTypeError, match="allow_large"):
+        couple(system, 0, LARGE_LAM, ibpa_deg=30.0, allow_large="yes")
+
+
+def test_the_sweeps_and_the_stability_drivers_pass_allow_large(monkeypatch):
+    from rowcouple import stability, sweep
+
+    system, betas = _dense_stators(), [30.0, 60.0]
+    for call in (sweep.couple_sweep, coupled_sweep, nc_roots, dc_roots):
+        with pytest.raises(DomainError, match="allow_large=True"):
+            call(system, 0, LARGE_LAM, betas)
+    one = [couple(system, 0, LARGE_LAM, ibpa_deg=b, allow_large=True) for b in betas]
+    sw = sweep.couple_sweep(system, 0, LARGE_LAM, betas, allow_large=True)
+    np.testing.assert_allclose(sw.C, [cs.C for cs in one], rtol=1e-13)
+
+    def no_fallback(*args, **kwargs):
+        raise AssertionError("stability fell back to one couple() per IBPA")
+
+    monkeypatch.setattr(stability, "couple", no_fallback)  # allow_large is a batched-sweep option
+    np.testing.assert_array_equal(coupled_sweep(system, 0, LARGE_LAM, betas, allow_large=True).C, sw.C)
+    nc = nc_roots(system, 0, LARGE_LAM, betas, allow_large=True)
+    dc = dc_roots(system, 0, LARGE_LAM, betas, allow_large=True)
+    assert np.all(np.isfinite(nc.root)) and np.all(np.isfinite(dc.root))
+
+
+def test_the_isolated_cache_keeps_a_default_call_refused():
+    from rowcouple import isolated
+
+    row, phase = _dense_stators()[0], (math.radians(30.0),)
+    res = isolated.respond(isolated.FLAT_PLATE, row, LARGE_LAM, phase, phase, allow_large=True)
+    assert np.all(np.isfinite(res.moment))
+    hits = isolated.cache_info().hits
+    assert isolated.respond(isolated.FLAT_PLATE, row, LARGE_LAM, phase, phase, allow_large=True) is res
+    assert isolated.cache_info().hits == hits + 1
+    # the allowed result is not handed to a default call
+    with pytest.raises(DomainError, match=r"reduced_frequency = 101 .*allow_large=True"):
+        isolated.respond(isolated.FLAT_PLATE, row, LARGE_LAM, phase, phase)
+
+
+def test_a_custom_model_is_given_allow_large_only_when_true():
+    from rowcouple import isolated
+
+    class Recording:
+        """A model that knows nothing of allow_large unless asked (it records what it gets)."""
+
+        def __init__(self):
+            self.keywords = []
+
+        def respond(self, *args, **kwargs):
+            self.keywords.append(kwargs)
+            return isolated.FLAT_PLATE.respond(*args, **kwargs)
+
+    model = Recording()
+    base = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0)
+    assert np.array_equal(couple(configuration_I(), 1, 1.0, ibpa_deg=90.0, model=model).C, base.C)
+    assert model.keywords and all(kw == {} for kw in model.keywords)
+    model.keywords.clear()
+    couple(configuration_I(), 1, 1.0, ibpa_deg=90.0, model=model, allow_large=True)
+    assert model.keywords and all(kw == {"allow_large": True} for kw in model.keywords)
+
+
+def test_forced_noise_tandem_and_the_cli_pass_allow_large(capsys):
+    from rowcouple import forced, tandem
+    from rowcouple.cli import main
+
+    # the 7th wake harmonic puts the configuration-II stator at lambda = 114
+    with pytest.raises(DomainError, match="'stator'.*allow_large=True"):
+        forced.wake_excitation(configuration_II(), harmonic=7)
+    # (16 points under-resolve lambda = 114: this checks where the keyword goes, not accuracy)
+    exc = forced.wake_excitation(configuration_II(), harmonic=7, n_points=16, allow_large=True)
+    assert exc.reduced_frequency > domain.MAX_REDUCED_FREQUENCY and np.all(np.isfinite(exc.coupled.C))
+    # inside the domain the keyword changes nothing
+    assert noise.downstream_amplitude(0.5, 0.5, allow_large=True) == noise.downstream_amplitude(0.5, 0.5)
+    with pytest.raises(DomainError, match="allow_large=True"):
+        tandem.solve(0.2, 0.0, 0.1, LARGE_LAM, 30.0, 0.5, n_points=16)
+    assert np.isfinite(tandem.solve(0.2, 0.0, 0.1, LARGE_LAM, 30.0, 0.5, n_points=16, allow_large=True).delta)
+    # on the command line the hint names the option
+    assert main(["demo", "--reduced-frequency", "1e3"]) == 2
+    err = capsys.readouterr().err
+    assert "--allow-large" in err and "allow_large=True" not in err
+    assert main(["demo", "--space-chord", "0.2", "--stagger", "0", "--mach", "0.1",
+                 "--reduced-frequency", "101", "--ibpa", "30", "--allow-large"]) == 0
+    assert "lambda = 101" in capsys.readouterr().out
 
 
 def test_tiny_spacing_is_a_clear_error_not_scipys_nan_message():
