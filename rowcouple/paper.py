@@ -286,9 +286,8 @@ def fig6(deltas=None, betas=None, variant=DEFAULT_VARIANT):
             root, beta = res.least_stable()
             rows.append((float(d), name, root.real, root.imag, beta))
         for name, which in (("DC", MIDDLE), ("DC_all", None)):
-            root, _ = dc.least_stable(which)
-            k = int(np.nanargmax(np.where(np.isfinite(root.real), root.real, -np.inf)))
-            rows.append((float(d), name, float(root[k].real), float(root[k].imag), float(betas[k])))
+            root, beta = dc.least_stable(which)
+            rows.append((float(d), name, root.real, root.imag, beta))
     return _table(COLUMNS["fig6"], rows)
 
 

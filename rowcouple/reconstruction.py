@@ -188,9 +188,8 @@ def fig6_least_stable(variant="faithful", deltas=COARSE.fig6_deltas, betas=COARS
             rows.append((float(d), name, complex(r[k]), float(betas[k])))
         if dc:
             for name, which in (("DC", MIDDLE), ("DC_all", None)):
-                root, _ = res.least_stable(which)
-                k = int(np.nanargmax(np.where(np.isfinite(root.real), root.real, -np.inf)))
-                rows.append((float(d), name, complex(root[k]), float(betas[k])))
+                root, beta = res.least_stable(which)
+                rows.append((float(d), name, root, beta))
     return {"delta_over_c": np.array([r[0] for r in rows]),
             "solution": np.array([r[1] for r in rows], dtype=object),
             "re": np.array([r[2].real for r in rows]), "im": np.array([r[2].imag for r in rows]),
@@ -204,7 +203,7 @@ def fig8_unstable(variant="faithful", betas=COARSE.fig7_betas):
     kin = wave_kinematics(system, MIDDLE, LAMBDA, ibpa_deg_j=betas)
     cut = np.asarray(kin.cut_on[MIDDLE], bool).reshape(-1)
     res = dc_roots(system, MIDDLE, LAMBDA, betas[cut], variant=variant)
-    root, _ = res.least_stable()
+    root, _ = res.least_stable_per_ibpa()
     return betas[cut], root.real
 
 

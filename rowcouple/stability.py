@@ -28,6 +28,17 @@ Roots are reported as Eq. (13), :math:`i\omega_j/\omega_{uj}`: the row flutters
 when the real part is positive, and the imaginary part is the ratio of the
 oscillation frequency to the natural frequency of row *j*.
 
+Result types
+------------
+The roots come in two layers. :mod:`rowcouple.aeroelastic` solves the equations
+for given coefficients, with no notion of an IBPA: ``RowRoots`` (Eqs. (23),
+(24)), ``CoupledRoots`` (Eq. (9), a batch) and ``StabilityRoot`` (one case of
+it). This module sweeps row j's IBPA and returns :class:`SingleRowRoots` (NC,
+AC) and :class:`DCRoots`; both carry ``beta_deg``, ``cut_on``, ``root``,
+``stable`` and ``frequency_ratio`` on the IBPA axis, and ``least_stable()``
+returns ``(root, beta_deg)`` for both (and for the widgets' ``LocusData``);
+:meth:`DCRoots.least_stable_per_ibpa` gives the least stable root at every IBPA.
+
 Subresonant :math:`\beta_j` in the DC solution
 ----------------------------------------------
 Below resonance the paper's model drops the (decaying) acoustic waves, so no
@@ -396,7 +407,21 @@ class DCRoots:
         return self.dominant_row == row
 
     def least_stable(self, row=None):
-        """Least stable root per IBPA, optionally among roots dominated by ``row``.
+        """``(root, beta_deg)`` of the root with the largest real part over the sweep.
+
+        The same return as :meth:`SingleRowRoots.least_stable`; ``row`` restricts
+        it to the roots whose mode shape that row dominates (Fig. 6's "DC (rotor
+        roots)"). ``(nan, nan)`` if no solved root qualifies.
+        """
+        root, _ = self.least_stable_per_ibpa(row)
+        re = np.where(np.isfinite(root.real), root.real, -np.inf)
+        if not np.isfinite(re).any():
+            return complex(np.nan, np.nan), float("nan")
+        k = int(np.argmax(re))
+        return complex(root[k]), float(self.beta_deg[k])
+
+    def least_stable_per_ibpa(self, row=None):
+        """Least stable root at each IBPA, optionally among roots dominated by ``row``.
 
         Returns
         -------

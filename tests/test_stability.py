@@ -93,7 +93,7 @@ def test_nc_and_ac_equal_dc_with_off_diagonal_coupling_zeroed(config_I_sweep):
     iso = [_with(c, C=np.diag(c.C_isolated)) for c in cs]
     for couplings, ref in ((diag, ac), (iso, nc)):
         dc = st.dc_roots(system, ROTOR, LAM, betas, couplings=couplings)
-        root, _ = dc.least_stable(ROTOR)
+        root, _ = dc.least_stable_per_ibpa(ROTOR)
         np.testing.assert_allclose(root, ref.root, rtol=0, atol=1e-12)
         # and the rotor's mode shape is exactly the rotor alone
         k = np.arange(len(betas))
@@ -164,7 +164,7 @@ def test_configuration_I_roots_belong_to_single_rows(config_I_sweep):
 def test_dc_rotor_group_matches_ac(config_I_sweep):
     system, betas, cs, dc = config_I_sweep
     ac = st.ac_roots(system, ROTOR, LAM, betas, couplings=cs)
-    root, idx = dc.least_stable(ROTOR)
+    root, idx = dc.least_stable_per_ibpa(ROTOR)
     assert np.all(idx >= 0)
     assert np.max(np.abs(root - ac.root)) < 1e-3
 
@@ -184,7 +184,8 @@ def test_negative_frequency_rows_get_physical_damping(config_II_cases):
     np.testing.assert_allclose(rotor_signed.real, -g, rtol=1e-3)
     np.testing.assert_allclose(rotor_formal.real, +g, rtol=1e-3)
     # the stator (positive frequency) is the same either way
-    assert signed.least_stable(STATOR)[0][0] == pytest.approx(formal.least_stable(STATOR)[0][0], abs=1e-12)
+    assert signed.least_stable_per_ibpa(STATOR)[0][0] == pytest.approx(
+        formal.least_stable_per_ibpa(STATOR)[0][0], abs=1e-12)
 
 
 def test_signed_hysteresis_row_scaling_preserves_the_intended_equation():
@@ -239,3 +240,29 @@ def test_bad_input_is_rejected():
         st.dc_roots(system, 1, LAM, [0.0], hysteresis="other")
     with pytest.raises(ValueError, match="one CoupledSystem per beta"):
         st.nc_roots(system, 1, LAM, [0.0, 15.0], couplings=st.coupled_sweep(system, 1, LAM, [0.0]))
+
+
+# ------------------------------------------------- one least_stable for every result
+def test_every_least_stable_returns_the_root_and_its_ibpa(config_I_sweep):
+    """NC, AC and DC results (and the widget's data) answer least_stable() alike:
+    ``(root, beta_deg)`` of the largest real part over the sweep."""
+    from rowcouple.widgets import root_locus_data
+
+    system, betas, cs, dc = config_I_sweep
+    for res in (st.nc_roots(system, ROTOR, LAM, betas, couplings=cs),
+                st.ac_roots(system, ROTOR, LAM, betas, couplings=cs), dc):
+        root, beta = res.least_stable()
+        assert isinstance(root, complex) and isinstance(beta, float) and beta in betas
+    per, _ = dc.least_stable_per_ibpa(ROTOR)
+    root, beta = dc.least_stable(ROTOR)
+    k = int(np.nanargmax(per.real))
+    assert root == per[k] and beta == betas[k]
+    assert dc.least_stable()[0].real >= root.real
+    # no root dominated by a row that does not exist in any mode shape
+    none = st.DCRoots(**{**{f: getattr(dc, f) for f in dc.__dataclass_fields__},
+                         "solved": np.zeros_like(dc.solved)})
+    root, beta = none.least_stable()
+    assert np.isnan(root.real) and np.isnan(beta)
+    data = root_locus_data("I", coupling="DC", beta_step=30.0)
+    root, beta = data.least_stable()
+    assert isinstance(root, complex) and beta in data.beta_deg
