@@ -5,6 +5,14 @@ session and variant into a temporary directory and returns its
 :class:`~rowcouple.figures.Run` (files, figure data, claims). The claims tests
 and the gallery tests read the same run instead of each computing the figures
 again; tests that use it are marked ``slow``.
+
+``fig2_table`` is Fig. 2's data (the rotor-stator noise over 143 Mach numbers, the
+costliest figure), computed once per session: the noise tests read it, and every
+figure run of a variant with the default noise options reuses it.
+
+Tests that execute notebooks in Jupyter kernels (``tests/test_assignments.py``, under
+otter) are marked ``notebooks``; with ``browser`` they are what the unit tests leave
+out (``-m "not browser and not notebooks"``).
 """
 
 import pytest
@@ -13,18 +21,22 @@ from rowcouple import figures, paper
 
 
 @pytest.fixture(scope="session")
-def figure_run(tmp_path_factory):
+def fig2_table():
+    return paper.fig2()
+
+
+@pytest.fixture(scope="session")
+def figure_run(tmp_path_factory, fig2_table):
     runs = {}
 
     def get(variant="faithful"):
         if variant not in runs:
             out = tmp_path_factory.mktemp(f"figures-{variant}")
             # Fig. 2 (rotor-stator noise) depends only on a variant's noise options (none
-            # for the reconstruction): reuse the faithful run's table when they agree
+            # for the reconstruction): reuse the session's table when they agree
             same_noise = paper.VARIANTS[paper._variant(variant)].get("noise") == \
                 paper.VARIANTS["faithful"].get("noise")
-            reuse = {"fig2": runs["faithful"].data["fig2"]} \
-                if variant != "faithful" and "faithful" in runs and same_noise else None
+            reuse = {"fig2": fig2_table} if same_noise else None
             runs[variant] = figures.generate(out, verbose=False, variant=variant, reuse=reuse)
         return runs[variant]
 

@@ -32,9 +32,11 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 MASTERS = sorted((ROOT / "assignments").glob("[0-9][0-9]_*/*.ipynb"))
 
-pytestmark = pytest.mark.skipif(
-    importlib.util.find_spec("otter") is None or shutil.which("otter") is None,
-    reason="otter-grader is not installed (pip install -e '.[test]')")
+pytestmark = [
+    pytest.mark.skipif(importlib.util.find_spec("otter") is None or shutil.which("otter") is None,
+                       reason="otter-grader is not installed (pip install -e '.[test]')"),
+    pytest.mark.notebooks,   # otter executes every notebook in a Jupyter kernel
+]
 
 
 def _env():

@@ -32,13 +32,16 @@ def test_order_zero_is_the_one_mode_model_with_its_decaying_waves():
 
 def test_fig3_converges_in_the_scattering_order():
     """Each order adds waves scattered into modes further from cut-on, which decay faster
-    across the gaps: the change from K = 1 to 2 is under a tenth of that from 0 to 1
-    (measured: 2.1e-2 then 8.0e-4, then 4.0e-4 to K = 3)."""
-    roots = []
-    for order in (0, 1, 2):
-        table = paper.fig3(variant=paper.modes_variant(order))
-        ac = table["solution"] == "AC"
-        roots.append(table["re"][ac] + 1j * table["im"][ac])
+    across the gaps: the change from K = 1 to 2 is under a tenth of that from 0 to 1.
+
+    Fig. 3's AC roots with the options ``paper.fig3(variant=modes_variant(K))`` passes to
+    the sweep, at seven of its IBPAs around the circle (order 2 costs 3 s there instead of
+    11 s for all 25): measured 2.1e-2 then 4.3e-4 (over all 25: 2.1e-2, 8.0e-4, then
+    4.0e-4 to K = 3)."""
+    betas = np.array([-165.0, -135.0, -90.0, -30.0, 30.0, 90.0, 150.0])
+    assert set(betas) <= set(paper.FIG3_BETAS)
+    roots = [ac_roots(configuration_I(), paper.MIDDLE, paper.LAMBDA, betas,
+                      **paper._couple_options(paper.modes_variant(order))).root for order in (0, 1, 2)]
     first, second = (np.abs(b - a).max() for a, b in zip(roots, roots[1:]))
     assert 1e-3 < first and second < 0.1 * first
 

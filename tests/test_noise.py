@@ -185,12 +185,7 @@ def test_gap_spectrum_shows_the_predicted_periods(long_sweep):
 
 # --- the Fig. 2 data ---------------------------------------------------------------------
 
-@pytest.fixture(scope="module")
-def fig2():
-    return noise.fig2_data()
-
-
-def test_fig2_data_runs_over_the_whole_mach_sweep(fig2):
+def test_fig2_data_runs_over_the_whole_mach_sweep(fig2_table):
     machs = noise.fig2_machs()
     # fine enough for a smooth curve: 0.01 apart, 0.002 within 0.012 of the first resonances
     assert np.diff(machs).max() <= 0.01 + 1e-12 and len(machs) > 130
@@ -198,19 +193,25 @@ def test_fig2_data_runs_over_the_whole_mach_sweep(fig2):
         assert np.sum(np.abs(machs - M) <= 0.012) >= 12
     gaps = np.arange(0.0, 2.0001, 0.01)
     assert not any(noise.is_resonant(M) for M in machs)
-    assert len(fig2) == 2 * len(machs) + 2 * len(gaps)
-    for row in fig2:
-        assert set(row) == {"relative_mach", "gap_over_c", "solution", "amplitude"}
-        assert row["solution"] in ("isolated", "coupled")
-        assert np.isfinite(row["amplitude"]) and row["amplitude"] > 0.0
-    mach_rows = [r for r in fig2[: 2 * len(machs)]]
-    assert {r["gap_over_c"] for r in mach_rows} == {noise.DEFAULT_GAP}
-    gap_rows = fig2[2 * len(machs):]
-    iso = {r["amplitude"] for r in gap_rows if r["solution"] == "isolated"}
+    # the session's table is paper.fig2(), the rows of noise.fig2_data() as columns
+    t = fig2_table
+    assert tuple(t) == ("relative_mach", "gap_over_c", "solution", "amplitude")
+    assert len(t["amplitude"]) == 2 * len(machs) + 2 * len(gaps)
+    assert set(t["solution"]) == {"isolated", "coupled"}
+    assert np.all(np.isfinite(t["amplitude"])) and np.all(t["amplitude"] > 0.0)
+    assert set(t["gap_over_c"][: 2 * len(machs)]) == {noise.DEFAULT_GAP}
+    gap_part = slice(2 * len(machs), None)
+    iso = set(t["amplitude"][gap_part][t["solution"][gap_part] == "isolated"])
     assert len(iso) == 1  # the isolated stator does not see the gap
+    rows = noise.fig2_data(machs=machs[::40], gaps=gaps[::50])
+    for r in rows:
+        hit = ((t["relative_mach"] == r["relative_mach"]) & (t["gap_over_c"] == r["gap_over_c"])
+               & (t["solution"] == r["solution"]))
+        # (the Mach sweep at the default gap and the gap sweep may share a point)
+        assert hit.any() and set(t["amplitude"][hit].tolist()) == {r["amplitude"]}
 
 
-def test_fig2_numbers_quoted_in_the_docstring(fig2):
+def test_fig2_numbers_quoted_in_the_docstring(fig2_table):
     table = {  # M: (isolated, g = 0.25, 0.5, 1.0)
         0.3: (0.11738, 0.13047, 0.13456, 0.10666),
         0.5: (0.13681, 0.10724, 0.16716, 0.09586),
@@ -221,9 +222,9 @@ def test_fig2_numbers_quoted_in_the_docstring(fig2):
         assert abs(noise.downstream_amplitude(M, 0.5, coupled=False)) == pytest.approx(iso, abs=6e-6)
         got = [abs(noise.downstream_amplitude(M, g)) for g in (0.25, 0.5, 1.0)]
         np.testing.assert_allclose(got, coupled, atol=6e-6)
-        row = next(r for r in fig2 if r["solution"] == "coupled" and r["gap_over_c"] == 0.5
-                   and abs(r["relative_mach"] - M) < 1e-9)
-        assert row["amplitude"] == pytest.approx(coupled[1], abs=6e-6)
+        t = fig2_table
+        hit = (t["solution"] == "coupled") & (t["gap_over_c"] == 0.5) & (np.abs(t["relative_mach"] - M) < 1e-9)
+        assert hit.any() and np.all(np.abs(t["amplitude"][hit] - coupled[1]) <= 6e-6)
 
 
 def test_bad_input():

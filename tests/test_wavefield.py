@@ -260,8 +260,10 @@ def test_static_figure_and_small_animation():
     anim = wf.animate_field(field, frame=1, n_frames=4)
     assert anim.times[-1] == pytest.approx(0.75 * field.period(1))
     assert anim.to_jshtml().count("data:image/png;base64") == 4
-    html = wf.field_animation_html(field, n_frames=24)
-    assert html.count("data:image/jpeg;base64") == 24 and len(html) < 2_000_000
+    # notebook 04 embeds 24 frames; 6 of them here, each frame about the same size:
+    # the 24-frame page stays under 2 MB
+    html = wf.field_animation_html(field, n_frames=6)
+    assert html.count("data:image/jpeg;base64") == 6 and 4 * len(html) < 2_000_000
 
 
 def test_gallery_table_round_trip_gives_the_same_field():
