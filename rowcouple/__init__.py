@@ -10,10 +10,12 @@ The entry points a user needs are importable from here (all but the cascade
 names load their module on first use, so ``import rowcouple`` stays fast):
 
 * rows and systems: :class:`BladeRow`, :class:`RowSystem`,
-  :func:`configuration_I`, :func:`configuration_II`, :func:`kaji_okazaki_pair`;
+  :func:`configuration_I`, :func:`configuration_II`, :func:`kaji_okazaki_pair` and
+  their row indices (``I_ROTOR``, ``II_STATOR``, ``PAIR_STATOR``, ...);
 * the isolated cascade: :class:`FlatPlateCascade`, :func:`linsub_table`,
   :func:`resonant_ibpa_deg`;
-* coupled rows: :func:`couple`, :func:`wave_kinematics`, :func:`reduce_ibpa_deg`;
+* coupled rows: :func:`couple`, :func:`coupled_sweep` (every IBPA at once),
+  :func:`wave_kinematics`, :func:`reduce_ibpa_deg`;
 * flutter: :func:`nc_roots`, :func:`ac_roots`, :func:`dc_roots`, :func:`stability_sweep`;
 * forced response: :func:`wake_excitation`, :func:`forced_response`, :func:`peak_ratio`;
 * errors: :class:`ResonanceError`, :class:`DomainError`, :class:`InputTypeError`.
@@ -21,7 +23,7 @@ names load their module on first use, so ``import rowcouple`` stays fast):
 Examples
 --------
 >>> import rowcouple as rc
->>> nc = rc.nc_roots(rc.configuration_I(), 1, 1.0, [0.0, 90.0])
+>>> nc = rc.nc_roots(rc.configuration_I(), rc.I_ROTOR, 1.0, [0.0, 90.0])
 >>> bool(nc.stable.all())
 True
 """
@@ -35,7 +37,10 @@ _LAZY = {
     "configuration_I": "configurations",
     "configuration_II": "configurations",
     "kaji_okazaki_pair": "configurations",
+    **{name: "configurations" for name in ("I_STATOR_1", "I_ROTOR", "I_STATOR_2", "II_ROTOR_1",
+                                           "II_STATOR", "II_ROTOR_3", "PAIR_ROTOR", "PAIR_STATOR")},
     "couple": "coupling",
+    "coupled_sweep": "stability",
     "wave_kinematics": "kinematics",
     "reduce_ibpa_deg": "kinematics",
     "nc_roots": "stability",
