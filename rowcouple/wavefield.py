@@ -486,6 +486,10 @@ def animate_field(field, frame="absolute", quantities=("pressure", "vorticity"),
     drawn = []
     fig.suptitle(_case(field), fontsize=fontsize)
     draw(0)
+    # lay the figure out once, on the first frame, and keep it: the frames differ only in
+    # their images and titles, and re-solving the layout for each would cost half its time
+    fig.canvas.draw()
+    fig.set_layout_engine("none")
     anim = FuncAnimation(fig, draw, frames=n_frames, interval=80, blit=False)
     anim.times = times
     return anim
