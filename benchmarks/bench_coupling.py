@@ -4,7 +4,7 @@ Run ``python3 benchmarks/bench_coupling.py``. Cases (configuration I, rotor
 reduced frequency 1, rotor IBPA 90 deg):
 
 * one cascade solve: the isolated-row coefficients of the rotor, uncached
-  (``isolated_row_coefficients.__wrapped__``: build, factorise, four excitations);
+  (the cache emptied first: build, factorise, four excitations);
 * ``couple`` cold: the 3-row system with an empty cache (two distinct cascades: the
   rotor and the two identical stators);
 * ``couple`` warm: the same with the row coefficients cached (a 9 x 9 solve plus
@@ -12,25 +12,14 @@ reduced frequency 1, rotor IBPA 90 deg):
 * a 200-point gap sweep: stator 2 moved through 200 gaps, warm cache;
 * for Fig. 2: a 200-point gap sweep of the Kaji-Okazaki pair at M = 0.5.
 
-Measured on the development machine (2 CPUs, load average about 5 from other jobs
-running at the same time, so these are upper bounds; best of 5, two runs):
-
-=====================================  ================
-case                                   time
-=====================================  ================
-one cascade solve (rotor, N = 24)      88 - 121 ms
-couple, 3 rows, cold cache             176 - 269 ms
-couple, 3 rows, warm cache             0.37 - 0.54 ms
-200-point gap sweep, 3 rows            90 - 127 ms
-200-point gap sweep, Kaji-Okazaki      106 - 123 ms
-=====================================  ================
-
-Once the two distinct cascades are solved (cold call, about two cascade solves), one
-coupled system costs about 0.4 ms, some 200 times less than one cascade solve, and a
-whole 200-point gap sweep costs about one cascade solve: Fig. 6 and Fig. 10 style
-sweeps are dominated by the first point. (The Mach sweep of Fig. 2 is not: every
-Mach number needs two new cascades, up to about 1.3 s each at M = 0.95, where
-N = 224 collocation points.)
+What to read from it (one run at load average 1): one cascade
+solve of the rotor takes about 3 times one warm ``couple`` (1.5 ms against 0.5 ms; the
+product-integration kernel made the cascade solve 10-40 times cheaper than it was), and
+a 200-point gap sweep about 230 warm couples, as it should: after the first point every
+gap reuses the cached rows. The Mach sweep of Fig. 2 is different: every Mach number
+needs two new cascades, up to about 1 s each near M = 0.95, where the product kernel's
+split is ill-conditioned and the cascade falls back to the reference quadrature.
+For whole sweeps over IBPAs and gaps see ``bench_sweep.py`` (the batched path).
 """
 
 from __future__ import annotations
@@ -61,8 +50,8 @@ def main():
     m_s = np.radians(ibpa)
 
     def cascade_solve():
-        isolated_row_coefficients.cache_clear()  # also the isolated-row interface's cache behind it
-        isolated_row_coefficients.__wrapped__(rotor.spacing / rotor.chord, rotor.stagger_deg, rotor.mach,
+        isolated_row_coefficients.cache_clear()  # the isolated-row interface's cache
+        isolated_row_coefficients(rotor.spacing / rotor.chord, rotor.stagger_deg, rotor.mach,
                                               lam, m_s, rotor.elastic_axis)
 
     def cold():

@@ -90,7 +90,6 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 import scipy.linalg
@@ -121,7 +120,6 @@ MAX_DECAY_RATE = 200.0
 _EXC = ("pitch", "gust", "acoustic_down", "acoustic_up")
 
 
-@lru_cache(maxsize=4096)
 def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency, m_times_s,
                               elastic_axis, n_points=None, *, allow_large=False):
     """Isolated-row coefficients for the mode with phase ``m s`` [rad] between blades.
@@ -135,9 +133,12 @@ def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency,
     ``m_times_s / s`` (any mode index, cut on or off).
 
     A thin view of the flat-plate :class:`rowcouple.isolated.FlatPlateRowModel`
-    for one mode in and out (:func:`rowcouple.isolated.respond_raw`). Cached:
-    the result does not depend on the row's axial position, so gap sweeps
-    reuse it. ``allow_large`` lifts the work limits (:mod:`rowcouple.domain`).
+    for one mode in and out (:func:`rowcouple.isolated.respond_raw`), whose
+    cache it uses (the one :func:`couple` uses): the result does not depend on
+    the row's axial position, so gap sweeps reuse it.
+    ``isolated_row_coefficients.cache_info()`` and ``.cache_clear()`` are that
+    cache's; to time a real cascade solve, clear it first. ``allow_large`` lifts
+    the work limits (:mod:`rowcouple.domain`).
     """
     res = _isolated.respond_raw(_isolated.FLAT_PLATE, space_chord, stagger_deg, mach, reduced_frequency,
                                 elastic_axis, (m_times_s,), (m_times_s,), n_points, allow_large=allow_large)
@@ -148,14 +149,9 @@ def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency,
     return out
 
 
-def _clear_isolated_caches():
-    """Empty this wrapper's cache and the isolated-row interface's (what couple() uses)."""
-    _clear_wrapper()
-    _isolated.cache_clear()
-
-
-_clear_wrapper = isolated_row_coefficients.cache_clear
-isolated_row_coefficients.cache_clear = _clear_isolated_caches
+# one cache only: the isolated-row interface's
+isolated_row_coefficients.cache_info = _isolated.cache_info
+isolated_row_coefficients.cache_clear = _isolated.cache_clear
 
 
 @dataclass(frozen=True)
