@@ -224,7 +224,7 @@ def build_parser() -> argparse.ArgumentParser:
         description=(
             "Write Figs. 2-10 of the paper (PNG and CSV), claims.csv (every claim of the "
             "paper with this package's value and verdict) and timings.csv into DIR. "
-            "Takes about 15 s of CPU: some 10 s with 2 jobs on an idle 2-core machine, "
+            "Takes about 12 s of CPU: some 8 s with 2 jobs on an idle 2-core machine, "
             "1-2 minutes on a loaded laptop; one line per figure reports progress. "
             "Existing files of these names in DIR are overwritten (the command says so)."
         ),
