@@ -100,7 +100,7 @@ from . import aeroelastic as ae
 from .coupling import couple
 from .kinematics import row_index
 from .rows import RowSystem
-from .sweep import CoupledSweep, couple_sweeps
+from .sweep import CoupledSweep, as_systems, couple_sweeps
 
 __all__ = [
     "ZERO_FREQUENCY",
@@ -203,9 +203,7 @@ def coupled_sweeps(systems, j: int, reduced_frequency, betas, **couple_options):
     -------
     tuple of CoupledSweep
     """
-    systems = [s if isinstance(s, RowSystem) else RowSystem(tuple(s)) for s in systems]
-    if not systems:
-        raise ValueError("systems must hold at least one RowSystem")
+    systems = as_systems(systems)
     j = row_index(systems[0], j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
     b = _betas(betas)
@@ -630,9 +628,7 @@ def dc_roots_many(systems, j, reduced_frequency, betas, *, couplings=None, hyste
         (the iteration follows every root on its own; if the joint iteration
         fails to converge, each system is solved as :func:`dc_roots` does).
     """
-    systems = [s if isinstance(s, RowSystem) else RowSystem(tuple(s)) for s in systems]
-    if not systems:
-        raise ValueError("systems must hold at least one RowSystem")
+    systems = as_systems(systems)
     j = row_index(systems[0], j)
     lam_j = _checks.positive("reduced_frequency", reduced_frequency)
     hysteresis = _check_hysteresis(hysteresis)

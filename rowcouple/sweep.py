@@ -214,12 +214,8 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg, *, include_decaying=F
     tuple of CoupledSweep
         One per system, in the order given.
     """
-    systems = [s if isinstance(s, RowSystem) else RowSystem(tuple(s)) for s in systems]
-    if not systems:
-        raise ValueError("systems must hold at least one RowSystem")
+    systems = as_systems(systems)
     n = len(systems[0])
-    if any(len(s) != n for s in systems):
-        raise ValueError(f"every system must have the same number of rows ({n})")
     j = row_index(systems[0], j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
     betas = np.atleast_1d(_checks.finite_array("ibpa_deg", ibpa_deg))
@@ -246,6 +242,17 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg, *, include_decaying=F
                                                variant, model, allow_large)):
             out[i] = sw
     return tuple(out)
+
+
+def as_systems(systems):
+    """``systems`` as a non-empty list of RowSystem with one number of rows (else ValueError)."""
+    systems = [s if isinstance(s, RowSystem) else RowSystem(tuple(s)) for s in systems]
+    if not systems:
+        raise ValueError("systems must hold at least one RowSystem")
+    n = len(systems[0])
+    if any(len(s) != n for s in systems):
+        raise ValueError(f"every system must have the same number of rows ({n})")
+    return systems
 
 
 def _isolated_table(model, row, lam, phase, n_points, allow_large=False):
