@@ -8,21 +8,43 @@ again; tests that use it are marked ``slow``.
 
 ``fig2_table`` is Fig. 2's data (the rotor-stator noise over 143 Mach numbers, the
 costliest figure), computed once per session: the noise tests read it, and every
-figure run of a variant with the default noise options reuses it.
+figure run of a variant with the default noise options reuses it. When the collected
+tests need it, it is computed in a forked worker process from the end of collection
+on, while the first tests run (the same code, so the same numbers; without fork, in
+the test process when first asked for).
 
 Tests that execute notebooks in Jupyter kernels (``tests/test_assignments.py``, under
 otter) are marked ``notebooks``; with ``browser`` they are what the unit tests leave
 out (``-m "not browser and not notebooks"``).
 """
 
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+
 import pytest
 
 from rowcouple import figures, paper
 
+_FIG2 = {}
+
+
+def _start_fig2():
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return
+    pool = ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("fork"))
+    _FIG2.update(pool=pool, future=pool.submit(paper.fig2))
+
 
 @pytest.fixture(scope="session")
 def fig2_table():
-    return paper.fig2()
+    future = _FIG2.get("future")
+    return future.result() if future is not None else paper.fig2()
+
+
+def pytest_sessionfinish(session, exitstatus):
+    pool = _FIG2.pop("pool", None)
+    if pool is not None:
+        pool.shutdown(cancel_futures=True)
 
 
 @pytest.fixture(scope="session")
@@ -44,7 +66,20 @@ def figure_run(tmp_path_factory, fig2_table):
 
 
 def pytest_collection_modifyitems(config, items):
-    """Every test that needs a figure run (directly or through a fixture) is ``slow``."""
+    """Every test that needs a figure run (directly or through a fixture) is ``slow``;
+    if any collected test needs Fig. 2's table, its worker starts now."""
     for item in items:
         if "figure_run" in getattr(item, "fixturenames", ()):
             item.add_marker(pytest.mark.slow)
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_collection_finish(session):
+    """Start Fig. 2's worker once the selection (``-m``, ``-k``) is final."""
+    if not config_is_collect_only(session.config) and any(
+            {"fig2_table", "figure_run"} & set(getattr(item, "fixturenames", ())) for item in session.items):
+        _start_fig2()
+
+
+def config_is_collect_only(config):
+    return bool(config.getoption("collectonly", False))
