@@ -66,7 +66,8 @@ from . import forced as _forced
 from . import plotting, schematic, wavefield
 from .configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 from .kinematics import cut_on_window_deg
-from .stability import coupled_sweeps, dc_roots, dc_roots_many, nc_roots, ac_roots, stability_sweep
+from .stability import (ac_roots, concat_tables, coupled_sweeps, dc_roots_many, nc_roots,
+                        stability_sweep)
 
 __all__ = [
     "COLUMNS", "PAPER_FIGURES", "PICTURES", "CLAIM_COLUMNS", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
@@ -188,19 +189,6 @@ def _sweep_II(variant=DEFAULT_VARIANT):
     return stability_sweep(configuration_II(), II_STATOR, LAMBDA, FIG7_BETAS, **_couple_options(variant))
 
 
-def _root_rows(betas, roots, solution):
-    return [(float(b), solution, float(r.real), float(r.imag)) for b, r in zip(betas, roots)]
-
-
-def _dc_rows(dc):
-    rows = []
-    for k in np.nonzero(dc.cut_on & dc.solved)[0]:
-        for i in range(dc.n_rows):
-            r = dc.root[k, i]
-            rows.append((float(dc.beta_deg[k]), i, float(r.real), float(r.imag), int(dc.dominant_row[k, i])))
-    return rows
-
-
 # ------------------------------------------------------------------------ figures
 def fig2(variant=DEFAULT_VARIANT, **options):
     """Fig. 2 data from :func:`rowcouple.noise.fig2_data` (columns relative_mach,
@@ -217,13 +205,12 @@ def fig2(variant=DEFAULT_VARIANT, **options):
 def fig3(variant=DEFAULT_VARIANT):
     """Configuration I rotor: NC and AC roots at every 15 deg of beta, -180..180."""
     sw = _sweep_I(_variant(variant))
-    rows = _root_rows(FIG3_BETAS, sw["NC"].root, "NC") + _root_rows(FIG3_BETAS, sw["AC"].root, "AC")
-    return _table(COLUMNS["fig3"], rows)
+    return concat_tables(sw["NC"].table(), sw["AC"].table())
 
 
 def fig4(variant=DEFAULT_VARIANT):
     """Configuration I: all three DC roots at the cut-on betas of Fig. 3."""
-    return _table(COLUMNS["fig4"], _dc_rows(_sweep_I(_variant(variant))["DC"]))
+    return _sweep_I(_variant(variant))["DC"].table()
 
 
 def fig4_modes(variant=DEFAULT_VARIANT):
@@ -249,13 +236,12 @@ def fig5(variant=DEFAULT_VARIANT):
     """Configuration I: AC roots and the rotor-dominated DC roots at the cut-on betas."""
     sw = _sweep_I(_variant(variant))
     dc = sw["DC"]
-    cut = np.nonzero(dc.cut_on)[0]
-    rows = _root_rows(FIG3_BETAS[cut], sw["AC"].root[cut], "AC")
-    for k in cut:
-        for i in np.nonzero(dc.dominant_row[k] == I_ROTOR)[0]:
-            r = dc.root[k, i]
-            rows.append((float(dc.beta_deg[k]), "DC", float(r.real), float(r.imag)))
-    return _table(COLUMNS["fig5"], rows)
+    ac = sw["AC"].table(dc.cut_on)
+    roots = dc.table()
+    rotor = roots["row"] == I_ROTOR
+    dc_rotor = {"beta_deg": roots["beta_deg"][rotor], "solution": np.array(["DC"] * int(rotor.sum()), dtype=object),
+                "re": roots["re"][rotor], "im": roots["im"][rotor]}
+    return concat_tables(ac, dc_rotor)
 
 
 def fig6(deltas=None, betas=None, variant=DEFAULT_VARIANT):
@@ -292,13 +278,12 @@ def fig6(deltas=None, betas=None, variant=DEFAULT_VARIANT):
 def fig7(variant=DEFAULT_VARIANT):
     """Configuration II stator: NC and AC roots at every 5 deg of beta, -180..180."""
     sw = _sweep_II(_variant(variant))
-    rows = _root_rows(FIG7_BETAS, sw["NC"].root, "NC") + _root_rows(FIG7_BETAS, sw["AC"].root, "AC")
-    return _table(COLUMNS["fig7"], rows)
+    return concat_tables(sw["NC"].table(), sw["AC"].table())
 
 
 def fig8(variant=DEFAULT_VARIANT):
     """Configuration II: all three DC roots at the cut-on betas of Fig. 7."""
-    return _table(COLUMNS["fig8"], _dc_rows(_sweep_II(_variant(variant))["DC"]))
+    return _sweep_II(_variant(variant))["DC"].table()
 
 
 def fig9(ratios=None, variant=DEFAULT_VARIANT):

@@ -55,7 +55,7 @@ import numpy as np
 from . import aeroelastic as ae
 from .configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 from .kinematics import wave_kinematics
-from .stability import coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many
+from .stability import ROOT_COLUMNS, coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many
 from .variants import SLOT_LABELS, SLOTS, all_assignments, resolve_variant
 
 __all__ = ["ScanGrid", "COARSE", "FINE", "PAPER_CLAIMS", "FIG3_NEAR", "fig3_roots", "fig6_least_stable", "fig7_roots",
@@ -149,10 +149,11 @@ def _nc_ac(system, j, betas, variant, delta_transform=None, sweep=None):
 
 
 def _root_table(betas, nc, ac):
+    """NC then AC roots in the columns of Figs. 3 and 7 (:data:`~rowcouple.stability.ROOT_COLUMNS`)."""
     b = np.concatenate([betas, betas])
     r = np.concatenate([nc, ac])
-    return {"beta_deg": b, "solution": np.array(["NC"] * len(betas) + ["AC"] * len(betas), dtype=object),
-            "re": r.real.copy(), "im": r.imag.copy()}
+    return dict(zip(ROOT_COLUMNS, (b, np.array(["NC"] * len(betas) + ["AC"] * len(betas), dtype=object),
+                                   r.real.copy(), r.imag.copy())))
 
 
 def fig3_roots(variant="faithful", betas=COARSE.fig3_betas, delta_transform=None):

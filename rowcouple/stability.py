@@ -104,6 +104,9 @@ from .sweep import CoupledSweep, as_systems, couple_sweeps
 
 __all__ = [
     "ZERO_FREQUENCY",
+    "ROOT_COLUMNS",
+    "DC_COLUMNS",
+    "concat_tables",
     "SingleRowRoots",
     "DCRoots",
     "coupled_sweep",
@@ -117,6 +120,11 @@ __all__ = [
     "row_structure",
     "signed_hysteresis",
 ]
+
+#: Columns of :meth:`SingleRowRoots.table` (NC or AC roots over the IBPA).
+ROOT_COLUMNS = ("beta_deg", "solution", "re", "im")
+#: Columns of :meth:`DCRoots.table` (all DC roots of every solved IBPA).
+DC_COLUMNS = ("beta_deg", "root", "re", "im", "row")
 
 #: A row whose frame frequency satisfies :math:`|\omega_l| \le` this times
 #: :math:`|\omega_j|` counts as being at zero frequency (DC skipped), [-].
@@ -266,6 +274,15 @@ class SingleRowRoots:
         """``(root, beta_deg)`` of the root with the largest real part."""
         k = int(np.argmax(self.root.real))
         return complex(self.root[k]), float(self.beta_deg[k])
+
+    def table(self, where=None) -> dict:
+        """The roots as columns :data:`ROOT_COLUMNS` (Figs. 3 and 7): ``beta_deg``,
+        ``solution`` (``"NC"`` or ``"AC"``), ``re`` and ``im`` of Eq. (13); ``where``
+        (a mask or indices over the IBPAs) keeps some of them."""
+        k = np.arange(len(self.beta_deg)) if where is None else np.arange(len(self.beta_deg))[where]
+        return {"beta_deg": np.array(self.beta_deg[k], float),
+                "solution": np.array([self.solution] * len(k), dtype=object),
+                "re": np.array(self.root.real[k], float), "im": np.array(self.root.imag[k], float)}
 
 
 def _single_row(solution, system, j, reduced_frequency, betas, couplings, couple_options):
@@ -437,6 +454,17 @@ class DCRoots:
         root = np.where(has, self.root[np.arange(len(idx)), idx], np.nan + 0j)
         return root, np.where(has, idx, -1)
 
+    def table(self, cut_on_only=True) -> dict:
+        """Every root of the solved IBPAs as columns :data:`DC_COLUMNS` (Figs. 4 and 8):
+        ``beta_deg``, ``root`` (index, least stable first), ``re``, ``im`` (Eq. (13)) and
+        ``row`` (the row dominating its mode shape); by default only where the acoustic
+        wave is cut on (the paper draws no subresonant DC root)."""
+        keep = self.solved & (self.cut_on if cut_on_only else True)
+        k, i = np.nonzero(np.broadcast_to(keep[:, None], self.root.shape))
+        return {"beta_deg": np.array(self.beta_deg[k], float), "root": i.astype(int),
+                "re": np.array(self.root.real[k, i], float), "im": np.array(self.root.imag[k, i], float),
+                "row": np.array(self.dominant_row[k, i], int)}
+
     def off_dominant_fraction(self):
         """Largest non-dominant mode-shape component of each root, (K, n), [-].
 
@@ -450,6 +478,11 @@ class DCRoots:
         mask[k, r, dom[k, r]] = False
         out = np.where(mask, mag, 0.0).max(axis=-1)
         return np.where(dom >= 0, out, np.nan)
+
+
+def concat_tables(*tables) -> dict:
+    """Tables with the same columns (``SingleRowRoots.table`` ...), one after the other."""
+    return {c: np.concatenate([t[c] for t in tables]) for c in tables[0]}
 
 
 def reference_frame_root(row_gamma, frequency_shift, natural_frequency_ratio=1.0):

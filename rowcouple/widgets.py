@@ -94,7 +94,7 @@ from .configurations import I_ROTOR, II_ROTOR_1, II_ROTOR_3, II_STATOR, configur
 from .errors import ResonanceError
 from .kinematics import cut_on_window_deg
 from .rows import RowSystem
-from .stability import ac_roots, coupled_sweep, dc_roots, nc_roots
+from .stability import DC_COLUMNS, ROOT_COLUMNS, ac_roots, coupled_sweep, dc_roots, nc_roots
 from .sweep import CoupledSweep
 from .variants import resolve_variant
 from ._threads import single_threaded_blas
@@ -282,9 +282,10 @@ class LocusData:
         return complex(t["re"][k], t["im"][k]), float(t["beta_deg"][k])
 
 
-def _root_table(betas, roots, solution):
-    return {"beta_deg": np.asarray(betas, float), "solution": np.array([solution] * len(betas), dtype=object),
-            "re": np.real(roots).astype(float), "im": np.imag(roots).astype(float)}
+def _empty_table(columns):
+    """A table with no roots, in the columns of the stability results."""
+    return {c: np.array([], dtype=object if c == "solution" else int if c in ("root", "row") else float)
+            for c in columns}
 
 
 def _short(exc):
@@ -353,29 +354,19 @@ def root_locus_data(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
         cs = CoupledSweep.from_couplings(system, j, lam, cs_b, cs)
     cut = np.array(cs.excitation_cut_on[:, j], bool)
     if len(cs):
-        nc_root = nc_roots(system, j, lam, cs_b, couplings=cs).root
-        ac_root = ac_roots(system, j, lam, cs_b, couplings=cs).root if coupling != "NC" else None
+        nc = nc_roots(system, j, lam, cs_b, couplings=cs).table()
+        ac = ac_roots(system, j, lam, cs_b, couplings=cs).table() if coupling != "NC" else None
     else:
-        nc_root = ac_root = np.array([], complex)
-    nc = _root_table(cs_b, nc_root, "NC")
-    ac = _root_table(cs_b, ac_root, "AC") if coupling != "NC" else None
+        nc = _empty_table(ROOT_COLUMNS)
+        ac = _empty_table(ROOT_COLUMNS) if coupling != "NC" else None
     dc = None
     if coupling == "DC":
-        rows_ = []
         on = np.flatnonzero(cut)
+        dc = _empty_table(DC_COLUMNS)
         if on.size:
             res = dc_roots(system, j, lam, cs_b[on], couplings=cs.take(on))
-            for k, b in enumerate(cs_b[on]):
-                if not res.solved[k]:
-                    skipped.append((float(b), res.reason[k]))
-                    continue
-                for i in range(res.n_rows):
-                    z = res.root[k, i]
-                    rows_.append((float(b), i, float(z.real), float(z.imag), int(res.dominant_row[k, i])))
-        cols = list(zip(*rows_)) if rows_ else [[]] * 5
-        dc = {"beta_deg": np.array(cols[0], float), "root": np.array(cols[1], int),
-              "re": np.array(cols[2], float), "im": np.array(cols[3], float),
-              "row": np.array(cols[4], int)}
+            skipped += [(float(b), res.reason[k]) for k, b in enumerate(cs_b[on]) if not res.solved[k]]
+            dc = res.table()
     return LocusData(configuration, coupling, system, j, lam, window, cs_b, cut, nc, ac, dc,
                      tuple(sorted(skipped)))
 

@@ -266,3 +266,24 @@ def test_every_least_stable_returns_the_root_and_its_ibpa(config_I_sweep):
     data = root_locus_data("I", coupling="DC", beta_step=30.0)
     root, beta = data.least_stable()
     assert isinstance(root, complex) and beta in data.beta_deg
+
+
+def test_tables_are_the_figure_columns(config_I_sweep):
+    """SingleRowRoots.table and DCRoots.table give the columns of Figs. 3/7 and 4/8."""
+    system, betas, cs, dc = config_I_sweep
+    ac = st.ac_roots(system, ROTOR, LAM, betas, couplings=cs)
+    t = ac.table()
+    assert tuple(t) == st.ROOT_COLUMNS and set(t["solution"]) == {"AC"}
+    np.testing.assert_array_equal(t["re"] + 1j * t["im"], ac.root)
+    part = ac.table(ac.cut_on)
+    assert len(part["re"]) == int(ac.cut_on.sum())
+    d = dc.table()
+    assert tuple(d) == st.DC_COLUMNS
+    keep = dc.solved & dc.cut_on
+    assert len(d["re"]) == int(keep.sum()) * dc.n_rows
+    k = np.flatnonzero(keep)[0]
+    np.testing.assert_array_equal(d["re"][:dc.n_rows], dc.root[k].real)
+    np.testing.assert_array_equal(d["row"][:dc.n_rows], dc.dominant_row[k])
+    assert len(dc.table(cut_on_only=False)["re"]) == int(dc.solved.sum()) * dc.n_rows
+    both = st.concat_tables(st.nc_roots(system, ROTOR, LAM, betas, couplings=cs).table(), t)
+    assert list(both["solution"]) == ["NC"] * len(betas) + ["AC"] * len(betas)
