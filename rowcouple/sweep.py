@@ -29,8 +29,10 @@ also holds the stacked arrays the stability drivers read (``C`` of shape
 (K, n, n), ``C_isolated``, ``frame_frequency`` ...).
 
 Agreement with the one-IBPA path: the same numbers up to the last-place
-rounding of vectorised complex products (below 1e-14 relative;
-``tests/test_sweep.py``).
+rounding of vectorised complex products, below 1e-14 relative to the largest
+entry (1e-12 with ``include_decaying``, whose cut-off waves have large global
+amplitudes; ``tests/test_sweep.py``). Which other IBPAs or gaps share the batch
+does not change a bit of any one of them.
 
 Examples
 --------
