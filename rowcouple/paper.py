@@ -70,7 +70,7 @@ from .stability import (ac_roots, concat_tables, coupled_sweeps, dc_roots_many, 
                         stability_sweep)
 
 __all__ = [
-    "COLUMNS", "PAPER_FIGURES", "PICTURES", "CLAIM_COLUMNS", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
+    "COLUMNS", "PAPER_FIGURES", "draw_figure", "PICTURES", "CLAIM_COLUMNS", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
     "FIG7_BETAS", "FIG9_RATIOS", "FIG10_GAPS", "FIG10_SOLIDITIES", "VARIANTS", "DEFAULT_VARIANT", "MAX_FIGURE_MODES", "modes_variant",
     "FigureSpec", "FIGURES", "Claim", "claim_table", "judge",
     "fig2", "fig3", "fig4", "fig4_modes", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
@@ -420,6 +420,31 @@ PAPER_FIGURES = tuple(n for n in COLUMNS if FIGURES[n].number)
 #: Pictures of the model itself (rows to scale, wave field): no claim of the paper.
 PICTURES = tuple(n for n in COLUMNS if not FIGURES[n].number)
 CLAIM_COLUMNS = ("figure", "claim", "paper", "reproduced", "variant")
+
+
+def draw_figure(name, data, ax=None, title=None):
+    """Draw one of the paper's figures by name, with the paper's stated values on it.
+
+    The drawing function of :mod:`rowcouple.plotting` and its options come from the
+    figure registry (:data:`FIGURES`), the one place that maps a figure to them.
+
+    Parameters
+    ----------
+    name : {"fig2", ..., "fig10"}
+    data : dict
+        That figure's table (columns :data:`COLUMNS`).
+    ax : Axes or pair of Axes, optional
+        Fig. 2 takes a pair (Mach sweep, gap sweep); the others one Axes.
+    title : str, optional
+
+    Returns
+    -------
+    Axes (or list of two for Fig. 2)
+    """
+    if name not in PAPER_FIGURES:
+        raise ValueError(f"name must be one of {', '.join(PAPER_FIGURES)}, got {name!r}")
+    spec = FIGURES[name]
+    return getattr(plotting, spec.draw)(data, ax, title=title, **spec.draw_options)
 
 
 # ------------------------------------------------------------------ claims table

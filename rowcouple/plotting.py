@@ -16,9 +16,10 @@ chooses a backend.
   against delta/c, the isolated (NC) value drawn as the reference.
 * :func:`response_ratio` -- Fig. 9, :func:`peak_ratio_vs_gap` -- Fig. 10.
 * :func:`noise_amplitude` -- Fig. 2 (Mach sweep and gap sweep).
-* :func:`draw_figure` -- any of Figs. 2-10 by name, with the paper's stated
-  values drawn on it (the ``PAPER_*`` constants: Fig. 3's flutter band, Fig. 6's
-  thresholds, the levels of Figs. 9 and 10), as the gallery draws them.
+* the paper's stated values (the ``PAPER_*`` constants: Fig. 3's flutter band,
+  Fig. 6's thresholds, the levels of Figs. 9 and 10) are options of these
+  functions; :func:`rowcouple.paper.draw_figure` draws any of Figs. 2-10 by name
+  with them, as the gallery does.
 
 Readability (at the gallery's saved size, 6.6 x 5.4 in): legends, ticks and
 axis labels are at least :data:`FONT_SIZE` (9 pt); every root locus fills its
@@ -34,7 +35,6 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = [
-    "draw_figure",
     "PAPER_FIG3_FLUTTER_BETA_DEG",
     "PAPER_FIG6_UNSTABLE_BELOW",
     "PAPER_FIG6_STABILISING_ABOVE",
@@ -561,31 +561,3 @@ def noise_amplitude(data, ax=None, title=None):
         if title:
             a.set_title(title, fontsize=10)
     return axs if len(axs) > 1 else axs[0]
-
-
-def draw_figure(name, data, ax=None, title=None):
-    """Draw one of the paper's figures by name, with the paper's stated values on it.
-
-    The drawing function and its options come from the figure registry
-    (:data:`rowcouple.paper.FIGURES`), the one place that maps a figure to them.
-
-    Parameters
-    ----------
-    name : {"fig2", ..., "fig10"}
-    data : dict
-        That figure's table (:mod:`rowcouple.paper`, columns
-        :data:`rowcouple.paper.COLUMNS`).
-    ax : Axes or pair of Axes, optional
-        Fig. 2 takes a pair (Mach sweep, gap sweep); the others one Axes.
-    title : str, optional
-
-    Returns
-    -------
-    Axes (or list of two for Fig. 2)
-    """
-    from . import paper  # the registry imports this module
-
-    if name not in paper.PAPER_FIGURES:
-        raise ValueError(f"name must be one of {', '.join(paper.PAPER_FIGURES)}, got {name!r}")
-    spec = paper.FIGURES[name]
-    return globals()[spec.draw](data, ax, title=title, **spec.draw_options)

@@ -34,7 +34,7 @@ def drawn(name, table):
     fig = Figure(figsize=(6.6, 5.4), constrained_layout=True)
     FigureCanvasAgg(fig)
     ax = fig.add_subplot(1, 1, 1)
-    plotting.draw_figure(name, table, ax, title=f"{name} title")
+    paper.draw_figure(name, table, ax, title=f"{name} title")
     fig.canvas.draw()
     return fig, ax
 
@@ -122,7 +122,7 @@ def test_fig2_axis_states_the_normalisation():
     fig = Figure(figsize=(10, 4.2))
     FigureCanvasAgg(fig)
     axs = [fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)]
-    plotting.draw_figure("fig2", data, axs)
+    paper.draw_figure("fig2", data, axs)
     for ax in axs:
         assert "rho V_2^2" in ax.get_ylabel() and "w/V_2" in ax.get_ylabel()
     # no resonance inside 0.3..0.5; the first one (r' = -1 cuts on at 1/sqrt 3) is marked once in range
@@ -131,11 +131,11 @@ def test_fig2_axis_states_the_normalisation():
     fig = Figure(figsize=(10, 4.2))
     FigureCanvasAgg(fig)
     axs = [fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)]
-    plotting.draw_figure("fig2", data, axs)
+    paper.draw_figure("fig2", data, axs)
     marks = [ln.get_xdata()[0] for ln in axs[0].lines if ln.get_gid() == "resonant-mach"]
     assert marks == pytest.approx([3 ** -0.5])
 
 
 def test_draw_figure_rejects_unknown_names():
     with pytest.raises(ValueError, match="name"):
-        plotting.draw_figure("fig11", {})
+        paper.draw_figure("fig11", {})
