@@ -772,7 +772,7 @@ def stability_sweep(system, j, reduced_frequency, betas, *, hysteresis="signed",
     -------
     dict
         ``{"NC": SingleRowRoots, "AC": SingleRowRoots, "DC": DCRoots or None,
-        "couplings": tuple of CoupledSystem}``.
+        "couplings": CoupledSweep}``.
     """
     cs = coupled_sweep(system, j, reduced_frequency, betas, **couple_options)
     out = {
