@@ -76,7 +76,7 @@ from . import _checks
 from . import aeroelastic as ae
 from .configurations import II_ROTOR_1, II_STATOR, configuration_II
 from .coupling import CoupledSystem, couple
-from .kinematics import row_index
+from .kinematics import row_index, wave_kinematics
 from .rows import RowSystem
 from .stability import row_structure, signed_hysteresis
 
@@ -84,6 +84,7 @@ __all__ = [
     "WakeExcitation",
     "ForcedResponse",
     "wake_excitation",
+    "wake_excitations",
     "single_row_peak",
     "forced_response",
     "peak_ratio",
@@ -152,6 +153,47 @@ def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = II_RO
     """
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
+    wave = _wake_wave(system, harmonic, source, stator)
+    return _excitation(wave, couple(system, wave["stator"], wave["lam"], m=wave["m_c"], **couple_options))
+
+
+@one_blas_thread
+def wake_excitations(systems, *, harmonic: int = 1, source: int = II_ROTOR_1, stator: int = II_STATOR,
+                     **couple_options):
+    r""":func:`wake_excitation` of several systems, e.g. configuration II at many gaps.
+
+    The wake harmonic, the stator's frequency and the coupling wave depend on the
+    rows' pitch and speeds, not on where they stand; systems that agree in them are
+    coupled in one batched solve (:func:`rowcouple.sweep.couple_sweeps`), with the
+    coupled-mode model (``modes``) one by one.
+
+    Returns
+    -------
+    tuple of WakeExcitation
+        One per system, equal to :func:`wake_excitation` of it up to the last-place
+        rounding of the batched products.
+    """
+    from .sweep import as_systems, couple_sweeps
+
+    systems = as_systems(systems)
+    waves = [_wake_wave(s, harmonic, source, stator) for s in systems]
+    if couple_options.get("modes") is not None:
+        return tuple(_excitation(w, couple(s, w["stator"], w["lam"], m=w["m_c"], **couple_options))
+                     for s, w in zip(systems, waves))
+    opts = {k: v for k, v in couple_options.items() if k != "modes"}
+    out = [None] * len(systems)
+    groups = {}
+    for i, w in enumerate(waves):
+        groups.setdefault((w["stator"], w["lam"], w["m_c"]), []).append(i)
+    for (st, lam, m_c), members in groups.items():
+        sweeps = couple_sweeps([systems[i] for i in members], st, lam, m=[m_c], **opts)
+        for i, sw in zip(members, sweeps):
+            out[i] = _excitation(waves[i], sw[0])
+    return tuple(out)
+
+
+def _wake_wave(system, harmonic, source, stator):
+    """The wake harmonic and the wave it couples through, Eqs. (10), (11), (15) (no solve)."""
     if isinstance(harmonic, bool) or int(harmonic) != harmonic or harmonic < 1:
         raise ValueError(f"harmonic must be a positive integer, got {harmonic!r}")
     source, stator = row_index(system, source, "source"), row_index(system, stator, "stator")
@@ -163,14 +205,16 @@ def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = II_RO
                          "the forced row must move relative to the wake source")
     lam = omega * st.chord / st.relative_speed
     m_c = m_g - 2.0 * np.pi / st.spacing * np.round(m_g * st.spacing / (2.0 * np.pi))
-    cs = couple(system, stator, lam, m=m_c, **couple_options)
-    from .kinematics import wave_kinematics
     cut_g = bool(np.ravel(wave_kinematics(system, stator, lam, m=m_g).cut_on[stator])[0])
-    cut_c = bool(cs.excitation_cut_on[stator])
     last = system[len(system) - 1]
     omega_3 = omega + m_g * (last.blade_mach - st.blade_mach)
-    return WakeExcitation(float(m_g), float(omega), float(lam), float(m_c),
-                          float(np.degrees(m_c * st.spacing)), cut_g, cut_c, float(omega_3), cs)
+    return {"stator": stator, "m_g": float(m_g), "omega": float(omega), "lam": float(lam), "m_c": float(m_c),
+            "ibpa": float(np.degrees(m_c * st.spacing)), "cut_g": cut_g, "omega_3": float(omega_3)}
+
+
+def _excitation(wave, cs):
+    return WakeExcitation(wave["m_g"], wave["omega"], wave["lam"], wave["m_c"], wave["ibpa"], wave["cut_g"],
+                          bool(cs.excitation_cut_on[wave["stator"]]), wave["omega_3"], cs)
 
 
 def single_row_peak(coefficient, forcing, reduced_frequency, radius_of_gyration, mass_ratio, damping):
@@ -420,8 +464,11 @@ def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, normalisation="own", **couple_op
     if normalisation == "baseline":
         # only the isolated (NC) peak is used: no DC peak search
         base = peak_ratio(configuration_II(0.5, BASELINE_ROTOR_SOLIDITY), dc=False, **couple_options)["NC_peak"][0]
-    for k, gap in enumerate(gaps):
-        res = peak_ratio(configuration_II(float(gap), rotor_solidity), **couple_options)
+    systems = [configuration_II(float(gap), rotor_solidity) for gap in gaps]
+    # one batched solve of the coupled rows for every gap (the wake wave does not see the gap)
+    excitations = wake_excitations(systems, **couple_options)
+    for k, (system, exc) in enumerate(zip(systems, excitations)):
+        res = peak_ratio(system, excitation=exc, **couple_options)
         if base is None:
             ac[k], dc[k] = res["AC"], res["DC"]
         else:

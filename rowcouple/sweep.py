@@ -160,11 +160,12 @@ def _frozen(a):
 
 def _signature(system):
     """What a row system's isolated coefficients and kinematics depend on: all but the positions."""
-    return tuple(dataclasses.replace(row, le_x=0.0) for row in system)
+    return tuple(tuple(getattr(row, f.name) for f in dataclasses.fields(row) if f.name != "le_x")
+                 for row in system)
 
 
 @one_blas_thread
-def couple_sweep(system, j, reduced_frequency, ibpa_deg, *, include_decaying=False,
+def couple_sweep(system, j, reduced_frequency, ibpa_deg=None, *, m=None, include_decaying=False,
                  tangential_offsets=None, n_points=None, variant="faithful", model=None,
                  allow_large=False) -> CoupledSweep:
     r"""The one-wave system of :func:`~rowcouple.coupling.couple` for an array of row j's IBPAs.
@@ -177,7 +178,9 @@ def couple_sweep(system, j, reduced_frequency, ibpa_deg, *, include_decaying=Fal
     reduced_frequency : float
         :math:`\lambda_j > 0`, [-].
     ibpa_deg : array_like, (K,)
-        IBPAs of row j, [deg].
+        IBPAs of row j, [deg]. Or give ``m``.
+    m : array_like, (K,), optional
+        Tangential wavenumbers of the excitation, [1/c_ref] (:func:`couple_sweeps`).
     include_decaying, tangential_offsets, n_points, variant, model, allow_large
         As in :func:`rowcouple.coupling.couple`.
 
@@ -190,13 +193,13 @@ def couple_sweep(system, j, reduced_frequency, ibpa_deg, *, include_decaying=Fal
     ValueError
         As :func:`~rowcouple.coupling.couple` for the first IBPA that it would refuse.
     """
-    return couple_sweeps([system], j, reduced_frequency, ibpa_deg, include_decaying=include_decaying,
+    return couple_sweeps([system], j, reduced_frequency, ibpa_deg, m=m, include_decaying=include_decaying,
                          tangential_offsets=tangential_offsets, n_points=n_points, variant=variant,
                          model=model, allow_large=allow_large)[0]
 
 
 @one_blas_thread
-def couple_sweeps(systems, j, reduced_frequency, ibpa_deg, *, include_decaying=False,
+def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, include_decaying=False,
                   tangential_offsets=None, n_points=None, variant="faithful", model=None,
                   allow_large=False):
     r""":func:`couple_sweep` for several row systems, solved together.
@@ -210,6 +213,10 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg, *, include_decaying=F
     systems : sequence of RowSystem
     j, reduced_frequency, ibpa_deg, ...
         As in :func:`couple_sweep` (the same for every system).
+    m : array_like, optional
+        Tangential wavenumbers of the excitation [1/c_ref], instead of ``ibpa_deg``
+        (as ``couple(..., m=)``); ``beta_deg`` of the result is then row j's
+        :math:`m s_j` in degrees.
 
     Returns
     -------
@@ -220,9 +227,12 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg, *, include_decaying=F
     n = len(systems[0])
     j = row_index(systems[0], j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
-    betas = np.atleast_1d(_checks.finite_array("ibpa_deg", ibpa_deg))
-    if betas.ndim != 1 or betas.size == 0:
-        raise ValueError(f"ibpa_deg must be a non-empty 1-d array of IBPAs in degrees, got shape {betas.shape}")
+    if (ibpa_deg is None) == (m is None):
+        raise ValueError("give exactly one of ibpa_deg and m")
+    name = "ibpa_deg" if m is None else "m"
+    waves = np.atleast_1d(_checks.finite_array(name, ibpa_deg if m is None else m))
+    if waves.ndim != 1 or waves.size == 0:
+        raise ValueError(f"{name} must be a non-empty 1-d array, got shape {waves.shape}")
     include_decaying = _checks.flag("include_decaying", include_decaying)
     allow_large = _checks.flag("allow_large", allow_large)
     variant = resolve_variant(variant)
@@ -240,7 +250,7 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg, *, include_decaying=F
     out = [None] * len(systems)
     for members in groups.values():
         group = [systems[i] for i in members]
-        for i, sw in zip(members, _solve_group(group, j, lam, betas, include_decaying, y0, n_points,
+        for i, sw in zip(members, _solve_group(group, j, lam, name, waves, include_decaying, y0, n_points,
                                                variant, model, allow_large)):
             out[i] = sw
     return tuple(out)
@@ -276,12 +286,20 @@ def _phase(row, x_le, y0, k, m, point):
     return np.exp(1j * (k * (x_le + row.chord * np.cos(row.stagger)) + m * (y0 + row.chord * np.sin(row.stagger))))
 
 
-def _solve_group(systems, j, lam_j, betas, include_decaying, y0, n_points, variant, model, allow_large=False):
-    """Every system of one signature (rows equal but for their axial positions), all IBPAs."""
+def _solve_group(systems, j, lam_j, given, waves, include_decaying, y0, n_points, variant, model,
+                 allow_large=False):
+    """Every system of one signature (rows equal but for their axial positions), all waves
+    (``given`` says whether ``waves`` are row j's IBPAs or the wavenumbers m)."""
     base = systems[0]
-    n, G, K = len(base), len(systems), len(betas)
-    kin = wave_kinematics(base, j, lam_j, ibpa_deg_j=betas)          # arrays (n, K)
-    check_wave(base, kin, betas, allow_large=allow_large)
+    n, G, K = len(base), len(systems), len(waves)
+    if given == "ibpa_deg":
+        kin = wave_kinematics(base, j, lam_j, ibpa_deg_j=waves)          # arrays (n, K)
+        betas = waves
+        check_wave(base, kin, betas, allow_large=allow_large)
+    else:
+        kin = wave_kinematics(base, j, lam_j, m=waves)
+        betas = np.degrees(waves * base[j].spacing)
+        check_wave(base, kin, allow_large=allow_large)
     m = np.asarray(kin.m, float)
     kd, ku, kv = (np.asarray(x, complex) for x in (kin.k_down, kin.k_up, kin.k_vort))
     cut = np.all(np.asarray(kin.cut_on), axis=0)

@@ -170,3 +170,31 @@ def test_coupled_modes_are_stacked_from_couple():
     np.testing.assert_array_equal(sw.C[1], couple(system, 1, 1.0, ibpa_deg=60.0, modes=1,
                                                   include_decaying=True).C)
     assert len(coupled_sweeps([system, system], 1, 1.0, betas, modes=0)) == 2
+
+
+def test_a_sweep_over_m_equals_couple_with_m():
+    from rowcouple import forced
+
+    system = configuration_II(0.3, 1.45)
+    exc = forced.wake_excitation(system)
+    ms = np.array([exc.coupling_wavenumber, 0.5 * exc.coupling_wavenumber])
+    sw = couple_sweep(system, 1, exc.reduced_frequency, m=ms)
+    np.testing.assert_allclose(sw.beta_deg, np.degrees(ms * system[1].spacing))
+    for k, m in enumerate(ms):
+        assert _rel(sw.C[k], couple(system, 1, exc.reduced_frequency, m=float(m)).C) <= 1e-14
+    with pytest.raises(ValueError, match="exactly one"):
+        couple_sweep(system, 1, 1.0, [0.0], m=[0.0])
+    with pytest.raises(ValueError, match="exactly one"):
+        couple_sweep(system, 1, 1.0)
+
+
+def test_wake_excitations_of_a_gap_study_equal_one_by_one():
+    from rowcouple import forced
+
+    systems = [configuration_II(g, 1.55) for g in (0.1, 0.45, 0.9)]
+    for s, exc in zip(systems, forced.wake_excitations(systems)):
+        one = forced.wake_excitation(s)
+        assert (exc.reduced_frequency, exc.coupling_wavenumber, exc.stator_ibpa_deg) == \
+            (one.reduced_frequency, one.coupling_wavenumber, one.stator_ibpa_deg)
+        assert _rel(exc.coupled.C, one.coupled.C) <= 1e-14 and _rel(exc.coupled.CG, one.coupled.CG) <= 1e-14
+        assert forced.peak_ratio(s, excitation=exc)["DC"] == pytest.approx(forced.peak_ratio(s)["DC"], rel=1e-12)
