@@ -82,7 +82,7 @@ class CoupledSweep(Sequence):
     reduced_frequency : float
         :math:`\lambda_j`, [-].
     beta_deg : ndarray, (K,)
-        IBPAs of row j as given, [deg].
+        IBPAs of row j as given, [deg] (:math:`m s_j` where the waves were given by m).
     C, CG : ndarray of complex, (K, n, n)
         :math:`C_{kl}` and :math:`(CG)_{kl}` per IBPA (:class:`~rowcouple.coupling.CoupledSystem`).
     C_isolated, CG_isolated : ndarray of complex, (K, n)
@@ -125,8 +125,9 @@ class CoupledSweep(Sequence):
                    stack(lambda cs: cs.excitation_cut_on, (n,), bool), couplings)
 
     def take(self, indices) -> "CoupledSweep":
-        """The sweep restricted to the IBPAs at ``indices`` (in that order)."""
-        idx = np.arange(len(self))[np.asarray(indices, dtype=int)]
+        """The sweep restricted to the IBPAs at ``indices`` (in that order), or where a mask is True."""
+        sel = np.asarray(indices)
+        idx = np.arange(len(self))[sel if sel.dtype == bool else sel.astype(int)]
         return CoupledSweep(self.system, self.row, self.reduced_frequency, self.beta_deg[idx], self.C[idx],
                             self.CG[idx], self.C_isolated[idx], self.CG_isolated[idx],
                             self.frame_frequency[idx], self.row_reduced_frequency[idx],

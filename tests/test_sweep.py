@@ -146,6 +146,11 @@ def test_the_sweep_is_a_sequence_of_coupled_systems():
     assert [cs.C[1, 1] for cs in sw[1:]] == [sw.C[1, 1, 1], sw.C[2, 1, 1]]
     with pytest.raises(IndexError):
         sw[3]
+    part = sw.take(np.array([False, True, True]))
+    np.testing.assert_array_equal(part.C, sw.C[1:])
+    np.testing.assert_array_equal(part[0].C, sw[1].C)
+    np.testing.assert_array_equal(sw.take([2, 0]).beta_deg, [90.0, 0.0])
+    assert len(sw.take([])) == 0
     with pytest.raises(ValueError):
         sw.C[0, 0, 0] = 0.0          # read-only
 
