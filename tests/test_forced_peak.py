@@ -31,3 +31,26 @@ def test_closed_form_dc_peak_matches_the_search(gap):
     a = np.abs(forced.ae.dynamic_coupling_response(xs, c, b, lam, r, mu, g, reference_row=II_STATOR,
                                                    frequency_shift=d, natural_frequency=nu)[:, II_STATOR])
     assert a[1] == pytest.approx(amp, rel=1e-12) and a[1] > a[0] and a[1] > a[2]
+
+
+@pytest.mark.parametrize("gap, solidity", [(0.2, 1.45), (0.6, 1.45)])
+def test_the_dc_peak_amplifies_last_place_changes_of_the_coefficients(gap, solidity):
+    """How precisely the DC peak is defined by its coefficients: a relative change of
+    1e-15 in C (the last-place rounding of a batched solve) moves it by up to 9e-12
+    (measured over 20 random changes at these Fig. 10 gaps), the AC peak by 1e-15. Paths
+    that solve the couplings differently agree to that, not bit for bit."""
+    import dataclasses
+
+    system = configuration_II(gap, solidity)
+    exc = forced.wake_excitation(system)
+    base = forced.peak_ratio(system, excitation=exc)
+    rng = np.random.default_rng(7)
+    moved = []
+    for _ in range(8):
+        c = exc.coupled.C * (1.0 + 1e-15 * (rng.normal(size=(3, 3)) + 1j * rng.normal(size=(3, 3))))
+        e = dataclasses.replace(exc, coupled=dataclasses.replace(exc.coupled, C=c))
+        moved.append(forced.peak_ratio(system, excitation=e))
+    dc = max(abs(p["DC"] / base["DC"] - 1.0) for p in moved)
+    ac = max(abs(p["AC"] / base["AC"] - 1.0) for p in moved)
+    assert dc < 1e-10 and ac < 1e-13
+    assert dc > 1e3 * max(ac, 1e-16)       # measured: 4e-12 and 3e-12 against <= 2e-16

@@ -150,8 +150,12 @@ def test_variant_passes_through_forced_drivers():
     np.testing.assert_array_equal(fr.ratio_ac, fr_ref.ratio_ac)
     pk = forced.peak_ratio(system, variant="paper")
     assert pk["AC"] == forced.peak_ratio(system, excitation=exc)["AC"]
+    # the gap study couples its gaps in one batched solve (last-place rounding of C), and the
+    # DC peak amplifies a change of C: 1e-15 relative moves it by up to 9e-12 (measured over
+    # random perturbations at Fig. 10's gaps), so the two agree to that, not bit for bit
     vs = forced.peak_ratio_vs_gap([0.5], 1.5, variant="paper")
-    assert vs["AC"][0] == pk["AC"] and vs["DC"][0] == pk["DC"]
+    assert vs["AC"][0] == pytest.approx(pk["AC"], rel=1e-13)
+    assert vs["DC"][0] == pytest.approx(pk["DC"], rel=1e-10)
 
 
 # ----------------------------------------------------------------- Fig. 10 normalisation
@@ -170,8 +174,9 @@ def test_fig10_baseline_normalisation():
         res = forced.peak_ratio_vs_gap(gaps, sol, normalisation="baseline")
         for k, gap in enumerate(gaps):
             pk = forced.peak_ratio(configuration_II(gap, sol))
-            assert res["AC"][k] == pytest.approx(pk["AC_peak"][0] / base_peak, rel=1e-14)
-            assert res["DC"][k] == pytest.approx(pk["DC_peak"][0] / base_peak, rel=1e-14)
+            # batched couplings against one couple(): see test_variant_passes_through_forced_drivers
+            assert res["AC"][k] == pytest.approx(pk["AC_peak"][0] / base_peak, rel=1e-13)
+            assert res["DC"][k] == pytest.approx(pk["DC_peak"][0] / base_peak, rel=1e-10)
     # at the baseline solidity the two readings agree
     np.testing.assert_allclose(forced.peak_ratio_vs_gap(gaps, 1.5, normalisation="baseline")["AC"],
                                forced.peak_ratio_vs_gap(gaps, 1.5)["AC"], rtol=1e-13)
