@@ -173,10 +173,15 @@ def wake_excitations(systems, *, harmonic: int = 1, source: int = II_ROTOR_1, st
         One per system, equal to :func:`wake_excitation` of it up to the last-place
         rounding of the batched products.
     """
-    from .sweep import as_systems, couple_sweeps
+    from .sweep import as_systems, couple_sweeps, signature
 
     systems = as_systems(systems)
-    waves = [_wake_wave(s, harmonic, source, stator) for s in systems]
+    by_rows, waves = {}, []          # the wave does not see the positions: once per set of rows
+    for s in systems:
+        key = signature(s)
+        if key not in by_rows:
+            by_rows[key] = _wake_wave(s, harmonic, source, stator)
+        waves.append(by_rows[key])
     if couple_options.get("modes") is not None:
         return tuple(_excitation(w, couple(s, w["stator"], w["lam"], m=w["m_c"], **couple_options))
                      for s, w in zip(systems, waves))

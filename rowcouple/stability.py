@@ -166,9 +166,6 @@ def row_structure(system: RowSystem):
     return r, mu, g, nu
 
 
-_SWEEP_OPTIONS = ("include_decaying", "tangential_offsets", "n_points", "variant", "model", "allow_large")
-
-
 @one_blas_thread
 def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_options) -> CoupledSweep:
     r"""The coupled system of every IBPA of row j, as one :class:`~rowcouple.sweep.CoupledSweep`.
@@ -215,9 +212,8 @@ def coupled_sweeps(systems, j: int, reduced_frequency, betas, **couple_options):
     j = row_index(systems[0], j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
     b = _betas(betas)
-    if couple_options.get("modes") is None and set(couple_options) <= set(_SWEEP_OPTIONS) | {"modes"}:
-        opts = {k: v for k, v in couple_options.items() if k != "modes"}
-        return couple_sweeps(systems, j, lam, b, **opts)
+    if couple_options.get("modes") is None:
+        return couple_sweeps(systems, j, lam, b, **{k: v for k, v in couple_options.items() if k != "modes"})
     return tuple(CoupledSweep.from_couplings(
         s, j, lam, b, (couple(s, j, lam, ibpa_deg=float(x), **couple_options) for x in b)) for s in systems)
 
@@ -694,7 +690,9 @@ def _dc_problem(system, j, sweep, hysteresis):
     if hysteresis == "signed":
         coeffs = signed_hysteresis(coeffs, lam, r, mu, g)[0]
     return dict(lam=lam, shift=shift, cut=np.array(sweep.excitation_cut_on[:, j], bool), reasons=reasons,
-                coeffs=coeffs, structure=(r, mu, g, nu), solved=np.array([not x for x in reasons], bool),
+                coeffs=coeffs, **{k: np.broadcast_to(v, (K, n)) for k, v in zip(("r", "mu", "g", "nu"),
+                                                                                   (r, mu, g, nu))},
+                solved=np.array([not x for x in reasons], bool),
                 gamma=np.full((K, n), np.nan + 0j), vec=np.full((K, n, n), np.nan + 0j),
                 dom=np.full((K, n), -1, int), rg=np.full((K, n, n), np.nan + 0j), iters=np.zeros((K, n), int))
 
@@ -708,18 +706,14 @@ def _dc_store(p, ks, res, offset=0):
     p["iters"][ks] = res.iterations[sl]
 
 
-def _dc_batch(problems, parts, j, tol, max_iter):
+def _dc_batch(parts, j, tol, max_iter):
     """One DC iteration over the cases ``parts`` [(problem, case indices)]."""
-    def cat(f):
-        return np.concatenate([f(p, ks) for p, ks in parts])
+    def cat(key):
+        return np.concatenate([p[key][ks] for p, ks in parts])
 
     return ae.dynamic_coupling_roots_batch(
-        cat(lambda p, ks: p["coeffs"][ks]), cat(lambda p, ks: p["lam"][ks]),
-        *(cat(lambda p, ks, i=i: np.broadcast_to(p["structure"][i], (len(ks), p["lam"].shape[1])))
-          for i in range(3)),
-        frequency_shift=cat(lambda p, ks: p["shift"][ks]), reference_row=j,
-        natural_frequency=cat(lambda p, ks: np.broadcast_to(p["structure"][3], (len(ks), p["lam"].shape[1]))),
-        tol=tol, max_iter=max_iter)
+        cat("coeffs"), cat("lam"), cat("r"), cat("mu"), cat("g"), frequency_shift=cat("shift"),
+        reference_row=j, natural_frequency=cat("nu"), tol=tol, max_iter=max_iter)
 
 
 def _dc_solve(problems, j, tol, max_iter):
@@ -730,7 +724,7 @@ def _dc_solve(problems, j, tol, max_iter):
     if not parts:
         return
     try:
-        res = _dc_batch(problems, parts, j, tol, max_iter)
+        res = _dc_batch(parts, j, tol, max_iter)
     except ae.ConvergenceError:
         if len(parts) > 1:
             for p, _ in parts:
@@ -739,7 +733,7 @@ def _dc_solve(problems, j, tol, max_iter):
         p, ks = parts[0]
         for k in ks:
             try:
-                _dc_store(p, [k], _dc_batch(problems, [(p, np.array([k]))], j, tol, max_iter))
+                _dc_store(p, [k], _dc_batch([(p, np.array([k]))], j, tol, max_iter))
             except ae.ConvergenceError as exc:
                 p["solved"][k] = False
                 p["reasons"][k] = f"DC iteration did not converge: {exc}"

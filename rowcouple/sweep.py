@@ -159,8 +159,9 @@ def _frozen(a):
     return a
 
 
-def _signature(system):
-    """What a row system's isolated coefficients and kinematics depend on: all but the positions."""
+def signature(system):
+    """What a row system's isolated coefficients and kinematics depend on: every field of
+    its rows but their axial positions (hashable; equal for the systems of a gap study)."""
     return tuple(tuple(getattr(row, f.name) for f in dataclasses.fields(row) if f.name != "le_x")
                  for row in system)
 
@@ -247,7 +248,7 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, inclu
 
     groups = {}
     for i, s in enumerate(systems):
-        groups.setdefault(_signature(s), []).append(i)
+        groups.setdefault(signature(s), []).append(i)
     out = [None] * len(systems)
     for members in groups.values():
         group = [systems[i] for i in members]
@@ -317,10 +318,10 @@ def _solve_group(systems, j, lam_j, given, waves, include_decaying, y0, n_points
     moment_in = np.empty((G, K, n, 3), complex)
     iso_C = np.empty((K, n), complex)
     iso_CG = np.empty((K, n), complex)
+    kappa = np.hypot(kv.real, m)                                       # |(k_v, m)|, every row alike
     for l, row in enumerate(base):
         loc = _isolated_table(model, row, lam_rows[l], m * row.spacing, n_points, allow_large)    # (K, 4, 4)
         M, xi = row.mach, row.stagger
-        kappa = np.hypot(kv.real, m)
         e_n = (m * np.sin(xi) + kv * np.cos(xi)) / kappa
         x_le = le[:, l:l + 1]
         ph_d, ph_u, ph_v = (_phase(row, x_le, y0[l], k, m, p)

@@ -76,10 +76,6 @@ def pytest_collection_modifyitems(config, items):
 @pytest.hookimpl(trylast=True)
 def pytest_collection_finish(session):
     """Start Fig. 2's worker once the selection (``-m``, ``-k``) is final."""
-    if not config_is_collect_only(session.config) and any(
+    if not session.config.getoption("collectonly", False) and any(
             {"fig2_table", "figure_run"} & set(getattr(item, "fixturenames", ())) for item in session.items):
         _start_fig2()
-
-
-def config_is_collect_only(config):
-    return bool(config.getoption("collectonly", False))
