@@ -592,10 +592,15 @@ def _(d, t):
             f"{amp.min():.3g}..{amp.max():.3g}; no Kaji & Okazaki data here to compare with"), None
 
 
+def _window_measure(row):
+    """A row's cut-on window as a claim's (text, value)."""
+    w1, w2 = _window_deg(row)
+    return f"{w1:.1f} < beta < {w2:.1f} deg", (w1, w2)
+
+
 @_measures("fig3_rotor_window")
 def _(d, t):
-    w1, w2 = _window_deg(configuration_I()[I_ROTOR])
-    return f"{w1:.1f} < beta < {w2:.1f} deg", (w1, w2)
+    return _window_measure(configuration_I()[I_ROTOR])
 
 
 def _fig3(d):
@@ -716,8 +721,7 @@ def _(d, t):
 
 @_measures("fig7_stator_window")
 def _(d, t):
-    v1, v2 = _window_deg(configuration_II()[II_STATOR])
-    return f"{v1:.1f} < beta < {v2:.1f} deg", (v1, v2)
+    return _window_measure(configuration_II()[II_STATOR])
 
 
 def _fig7(d):

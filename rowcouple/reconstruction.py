@@ -264,7 +264,11 @@ def evaluate_claims(variant="faithful", grid=COARSE, *, delta_transform=None, dc
 
     # Fig. 3
     b3 = np.asarray(grid.fig3_betas, float)
-    nc3, ac3, _ = _nc_ac(configuration_I(), I_ROTOR, b3, use, delta_transform)
+    b5 = np.asarray(grid.fig3_fine_betas, float)
+    # one sweep for both grids (each IBPA's roots do not depend on the others in the batch)
+    both = np.unique(np.concatenate([b3, b5]))
+    nc_b, ac_b, _ = _nc_ac(configuration_I(), I_ROTOR, both, use, delta_transform)
+    nc3, ac3 = nc_b[np.searchsorted(both, b3)], ac_b[np.searchsorted(both, b3)]
     unstable = b3[ac3.real > 0]
     target = set(PAPER_CLAIMS["fig3_unstable_15"])
     in_t = np.isin(b3, sorted(target))
@@ -280,8 +284,7 @@ def evaluate_claims(variant="faithful", grid=COARSE, *, delta_transform=None, dc
     out["pass_fig3"] = bool(set(unstable.tolist()) == target and np.all(nc3.real < 0))
     out["pass_fig3_near"] = bool(shortfall < separation and shortfall <= FIG3_NEAR
                                  and np.all(nc3.real < 0))
-    b5 = np.asarray(grid.fig3_fine_betas, float)
-    _, ac5, _ = _nc_ac(configuration_I(), I_ROTOR, b5, use, delta_transform)
+    ac5 = ac_b[np.searchsorted(both, b5)]
     u5 = b5[ac5.real > 0]
     out["fig3_band_5"] = (" ; ".join(f"{b5[a]:g}..{b5[e]:g}" for a, e in _runs(ac5.real > 0))
                           if u5.size else "none")
