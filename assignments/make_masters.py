@@ -11,7 +11,7 @@ Every test is exception based: a function whose arguments otter looks up in the
 student's notebook. Hidden tests (first line ``# HIDDEN``) recompute the reference
 with the package from the student's own drawn parameters, and check physics
 (residuals of the governing equation, limits, invariances), not only values.
-Messages come from :func:`rowcouple.exercises.check` and never show the answer.
+Messages come from :func:`rowcouple.teaching.feedback.check` and never show the answer.
 """
 
 import pathlib
@@ -51,8 +51,9 @@ def config(name):
 
 # A test file does not see the notebook's imports, only the names passed as arguments.
 TEST_IMPORTS = ("import numpy as np",
-                "from rowcouple import noise, stability",
-                "from rowcouple.exercises import check, draw_parameters")
+                "from rowcouple.response import noise, stability",
+                "from rowcouple.teaching.draws import draw_parameters",
+                "from rowcouple.teaching.feedback import check")
 
 
 def _with_imports(test):
@@ -83,7 +84,8 @@ def question(name, points, prompt, solution, tests, manual=False):
 
 SETUP = """
     import numpy as np
-    from rowcouple.exercises import draw_parameters, check
+    from rowcouple.teaching.draws import draw_parameters
+    from rowcouple.teaching.feedback import check
 
     STUDENT_ID = "example-student"   # <- type your student number here, then run all cells
     params = draw_parameters(STUDENT_ID, {n})
@@ -124,8 +126,8 @@ A1 = [config("a1_isolated_row"), md(r"""
     notebook 03's flat-plate cascade). Interblade phase angles within 2° of an acoustic
     resonance are left out: the linear theory is singular there.
     """), code("""
-    from rowcouple.coupling import isolated_row_coefficients
-    from rowcouple.linsub import resonant_ibpa_deg
+    from rowcouple.coupling.system import isolated_row_coefficients
+    from rowcouple.isolated.linsub import resonant_ibpa_deg
 
     s_c = 1.0 / params["solidity"]
     edges = resonant_ibpa_deg(s_c, params["stagger_deg"], params["mach"], params["reduced_frequency"])
@@ -159,7 +161,7 @@ A1 += question("q1", 2, r"""
     """, """
     # HIDDEN
     def test_q1_scaling(inertia):
-        from rowcouple.aeroelastic import inertia_parameter
+        from rowcouple.response.structure import inertia_parameter
         lam = np.array([0.5, 1.0, 2.0]); r = np.array([0.3, 0.4, 0.5]); mu = np.array([100.0, 200.0, 50.0])
         check("P for three blades", inertia(lam, r, mu), inertia_parameter(lam, r, mu), rtol=1e-9)
         p = inertia(1.0, 0.4, 200.0)
@@ -170,7 +172,7 @@ A1 += question("q1", 2, r"""
     """, """
     # HIDDEN
     def test_q1_student_case(P, params, STUDENT_ID):
-        from rowcouple.aeroelastic import inertia_parameter
+        from rowcouple.response.structure import inertia_parameter
         assert params == draw_parameters(STUDENT_ID, 1), "params must be the ones drawn for your STUDENT_ID"
         check("P", P, inertia_parameter(params["reduced_frequency"], params["radius_of_gyration"],
                                        params["mass_ratio"]), rtol=1e-9)
@@ -197,7 +199,7 @@ A1 += question("q2", 2, r"""
     """, """
     # HIDDEN
     def test_q2_residual(gamma_from):
-        from rowcouple.aeroelastic import structural_coefficient
+        from rowcouple.response.structure import structural_coefficient
         rng = np.random.default_rng(3)
         C = rng.normal(size=5) + 1j * rng.normal(size=5)
         for P_, g_ in ((2.0, 0.0), (7.5, 0.01)):
@@ -209,7 +211,7 @@ A1 += question("q2", 2, r"""
     """, """
     # HIDDEN
     def test_q2_student_case(gamma, C_hat, params):
-        from rowcouple.aeroelastic import single_row_gamma
+        from rowcouple.response.structure import single_row_gamma
         ref = single_row_gamma(C_hat, params["reduced_frequency"], params["radius_of_gyration"],
                                params["mass_ratio"], params["damping"])
         check("gamma", gamma, ref, rtol=1e-9)
@@ -236,7 +238,7 @@ A1 += question("q3", 2, r"""
     """, """
     # HIDDEN
     def test_q3_physics(roots, unstable, gamma, C_hat, params):
-        from rowcouple.aeroelastic import isolated_roots
+        from rowcouple.response.structure import isolated_roots
         ref = isolated_roots(C_hat, params["reduced_frequency"], params["radius_of_gyration"],
                              params["mass_ratio"], params["damping"])
         check("roots", roots, ref.root, rtol=1e-9)
@@ -267,7 +269,7 @@ A1 += question("q4", 2, r"""
     """, """
     # HIDDEN
     def test_q4_first_order(damping_estimate):
-        from rowcouple.aeroelastic import isolated_roots
+        from rowcouple.response.structure import isolated_roots
         rng = np.random.default_rng(11)
         C = 0.3 * (rng.normal(size=6) + 1j * rng.normal(size=6))
         for P_ in (50.0, 500.0):
@@ -343,8 +345,8 @@ A2 += question("q1", 2, r"""
     # HIDDEN
     def test_q1_edges_are_resonances(beta_window, params, STUDENT_ID):
         assert params == draw_parameters(STUDENT_ID, 2), "params must be the ones drawn for your STUDENT_ID"
-        from rowcouple.modes import acoustic_discriminant
-        from rowcouple.linsub import resonant_ibpa_deg
+        from rowcouple.flow.modes import acoustic_discriminant
+        from rowcouple.isolated.linsub import resonant_ibpa_deg
         M, xi = params["mach"], np.radians(params["stagger_deg"])
         s = 1.0 / params["solidity"]; omega = params["reduced_frequency"] * M
         for b in map(float, beta_window):
@@ -376,7 +378,7 @@ A2 += question("q2", 2, r"""
     """, """
     # HIDDEN
     def test_q2_against_dispersion(cut_on, params):
-        from rowcouple.modes import acoustic_discriminant
+        from rowcouple.flow.modes import acoustic_discriminant
         M, xi = params["mach"], np.radians(params["stagger_deg"])
         s = 1.0 / params["solidity"]; omega = params["reduced_frequency"] * M
         b = np.linspace(-179.0, 180.0, 181)
@@ -419,7 +421,7 @@ A2 += question("q3", 2, r"""
     """, """
     # HIDDEN
     def test_q3_frames(omega_stator, lam_stator, beta_stator_deg, r_stator, params, beta_window):
-        from rowcouple.kinematics import row_frequency, reduce_ibpa_deg
+        from rowcouple.flow.kinematics import row_frequency, reduce_ibpa_deg
         M, xi = params["mach"], np.radians(params["stagger_deg"])
         s_r, s_s = 1 / params["solidity"], 1 / params["stator_solidity"]
         m = np.radians(0.5 * (beta_window[0] + beta_window[1])) / s_r
@@ -465,7 +467,7 @@ A2 += question("q4", 2, r"""
     """, """
     # HIDDEN
     def test_q4_physics(omega_wake, m_response, response_cut_on, params):
-        from rowcouple.modes import acoustic_discriminant
+        from rowcouple.flow.modes import acoustic_discriminant
         M, xi = params["mach"], np.radians(params["stagger_deg"])
         s_r, s_s = 1 / params["solidity"], 1 / params["stator_solidity"]
         m_g = 2 * np.pi / s_r
@@ -506,8 +508,8 @@ A3 = [config("a3_wave_system"), md(r"""
     stator, and the stator responds in the plane-wave mode $m = 0$. Your relative Mach number and
     axial gap are drawn from your student number.
     """), code(SETUP.format(n=3)), code("""
-    from rowcouple import noise
-    from rowcouple.configurations import kaji_okazaki_pair
+    from rowcouple.response import noise
+    from rowcouple.flow.configurations import kaji_okazaki_pair
 
     M, gap = params["mach"], params["gap"]
     stator = kaji_okazaki_pair(M, gap)[1]
@@ -657,8 +659,8 @@ A4 = [config("a4_flutter_project"), md(r"""
     aerodynamically to rigid stators (AC, Eq. (23)) over the interblade phase angles, and write a
     short report. The package does the wave system; the physics and the interpretation are yours.
     """), code(SETUP.format(n=4)), code("""
-    from rowcouple import stability
-    from rowcouple.configurations import I_ROTOR, configuration_I
+    from rowcouple.response import stability
+    from rowcouple.flow.configurations import I_ROTOR, configuration_I
 
     system = configuration_I(delta=params["delta"])
     ROTOR = I_ROTOR   # the rotor's row index in configuration I (stator 1, rotor, stator 2)
@@ -668,7 +670,7 @@ A4 = [config("a4_flutter_project"), md(r"""
 
 A4 += question("q1", 2, r"""
     **Question 1.** Compute the NC and AC roots of the rotor over `betas` at reduced frequency
-    `lam` (functions of `rowcouple.stability`), and store the root arrays $i\omega/\omega_u$ as
+    `lam` (functions of `rowcouple.response.stability`), and store the root arrays $i\omega/\omega_u$ as
     `nc_root` and `ac_root`.
     """, """
     # BEGIN SOLUTION
@@ -686,10 +688,10 @@ A4 += question("q1", 2, r"""
     """, """
     # HIDDEN
     def test_q1_physics(nc_root, ac_root, system, betas, params, STUDENT_ID):
-        from rowcouple.configurations import configuration_I
+        from rowcouple.flow.configurations import configuration_I
         assert params == draw_parameters(STUDENT_ID, 4), "params must be the ones drawn for your STUDENT_ID"
         assert system == configuration_I(delta=params["delta"]), "system must be configuration I at your delta"
-        from rowcouple.kinematics import wave_kinematics
+        from rowcouple.flow.kinematics import wave_kinematics
         cut = np.array([bool(np.ravel(wave_kinematics(system, 1, 1.0, b).cut_on[1])[0]) for b in betas])
         # outside the cut-on window no wave reaches the neighbours: AC must equal NC
         assert (~cut).any() and np.allclose(np.asarray(ac_root)[~cut], np.asarray(nc_root)[~cut], rtol=1e-9, atol=1e-12), \\
@@ -730,7 +732,7 @@ A4 += question("q3", 2, r"""
     shade the cut-on window. Store `window` = the tuple of the rotor's resonant IBPAs (degrees).
     """, """
     import matplotlib.pyplot as plt
-    from rowcouple.linsub import resonant_ibpa_deg
+    from rowcouple.isolated.linsub import resonant_ibpa_deg
     rotor = system[ROTOR]
     # BEGIN SOLUTION
     window = resonant_ibpa_deg(rotor.spacing / rotor.chord, rotor.stagger_deg, rotor.mach, lam)
@@ -751,7 +753,7 @@ A4 += question("q3", 2, r"""
     """, """
     # HIDDEN
     def test_q3_window(window, system):
-        from rowcouple.modes import acoustic_discriminant
+        from rowcouple.flow.modes import acoustic_discriminant
         rotor = system[1]
         for b in map(float, window):
             m = np.radians(b) / rotor.spacing

@@ -33,7 +33,8 @@ import numpy as np
 from threadpoolctl import threadpool_info, threadpool_limits
 
 import rowcouple
-from rowcouple import _threads, linsub_table
+from rowcouple import linsub_table
+from rowcouple.base import threads as _threads
 
 CASES = {
     "config-I rotor (1/1.4, 60 deg, M 0.8, lam 1, beta 90)": (1 / 1.4, 60.0, 0.8, 1.0, 90.0),

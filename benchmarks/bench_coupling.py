@@ -28,8 +28,8 @@ import time
 
 import numpy as np
 
-from rowcouple.configurations import configuration_I, kaji_okazaki_pair
-from rowcouple.coupling import couple, isolated_row_coefficients
+from rowcouple.flow.configurations import configuration_I, kaji_okazaki_pair
+from rowcouple.coupling.system import couple, isolated_row_coefficients
 
 
 def best_of(fn, repeats=5, number=1):

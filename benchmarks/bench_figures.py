@@ -7,7 +7,7 @@ Usage::
 Prints, for the Fig. 4 beta sweep of configuration I (15 deg steps, lambda = 1):
 the cold coupling sweep (isolated-row coefficients computed), the DC solve of all
 cut-on and subresonant betas, and the warm sweep; then the wall time of
-:func:`rowcouple.figures.write_all`. The paper quotes about 5 minutes for the
+:func:`rowcouple.paper.figures.write_all`. The paper quotes about 5 minutes for the
 Fig. 4 DC solutions on an 80486 PC.
 """
 
@@ -20,9 +20,11 @@ import time
 
 import numpy as np
 
-from rowcouple import figures, paper, stability
-from rowcouple.configurations import configuration_I
-from rowcouple.coupling import isolated_row_coefficients
+from rowcouple.paper import figures
+from rowcouple.paper import data as paper
+from rowcouple.response import stability
+from rowcouple.flow.configurations import configuration_I
+from rowcouple.coupling.system import isolated_row_coefficients
 
 
 def _clock(fn, *args, **kw):

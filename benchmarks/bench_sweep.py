@@ -6,7 +6,7 @@ what a sweep does besides the cascade solves. The compared calls alternate, A B 
 and each figure is the minimum over the repeats.
 
 1. one IBPA sweep of configuration I's rotor over Fig. 6's 72 IBPAs:
-   ``[couple(...) for beta]`` (the path before ``rowcouple.sweep``) against
+   ``[couple(...) for beta]`` (the path before ``rowcouple.coupling.sweep``) against
    ``couple_sweep`` (kinematics once, one batched solve);
 2. the Fig. 6 gap study on G gaps (default 21: every 0.05 chord) with NC, AC and DC
    roots: per gap, one couple() per IBPA then ``dc_roots``, against ``coupled_sweeps``
@@ -20,11 +20,11 @@ import time
 
 import numpy as np
 
-from rowcouple import paper
-from rowcouple.configurations import configuration_I
-from rowcouple.coupling import couple
-from rowcouple.stability import ac_roots, coupled_sweeps, dc_roots, dc_roots_many, nc_roots
-from rowcouple.sweep import couple_sweep
+from rowcouple.paper import data as paper
+from rowcouple.flow.configurations import configuration_I
+from rowcouple.coupling.system import couple
+from rowcouple.response.stability import ac_roots, coupled_sweeps, dc_roots, dc_roots_many, nc_roots
+from rowcouple.coupling.sweep import couple_sweep
 
 J, LAM, BETAS = paper.MIDDLE, paper.LAMBDA, paper.FIG6_BETAS
 

@@ -24,7 +24,7 @@ PROBE = r"""
 import json, sys, time
 import numpy as np
 from threadpoolctl import threadpool_limits
-from rowcouple.linsub import linsub_table
+from rowcouple.isolated.linsub import linsub_table
 
 cases = {"config-I rotor": (1 / 1.4, 60.0, 0.8, 1.0, 90.0),
          "config-II stator, lambda 16.32": (1 / 1.3, 0.0, 0.4, 16.32, 55.4),

@@ -20,10 +20,12 @@ import time
 
 import numpy as np
 
-from rowcouple import forced, isolated, noise
-from rowcouple._threads import single_threaded_blas
-from rowcouple.configurations import configuration_I, configuration_II
-from rowcouple.stability import ac_roots, coupled_sweep, dc_roots
+from rowcouple.response import forced
+from rowcouple.isolated import interface as isolated
+from rowcouple.response import noise
+from rowcouple.base.threads import single_threaded_blas
+from rowcouple.flow.configurations import configuration_I, configuration_II
+from rowcouple.response.stability import ac_roots, coupled_sweep, dc_roots
 
 
 def options(K):

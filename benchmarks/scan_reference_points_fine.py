@@ -15,10 +15,10 @@ from pathlib import Path
 
 import numpy as np
 
-from rowcouple import forced
-from rowcouple._threads import single_threaded_blas
-from rowcouple.configurations import configuration_II
-from rowcouple.reconstruction import FINE, fig6_least_stable, format_scan, scan_reference_points
+from rowcouple.response import forced
+from rowcouple.base.threads import single_threaded_blas
+from rowcouple.flow.configurations import configuration_II
+from rowcouple.paper.reconstruction import FINE, fig6_least_stable, format_scan, scan_reference_points
 
 COLUMNS = ("variant", "fig3_unstable_15", "fig3_shortfall", "fig3_separation", "fig3_band_5",
            "fig6_unstable", "fig6_unstable_to", "fig6_stabilising", "fig6_stabilising_from",

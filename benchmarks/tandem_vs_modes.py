@@ -1,9 +1,9 @@
-"""The wave models of rowcouple.coupling against the direct two-row solution.
+"""The wave models of rowcouple.coupling.system against the direct two-row solution.
 
 Run ``python3 benchmarks/tandem_vs_modes.py [K_max]`` from the repository root
 (``PYTHONPATH=.``). For two stationary rows (s_A/c = 1, stagger 30 deg, M = 0.5;
 row B at s_B = s_A and s_B = s_A/2, gap g) it prints Delta C = C_AA - C_A_isolated
-of :func:`rowcouple.tandem.solve` (the reference) beside
+of :func:`rowcouple.coupling.tandem.solve` (the reference) beside
 
 * the one-mode model, ``couple(...)``, and the one mode with its decaying
   acoustic waves, ``couple(..., include_decaying=True)``;
@@ -31,8 +31,8 @@ import sys
 
 import numpy as np
 
-from rowcouple import tandem
-from rowcouple.coupling import couple
+from rowcouple.coupling import tandem
+from rowcouple.coupling.system import couple
 
 SPACE_CHORD, STAGGER, MACH = 1.0, 30.0, 0.5
 #: (reduced frequency, IBPA of row A [deg], what is cut on)

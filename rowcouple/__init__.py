@@ -1,7 +1,7 @@
 """rowcouple: blade-row interaction effects on flutter and forced response.
 
 A teaching package that reproduces D. H. Buffum (1995): isolated flat-plate
-cascade coefficients (Whitehead's LINSUB method, :mod:`rowcouple.cascade`),
+cascade coefficients (Whitehead's LINSUB method, :mod:`rowcouple.isolated.cascade`),
 combined through the acoustic and vorticity waves that travel between rows
 into influence coefficients, then into the aeroelastic equations of several
 flexible rows.
@@ -28,31 +28,34 @@ Examples
 True
 """
 
-from .cascade import FlatPlateCascade
-from .linsub import linsub_table, resonant_ibpa_deg
+from . import _moved
+from .isolated.cascade import FlatPlateCascade
+from .isolated.linsub import linsub_table, resonant_ibpa_deg
+
+_moved.install()  # the old flat module paths (rowcouple.cascade, ...) still import, with a warning
 
 _LAZY = {
-    "BladeRow": "rows",
-    "RowSystem": "rows",
-    "configuration_I": "configurations",
-    "configuration_II": "configurations",
-    "kaji_okazaki_pair": "configurations",
-    **{name: "configurations" for name in ("I_STATOR_1", "I_ROTOR", "I_STATOR_2", "II_ROTOR_1",
-                                           "II_STATOR", "II_ROTOR_3", "PAIR_ROTOR", "PAIR_STATOR")},
-    "couple": "coupling",
-    "coupled_sweep": "stability",
-    "wave_kinematics": "kinematics",
-    "reduce_ibpa_deg": "kinematics",
-    "nc_roots": "stability",
-    "ac_roots": "stability",
-    "dc_roots": "stability",
-    "stability_sweep": "stability",
-    "wake_excitation": "forced",
-    "forced_response": "forced",
-    "peak_ratio": "forced",
-    "ResonanceError": "errors",
-    "DomainError": "errors",
-    "InputTypeError": "errors",
+    "BladeRow": "flow.rows",
+    "RowSystem": "flow.rows",
+    "configuration_I": "flow.configurations",
+    "configuration_II": "flow.configurations",
+    "kaji_okazaki_pair": "flow.configurations",
+    **{name: "flow.configurations" for name in ("I_STATOR_1", "I_ROTOR", "I_STATOR_2", "II_ROTOR_1",
+                                                "II_STATOR", "II_ROTOR_3", "PAIR_ROTOR", "PAIR_STATOR")},
+    "couple": "coupling.system",
+    "coupled_sweep": "response.stability",
+    "wave_kinematics": "flow.kinematics",
+    "reduce_ibpa_deg": "flow.kinematics",
+    "nc_roots": "response.stability",
+    "ac_roots": "response.stability",
+    "dc_roots": "response.stability",
+    "stability_sweep": "response.stability",
+    "wake_excitation": "response.forced",
+    "forced_response": "response.forced",
+    "peak_ratio": "response.forced",
+    "ResonanceError": "base.errors",
+    "DomainError": "base.errors",
+    "InputTypeError": "base.errors",
 }
 
 __all__ = ["FlatPlateCascade", "linsub_table", "resonant_ibpa_deg", *_LAZY]

@@ -7,11 +7,11 @@
   M = 0.8, reduced frequency 1, inter-blade phase angle 90 deg) and the
   inter-blade phase angles at which an acoustic mode is resonant.
 * ``rowcouple figures --out DIR [--variant paper | --modes K] [--jobs N]`` writes
-  the paper's figures into ``DIR`` (:mod:`rowcouple.figures`); ``--modes K`` with
-  the coupled-mode model of order K (:func:`rowcouple.paper.modes_variant`).
+  the paper's figures into ``DIR`` (:mod:`rowcouple.paper.figures`); ``--modes K`` with
+  the coupled-mode model of order K (:func:`rowcouple.paper.data.modes_variant`).
 * ``rowcouple --version``.
 
-The figure machinery (:mod:`rowcouple.paper`, :mod:`rowcouple.figures`, matplotlib)
+The figure machinery (:mod:`rowcouple.paper.data`, :mod:`rowcouple.paper.figures`, matplotlib)
 is imported inside the commands, so ``rowcouple --help`` starts quickly.
 """
 
@@ -36,8 +36,8 @@ CONFIG_I_ROTOR = {
 
 # Rows of the table are the responses, columns the excitations.
 # The table's labels are linsub's (the package import has loaded linsub already).
-from .linsub import COLUMNS as COLUMN_LABELS  # noqa: E402
-from .linsub import ROWS as ROW_LABELS  # noqa: E402
+from .isolated.linsub import COLUMNS as COLUMN_LABELS  # noqa: E402
+from .isolated.linsub import ROWS as ROW_LABELS  # noqa: E402
 
 
 class CommandError(Exception):
@@ -101,9 +101,9 @@ def run_demo(
     allow_large: bool = False,
 ) -> int:
     """Print the isolated-cascade table and the resonant inter-blade phase angles."""
-    from .domain import OVERRIDE_HINT
-    from .errors import DomainError
-    from .linsub import linsub_table, resonant_ibpa_deg
+    from .base.domain import OVERRIDE_HINT
+    from .base.errors import DomainError
+    from .isolated.linsub import linsub_table, resonant_ibpa_deg
 
     try:
         table = linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
@@ -148,7 +148,7 @@ def run_figures(out_dir: str, jobs: int = 2, variant: str = "faithful") -> int:
 
     The directory is checked before any work (a ValueError, exit code 2, if it is
     empty, a file, under a file or not writable)."""
-    figures = importlib.import_module("rowcouple.figures")
+    figures = importlib.import_module("rowcouple.paper.figures")
     run = figures.generate(out_dir, jobs=jobs, variant=variant)
     print(f"wrote {len(run.written)} files to {out_dir}")
     return 0
@@ -164,7 +164,7 @@ def _jobs(text: str) -> int:
     return value
 
 
-#: Largest K of ``figures --modes K`` (:data:`rowcouple.paper.MAX_FIGURE_MODES`, held
+#: Largest K of ``figures --modes K`` (:data:`rowcouple.paper.data.MAX_FIGURE_MODES`, held
 #: equal by a test; spelled out so that the parser does not import the figure machinery).
 MAX_MODES = 8
 
@@ -236,7 +236,7 @@ def build_parser() -> argparse.ArgumentParser:
     model = fig.add_mutually_exclusive_group()
     model.add_argument("--variant", choices=("faithful", "paper"), default="faithful",
                        help="faithful: the paper's method as stated (default); paper: the labelled "
-                            "reconstruction of the published figures (rowcouple.variants)")
+                            "reconstruction of the published figures (rowcouple.coupling.reference_points)")
     model.add_argument("--modes", type=_modes, default=None, metavar="K",
                        help="beyond the paper's single mode: the coupled-mode model keeping every "
                             f"scattered wave up to order K (0..{MAX_MODES}) with its decaying waves; "

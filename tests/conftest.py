@@ -1,8 +1,8 @@
 """Fixtures shared by the test files: one run of ``rowcouple figures`` per variant.
 
-``figure_run(variant)`` runs :func:`rowcouple.figures.generate` once per test
+``figure_run(variant)`` runs :func:`rowcouple.paper.figures.generate` once per test
 session and variant into a temporary directory and returns its
-:class:`~rowcouple.figures.Run` (files, figure data, claims). The claims tests
+:class:`~rowcouple.paper.figures.Run` (files, figure data, claims). The claims tests
 and the gallery tests read the same run instead of each computing the figures
 again; tests that use it are marked ``slow``.
 
@@ -19,11 +19,22 @@ out (``-m "not browser and not notebooks"``).
 """
 
 import multiprocessing
+import os
 from concurrent.futures import ProcessPoolExecutor
 
 import pytest
 
-from rowcouple import figures, paper
+# Before the package (and numpy) is imported: the notebooks' kernels inherit this
+# process's environment, so deprecation warnings are errors inside the notebooks too
+# (pytest's ``filterwarnings`` reaches only the pytest process itself); BLAS threads
+# only add overhead on the package's small matrices, so one per process. The notebooks
+# run alone (``pytest notebooks``) get the same from notebooks/conftest.py.
+os.environ.setdefault("PYTHONWARNINGS", "error::DeprecationWarning,error::PendingDeprecationWarning")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+from rowcouple.paper import figures
+from rowcouple.paper import data as paper
 
 _FIG2 = {}
 
@@ -67,10 +78,17 @@ def figure_run(tmp_path_factory, fig2_table):
 
 def pytest_collection_modifyitems(config, items):
     """Every test that needs a figure run (directly or through a fixture) is ``slow``;
-    if any collected test needs Fig. 2's table, its worker starts now."""
+    the browser end-to-end test runs last, after the unit and notebook tests."""
     for item in items:
         if "figure_run" in getattr(item, "fixturenames", ()):
             item.add_marker(pytest.mark.slow)
+    items.sort(key=lambda item: item.get_closest_marker("browser") is not None)
+
+
+# The conftest files are plugins, not modules with docstring examples: keep
+# --doctest-modules from importing them a second time as test modules (two files
+# named conftest.py in folders without __init__.py would clash).
+collect_ignore = ["conftest.py", "browser/conftest.py"]
 
 
 @pytest.hookimpl(trylast=True)

@@ -1,4 +1,4 @@
-"""Tests for rowcouple.aeroelastic: Eqs. (2), (5), (9)-(13), (23), (24) and Eq. (7)."""
+"""Tests for rowcouple.response.structure: Eqs. (2), (5), (9)-(13), (23), (24) and Eq. (7)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from rowcouple import aeroelastic as ae
+from rowcouple.response import structure as ae
 
 # Paper-like structure (configuration tables): r = 0.4, mu = 200, g = 0.5 %.
 R, MU, G = 0.4, 200.0, 0.005

@@ -153,7 +153,7 @@ def test_student_notebooks_hold_no_solution(built):
 
 
 def test_every_student_draws_own_parameters():
-    from rowcouple.exercises import draw_parameters, parameter_ranges
+    from rowcouple.teaching.draws import draw_parameters, parameter_ranges
     for n in (1, 2, 3, 4):
         draws = [draw_parameters(f"s{i}", n) for i in range(20)]
         assert len({tuple(sorted(d.items())) for d in draws}) == 20, f"assignment {n}: repeated draws"
@@ -167,7 +167,7 @@ def test_every_student_draws_own_parameters():
 
 
 def test_checker_messages_never_show_the_reference():
-    from rowcouple.exercises import check, diagnose
+    from rowcouple.teaching.feedback import check, diagnose
     ref = 0.123456789
     for wrong in (-ref, 2 * ref, ref * 180 / 3.141592653589793, 1.05 * ref, 50 * ref, float("nan")):
         msg = diagnose(wrong, ref)
@@ -208,7 +208,7 @@ def _wrong(r):
 def test_notebook_exercise_checkers(key, capsys):
     """Each checker accepts its reference, rejects a wrong answer without showing the reference,
     and gives a hint (an idea, not a call) when unanswered."""
-    from rowcouple.exercises import check_exercise, exercise_hint, exercise_keys, exercise_reference
+    from rowcouple.teaching.exercises import check_exercise, exercise_hint, exercise_keys, exercise_reference
     assert set(NOTEBOOK_EXERCISES) == set(exercise_keys())
     refs = exercise_reference(key)
     assert check_exercise(key, *refs)

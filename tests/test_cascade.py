@@ -1,11 +1,11 @@
-"""Validation of the isolated flat-plate cascade (:mod:`rowcouple.cascade`).
+"""Validation of the isolated flat-plate cascade (:mod:`rowcouple.isolated.cascade`).
 
 Every reference value is computed here, from the analytic theory, never from the
 code under test: Theodorsen and Sears for the isolated aerofoil, the steady
 Prandtl-Glauert lift slope, Weinig's exact steady cascade, the Prandtl-Glauert
 transformation of a cascade, the causal dispersion relation of acoustic waves,
 Kelvin's theorem for the wake and the convected wave equation for the scattered
-sound. Conventions are those of the module docstring of ``rowcouple.cascade``
+sound. Conventions are those of the module docstring of ``rowcouple.isolated.cascade``
 (time factor exp(i omega t), chord-based lambda, loading positive along +n,
 moment positive turning +X towards +n, pitch displacing the blade by
 alpha (z - z_a) along +n).
@@ -24,9 +24,9 @@ import scipy.special as sp
 from scipy.optimize import brentq
 
 from rowcouple import FlatPlateCascade, linsub_table, resonant_ibpa_deg
-from rowcouple.cascade import CascadeResponse
-from rowcouple.linsub import table_from_cascade
-from rowcouple.modes import axial_wavenumbers
+from rowcouple.isolated.cascade import CascadeResponse
+from rowcouple.isolated.linsub import table_from_cascade
+from rowcouple.flow.modes import axial_wavenumbers
 
 
 # ---------------------------------------------------------------------------
@@ -126,7 +126,7 @@ def weinig_lift(s):
 def causal_acoustic_roots(s, xi_deg, M, lam, m):
     """Axial wavenumbers (k_down, k_up) of the acoustic pair of tangential wavenumber m.
 
-    Written independently of rowcouple.modes: roots of
+    Written independently of rowcouple.flow.modes: roots of
     (lam M + M_x k + M_y m)^2 = k^2 + m^2 (time factor exp(i omega t)), sorted by
     causality: with omega -> omega - i eps (a disturbance switched on slowly from
     t = -inf), the downstream-running root moves into Im k > 0 (decays as x -> +inf).
@@ -381,7 +381,7 @@ def test_trap_cut_on_wave_parallel_to_chord(geom, side):
     beta, kappa = parallel_wave_ibpa(s, xi, M, lam, side)
     lo, hi = resonant_ibpa_deg(s, xi, M, lam)
     assert lo < beta < hi  # cut on
-    # the same IBPA found numerically: a root of L(beta) of rowcouple.modes' root
+    # the same IBPA found numerically: a root of L(beta) of rowcouple.flow.modes' root
     x = math.radians(xi)
 
     def normal_wavenumber(b_deg):
@@ -643,9 +643,9 @@ def test_input_errors_resolution_arguments(kw):
 # ---------------------------------------------------------------------------
 
 @pytest.mark.parametrize("module", [
-    "rowcouple.cascade",
-    "rowcouple.linsub",
-    "rowcouple.modes",
+    "rowcouple.isolated.cascade",
+    "rowcouple.isolated.linsub",
+    "rowcouple.flow.modes",
 ])
 def test_docstring_examples(module):
     import doctest

@@ -42,7 +42,7 @@ import numpy as np
 import pytest
 
 from rowcouple import FlatPlateCascade
-from rowcouple.linsub import table_from_cascade
+from rowcouple.isolated.linsub import table_from_cascade
 
 CASES = {
     "config-I rotor": (1 / 1.4, 60.0, 0.8, 1.0, 90.0),

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from rowcouple.cascade import FlatPlateCascade
+from rowcouple.isolated.cascade import FlatPlateCascade
 
 CASE = (1.0, 30.0, 0.6, 3.0, 40.0)  # s/c, stagger, M, lambda, IBPA: r = 0 cut on
 

@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 from rowcouple import FlatPlateCascade, linsub_table
-from rowcouple import cascade as cascade_module
-from rowcouple.linsub import table_from_cascade, tables_from_cascades
+from rowcouple.isolated import cascade as cascade_module
+from rowcouple.isolated.linsub import table_from_cascade, tables_from_cascades
 
 CASES = {
     "config-I rotor": (1 / 1.4, 60.0, 0.8, 1.0, 90.0),

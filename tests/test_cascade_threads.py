@@ -1,4 +1,4 @@
-"""The package's BLAS thread policy (rowcouple._threads): one BLAS thread inside every
+"""The package's BLAS thread policy (rowcouple.base.threads): one BLAS thread inside every
 public numerical entry point, the caller's setting restored afterwards, re-entrant.
 
 That the policy is never slower than an explicit single-thread call is a timing
@@ -10,10 +10,11 @@ import pytest
 from threadpoolctl import threadpool_info, threadpool_limits
 
 import rowcouple
-from rowcouple import _threads
-from rowcouple import cascade as cascade_module
-from rowcouple import forced, stability
-from rowcouple.configurations import configuration_I
+from rowcouple.base import threads as _threads
+from rowcouple.isolated import cascade as cascade_module
+from rowcouple.response import forced
+from rowcouple.response import stability
+from rowcouple.flow.configurations import configuration_I
 
 
 def _blas_threads():
@@ -57,7 +58,7 @@ def test_one_thread_inside_root_solvers_and_forced_response(two_threads, monkeyp
     stability.nc_roots(configuration_I(), 0, 1.0, [90.0])
     assert seen and all(active and set(t) == {1} for t, active in seen)
     seen_f = _recording(monkeypatch, forced, "couple")
-    from rowcouple.configurations import configuration_II
+    from rowcouple.flow.configurations import configuration_II
     forced.wake_excitation(configuration_II())
     assert seen_f and all(active and set(t) == {1} for t, active in seen_f)
 

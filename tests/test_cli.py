@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 
 import rowcouple
-from rowcouple import cli, figures, paper
+from rowcouple import cli
+from rowcouple.paper import figures
+from rowcouple.paper import data as paper
 
 
 def test_module_help_exits_zero():

@@ -40,18 +40,18 @@ import sys
 import numpy as np
 import pytest
 
-from rowcouple import isolated
-from rowcouple.configurations import configuration_I, configuration_II, kaji_okazaki_pair
-from rowcouple.coupling import _row_scattering, couple
-from rowcouple.lattice import build_lattice
-from rowcouple.rows import BladeRow, RowSystem
+from rowcouple.isolated import interface as isolated
+from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair
+from rowcouple.coupling.system import _row_scattering, couple
+from rowcouple.flow.lattice import build_lattice
+from rowcouple.flow.rows import BladeRow, RowSystem
 
 DATA = pathlib.Path(__file__).with_name("data")
 
 
 # --- one mode: today's numbers ---------------------------------------------------------
 
-def test_one_mode_reproduces_the_stored_single_mode_numbers_bit_for_bit():
+def test_one_mode_reproduces_the_stored_single_mode_numbers():
     sys.path.insert(0, str(DATA))
     try:
         import make_one_mode_reference as ref_cases
@@ -62,12 +62,19 @@ def test_one_mode_reproduces_the_stored_single_mode_numbers_bit_for_bit():
     for key, system, kw in ref_cases.cases():
         j = kw.pop("j")
         lam = kw.pop("reduced_frequency")
-        for modes in (None, 0):
-            cs = couple(system, j, lam, modes=modes, **kw)
-            assert cs.n_waves == 1
-            for name in ("C", "CG", "incoming", "leaving_upstream", "leaving_downstream"):
-                np.testing.assert_array_equal(np.asarray(getattr(cs, name)), ref[f"{key}|{name}"],
-                                              err_msg=f"{key} {name} modes={modes}")
+        one, zero = (couple(system, j, lam, modes=modes, **kw) for modes in (None, 0))
+        assert one.n_waves == zero.n_waves == 1
+        for name in ("C", "CG", "incoming", "leaving_upstream", "leaving_downstream"):
+            got = np.asarray(getattr(one, name))
+            # modes=0 is the one-mode path itself: the same bits
+            np.testing.assert_array_equal(np.asarray(getattr(zero, name)), got, err_msg=f"{key} {name}")
+            # the stored numbers: they agree bit for bit on the machine that wrote them, but
+            # another CPU's BLAS kernel rounds differently, and the solve amplifies that
+            # rounding near a resonance (measured on an AMD EPYC with OpenBLAS' Haswell
+            # kernel: 3e-15 typical, 4.9e-11 relative at the forced case of solidity 1.45)
+            want = ref[f"{key}|{name}"]
+            scale = max(float(np.max(np.abs(want), initial=0.0)), 1e-300)
+            assert np.max(np.abs(got - want), initial=0.0) <= 1e-9 * scale, (key, name)
         seen += 1
     assert seen == len(ref.files) // 5 == 49
 
@@ -286,8 +293,8 @@ def test_stator_second_mode_cuts_on_above_rotor_solidity_1_48(solidity, cut_on):
     """m'' = m_g - 4 pi/s_s (the stator's r = -1 mode at its IBPA 55 deg) is a kept wave of
     modes=1; it propagates once the rotor solidity exceeds about 1.48, and then the stator's
     gust response sends more acoustic energy flux into it than into the paper's mode."""
-    from rowcouple import forced
-    from rowcouple.modes import axial_wavenumbers
+    from rowcouple.response import forced
+    from rowcouple.flow.modes import axial_wavenumbers
 
     system = configuration_II(0.5, solidity)
     exc = forced.wake_excitation(system, modes=1, include_decaying=True)

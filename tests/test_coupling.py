@@ -1,7 +1,7 @@
-r"""The n-row wave system of rowcouple.coupling (Eqs. (16)-(22)), checked from outside.
+r"""The n-row wave system of rowcouple.coupling.system (Eqs. (16)-(22)), checked from outside.
 
 Where possible a check does not go through the code under test: the isolated
-outputs come from the LINSUB table (:func:`rowcouple.linsub.linsub_table`), the
+outputs come from the LINSUB table (:func:`rowcouple.isolated.linsub.linsub_table`), the
 wave system is re-solved here with the *outgoing* waves as unknowns (coupling.py
 uses the incoming ones), and gap periods come from the axial wavenumbers alone.
 
@@ -43,11 +43,11 @@ import numpy as np
 import pytest
 import scipy.optimize
 
-from rowcouple.configurations import ROTOR_BLADE_MACH, configuration_I, configuration_II, kaji_okazaki_pair
-from rowcouple.coupling import couple
-from rowcouple.kinematics import wave_kinematics
-from rowcouple.linsub import linsub_table, resonant_ibpa_deg
-from rowcouple.rows import BladeRow, RowSystem
+from rowcouple.flow.configurations import ROTOR_BLADE_MACH, configuration_I, configuration_II, kaji_okazaki_pair
+from rowcouple.coupling.system import couple
+from rowcouple.flow.kinematics import wave_kinematics
+from rowcouple.isolated.linsub import linsub_table, resonant_ibpa_deg
+from rowcouple.flow.rows import BladeRow, RowSystem
 
 LAM = 1.0  # configuration I: rotor reduced frequency
 
@@ -453,7 +453,7 @@ def test_energy_ratio_is_the_same_in_the_rows_own_frame():
     # speeds in V, so a = 1/M, mean flow (cos xi, sin xi), frequency lam): the ratio
     # must agree, since every wave is multiplied by the same omega_row/omega_abs and the
     # amplitude conversions of coupling.py are common to all acoustic waves of one row.
-    from rowcouple.cascade import FlatPlateCascade
+    from rowcouple.isolated.cascade import FlatPlateCascade
 
     row = configuration_I()[1]
     for ibpa in (45.0, 90.0):

@@ -23,7 +23,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from rowcouple import figures, paper
+from rowcouple.paper import figures
+from rowcouple.paper import data as paper
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GALLERIES = {"faithful": ROOT / "docs" / "figures", "paper": ROOT / "docs" / "figures" / "paper"}

@@ -1,4 +1,4 @@
-"""Tests for rowcouple.forced: the configuration-II stator forced by rotor-1 wakes (Eq. 7)."""
+"""Tests for rowcouple.response.forced: the configuration-II stator forced by rotor-1 wakes (Eq. 7)."""
 
 from __future__ import annotations
 
@@ -8,10 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from rowcouple import aeroelastic as ae
-from rowcouple import forced
-from rowcouple.configurations import II_STATOR, configuration_II
-from rowcouple.kinematics import wave_kinematics
+from rowcouple.response import structure as ae
+from rowcouple.response import forced
+from rowcouple.flow.configurations import II_STATOR, configuration_II
+from rowcouple.flow.kinematics import wave_kinematics
 
 STATOR = II_STATOR
 

@@ -1,4 +1,4 @@
-"""The DC forced-response peak in closed form (rowcouple.forced._dc_peak) against the
+"""The DC forced-response peak in closed form (rowcouple.response.forced._dc_peak) against the
 former grid-and-minimiser search, over the Fig. 10 gaps.
 
 Measured: peak amplitudes agree to 4.3e-13 (relative) at gaps 0, 0.1, ..., 1; the peak
@@ -9,8 +9,8 @@ in the location changes the amplitude by ~e^2).
 import numpy as np
 import pytest
 
-from rowcouple import forced
-from rowcouple.configurations import II_STATOR, configuration_II
+from rowcouple.response import forced
+from rowcouple.flow.configurations import II_STATOR, configuration_II
 
 
 @pytest.mark.parametrize("gap", [0.0, 0.3, 0.55, 1.0])

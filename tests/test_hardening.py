@@ -14,17 +14,18 @@ import numpy as np
 import pytest
 
 import rowcouple
-from rowcouple import aeroelastic as ae
-from rowcouple import domain, noise
-from rowcouple.cascade import FlatPlateCascade
-from rowcouple.configurations import configuration_I, configuration_II, kaji_okazaki_pair
-from rowcouple.coupling import couple
-from rowcouple.errors import DomainError, InputTypeError, ResonanceError
-from rowcouple.forced import forced_response
-from rowcouple.kinematics import cut_on_window_deg, reduce_ibpa, reduce_ibpa_deg, wave_kinematics
-from rowcouple.linsub import linsub_table
-from rowcouple.rows import BladeRow, RowSystem
-from rowcouple.stability import ac_roots, coupled_sweep, dc_roots, nc_roots, stability_sweep
+from rowcouple.response import structure as ae
+from rowcouple.base import domain
+from rowcouple.response import noise
+from rowcouple.isolated.cascade import FlatPlateCascade
+from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair
+from rowcouple.coupling.system import couple
+from rowcouple.base.errors import DomainError, InputTypeError, ResonanceError
+from rowcouple.response.forced import forced_response
+from rowcouple.flow.kinematics import cut_on_window_deg, reduce_ibpa, reduce_ibpa_deg, wave_kinematics
+from rowcouple.isolated.linsub import linsub_table
+from rowcouple.flow.rows import BladeRow, RowSystem
+from rowcouple.response.stability import ac_roots, coupled_sweep, dc_roots, nc_roots, stability_sweep
 
 ROTOR_S = 1 / 1.4  # configuration I rotor: s/c, stagger 60, M 0.8
 
@@ -106,7 +107,8 @@ def test_couple_computes_beyond_the_reduced_frequency_limit_only_when_asked():
 
 
 def test_the_sweeps_and_the_stability_drivers_pass_allow_large(monkeypatch):
-    from rowcouple import stability, sweep
+    from rowcouple.response import stability
+    from rowcouple.coupling import sweep
 
     system, betas = _dense_stators(), [30.0, 60.0]
     for call in (sweep.couple_sweep, coupled_sweep, nc_roots, dc_roots):
@@ -127,7 +129,7 @@ def test_the_sweeps_and_the_stability_drivers_pass_allow_large(monkeypatch):
 
 
 def test_the_isolated_cache_keeps_a_default_call_refused():
-    from rowcouple import isolated
+    from rowcouple.isolated import interface as isolated
 
     row, phase = _dense_stators()[0], (math.radians(30.0),)
     res = isolated.respond(isolated.FLAT_PLATE, row, LARGE_LAM, phase, phase, allow_large=True)
@@ -141,7 +143,7 @@ def test_the_isolated_cache_keeps_a_default_call_refused():
 
 
 def test_a_custom_model_is_given_allow_large_only_when_true():
-    from rowcouple import isolated
+    from rowcouple.isolated import interface as isolated
 
     class Recording:
         """A model that knows nothing of allow_large unless asked (it records what it gets)."""
@@ -163,7 +165,8 @@ def test_a_custom_model_is_given_allow_large_only_when_true():
 
 
 def test_forced_noise_tandem_and_the_cli_pass_allow_large(capsys):
-    from rowcouple import forced, tandem
+    from rowcouple.response import forced
+    from rowcouple.coupling import tandem
     from rowcouple.cli import main
 
     # the 7th wake harmonic puts the configuration-II stator at lambda = 114
@@ -195,7 +198,7 @@ def test_the_edges_of_the_domain_compute():
     # the paper's own extremes stay inside (cached solves, shared with the noise and
     # forced tests): Fig. 2's highest Mach number and the forced stator at lambda = 16.3
     assert np.isfinite(noise.downstream_amplitude(0.95, 0.5, coupled=False))
-    from rowcouple.forced import wake_excitation
+    from rowcouple.response.forced import wake_excitation
 
     assert np.isfinite(wake_excitation(configuration_II()).coupled.C).all()
     assert domain.kernel_elements(320, 236) < domain.MAX_KERNEL_ELEMENTS  # the measured largest case
@@ -219,8 +222,8 @@ def test_ac_roots_at_400_deg_equal_those_at_40_deg():
 
 
 def test_one_reducer():
-    import rowcouple.cascade as cascade
-    import rowcouple.kinematics as kinematics
+    import rowcouple.isolated.cascade as cascade
+    import rowcouple.flow.kinematics as kinematics
 
     assert cascade.reduce_ibpa is kinematics.reduce_ibpa
     beta = np.linspace(-180.0, 180.0, 3601)[1:]

@@ -5,14 +5,14 @@ import math
 import numpy as np
 import pytest
 
-from rowcouple.configurations import configuration_I, configuration_II, kaji_okazaki_pair
-from rowcouple.kinematics import (
+from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair
+from rowcouple.flow.kinematics import (
     reduce_ibpa_deg,
     row_frequency,
     row_reduced_frequency,
     wave_kinematics,
 )
-from rowcouple.rows import BladeRow, RowSystem
+from rowcouple.flow.rows import BladeRow, RowSystem
 
 U_ROTOR = 0.8 * math.sin(math.radians(60.0))  # |U|/a of the paper's rotors
 

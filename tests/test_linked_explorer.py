@@ -1,8 +1,8 @@
-"""The linked root/mode/field explorer (rowcouple.linked_explorer).
+"""The linked root/mode/field explorer (rowcouple.pictures.linked_explorer).
 
 The selected root must be the locus's own root at that beta; the DC mode shape
 must be a null vector of the DC matrix (checked here by rebuilding the system's
-A = diag(S) + C from rowcouple.aeroelastic at the root); the field must be the
+A = diag(S) + C from rowcouple.response.structure at the root); the field must be the
 superposition of the coupled system's columns weighted by the mode; the gap
 slider must change the field; and the widget must build with its controls.
 """
@@ -17,9 +17,9 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 
-from rowcouple import linked_explorer as le  # noqa: E402
-from rowcouple import wavefield as wf  # noqa: E402
-from rowcouple.coupling import couple  # noqa: E402
+from rowcouple.pictures import linked_explorer as le  # noqa: E402
+from rowcouple.pictures import wavefield as wf  # noqa: E402
+from rowcouple.coupling.system import couple  # noqa: E402
 
 
 @pytest.fixture(autouse=True)

@@ -1,4 +1,4 @@
-"""The LINSUB-style 5 x 5 table (:mod:`rowcouple.linsub`): symmetry, continuity,
+"""The LINSUB-style 5 x 5 table (:mod:`rowcouple.isolated.linsub`): symmetry, continuity,
 resonances, and consistency with the per-excitation responses.
 
 Rows: force, moment (LE), wake, up wave, down wave. Columns: bending, torsion (LE),
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from rowcouple import FlatPlateCascade, linsub_table, resonant_ibpa_deg
-from rowcouple.linsub import COLUMNS, ROWS, table_from_cascade
+from rowcouple.isolated.linsub import COLUMNS, ROWS, table_from_cascade
 
 
 def hand_window_deg(s, xi_deg, M, lam):

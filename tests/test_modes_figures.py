@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from rowcouple import paper
-from rowcouple.configurations import I_ROTOR, configuration_I
-from rowcouple.stability import ac_roots
+from rowcouple.paper import data as paper
+from rowcouple.flow.configurations import I_ROTOR, configuration_I
+from rowcouple.response.stability import ac_roots
 
 
 def test_modes_variant_names_and_refuses_bad_orders():
@@ -48,7 +48,7 @@ def test_fig3_converges_in_the_scattering_order():
 
 def test_the_wave_field_picture_refuses_several_kept_waves():
     """The field is drawn for one kept wave; with more it says so instead of drawing part."""
-    from rowcouple import wavefield
+    from rowcouple.pictures import wavefield
 
     with pytest.raises(ValueError, match="one kept wave"):
         wavefield.gallery_data(modes=1, include_decaying=True)

@@ -1,17 +1,19 @@
-"""Kaji-Okazaki rotor-stator interaction noise (rowcouple.noise, Fig. 2 of the paper)."""
+"""Kaji-Okazaki rotor-stator interaction noise (rowcouple.response.noise, Fig. 2 of the paper)."""
 
 import math
 
 import numpy as np
 import pytest
 
-from rowcouple import coupling, isolated, noise
-from rowcouple.configurations import PAIR_ROTOR, PAIR_STATOR, kaji_okazaki_pair
-from rowcouple.coupling import couple
-from rowcouple.kinematics import wave_kinematics
-from rowcouple.linsub import linsub_table
-from rowcouple.modes import axial_wavenumbers
-from rowcouple.rows import RowSystem
+from rowcouple.coupling import system as coupling
+from rowcouple.isolated import interface as isolated
+from rowcouple.response import noise
+from rowcouple.flow.configurations import PAIR_ROTOR, PAIR_STATOR, kaji_okazaki_pair
+from rowcouple.coupling.system import couple
+from rowcouple.flow.kinematics import wave_kinematics
+from rowcouple.isolated.linsub import linsub_table
+from rowcouple.flow.modes import axial_wavenumbers
+from rowcouple.flow.rows import RowSystem
 
 TWO_PI = 2 * math.pi
 SQRT3 = math.sqrt(3.0)
@@ -68,7 +70,7 @@ def test_next_mode_cuts_on_at_one_over_root_3():
     M_star = noise.next_mode_cut_on_mach()
     assert M_star == pytest.approx(1 / SQRT3, rel=1e-12)
 
-    def cut_on(mach, m):  # straight from rowcouple.modes, in the stator frame
+    def cut_on(mach, m):  # straight from rowcouple.flow.modes, in the stator frame
         return bool(axial_wavenumbers(TWO_PI * mach, m, mach * math.cos(math.radians(30)), -mach / 2)[3])
 
     assert not cut_on(M_star - 1e-6, -TWO_PI) and cut_on(M_star + 1e-6, -TWO_PI)

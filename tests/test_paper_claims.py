@@ -1,7 +1,7 @@
 """The claims of Buffum (1995), Results section, against this reproduction.
 
-The paper's values and tolerances are data: ``rowcouple/paper_claims.csv``
-(:func:`rowcouple.paper.claim_table`), read here and by :func:`rowcouple.paper.claims`.
+The paper's values and tolerances are data: ``rowcouple/paper/paper_claims.csv``
+(:func:`rowcouple.paper.data.claim_table`), read here and by :func:`rowcouple.paper.data.claims`.
 Each claim's verdict is held per variant (the faithful model and the labelled
 reconstruction of the published figures) against the verdict recorded in that
 table. Where the faithful model disagrees, a test also pins what the model gives
@@ -16,8 +16,9 @@ import pathlib
 import numpy as np
 import pytest
 
-from rowcouple import figures, paper
-from rowcouple.configurations import configuration_I, configuration_II
+from rowcouple.paper import figures
+from rowcouple.paper import data as paper
+from rowcouple.flow.configurations import configuration_I, configuration_II
 
 CLAIMS = paper.claim_table()
 VARIANTS = tuple(paper.VARIANTS)
@@ -278,7 +279,7 @@ def test_every_figure_draws(fig3, fig4, fig5, fig6, fig7, fig8, fig9, fig10):
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    from rowcouple import plotting
+    from rowcouple.pictures import plotting
 
     def axes():
         fig = Figure()
@@ -287,7 +288,7 @@ def test_every_figure_draws(fig3, fig4, fig5, fig6, fig7, fig8, fig9, fig10):
 
     for data in (fig3, fig5, fig7):
         ax = plotting.root_locus(data, axes())
-        # every other beta is written (rowcouple.plotting): at least five labels
+        # every other beta is written (rowcouple.pictures.plotting): at least five labels
         assert ax.get_xlabel() == plotting.ROOT_XLABEL
         assert len([t for t in ax.texts if t.get_gid() == "beta-label"]) >= 5
     for data in (fig4, fig8):

@@ -1,4 +1,4 @@
-"""Readability of the paper's figures (rowcouple.plotting), measured at the saved size.
+"""Readability of the paper's figures (rowcouple.pictures.plotting), measured at the saved size.
 
 Rendered on the Agg canvas at the gallery's size (6.6 x 5.4 in, 130 dpi): no two
 beta labels overlap, every other beta is written, legend/tick/axis fonts are at
@@ -21,7 +21,8 @@ matplotlib.use("Agg")
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from rowcouple import paper, plotting  # noqa: E402
+from rowcouple.paper import data as paper
+from rowcouple.pictures import plotting  # noqa: E402
 
 
 @pytest.fixture(scope="module")

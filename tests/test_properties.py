@@ -1,8 +1,8 @@
 """Property-based tests over the supported domain of the public API (hypothesis).
 
-Inputs are drawn from inside :mod:`rowcouple.domain` (kept to moderate λ and M so
+Inputs are drawn from inside :mod:`rowcouple.base.domain` (kept to moderate λ and M so
 each example is cheap); every output must be finite, or the call must raise the
-documented :class:`~rowcouple.errors.ResonanceError` (an IBPA on a cut-on
+documented :class:`~rowcouple.base.errors.ResonanceError` (an IBPA on a cut-on
 boundary). The budget is fixed: ``derandomize=True`` (the same examples every
 run) and a few examples per property, so the file runs in seconds in the
 normal test command.
@@ -14,12 +14,12 @@ import numpy as np
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
-from rowcouple.configurations import configuration_I, configuration_II
-from rowcouple.coupling import couple
-from rowcouple.errors import ResonanceError
-from rowcouple.forced import forced_response
-from rowcouple.linsub import linsub_table
-from rowcouple.stability import ac_roots, dc_roots, nc_roots
+from rowcouple.flow.configurations import configuration_I, configuration_II
+from rowcouple.coupling.system import couple
+from rowcouple.base.errors import ResonanceError
+from rowcouple.response.forced import forced_response
+from rowcouple.isolated.linsub import linsub_table
+from rowcouple.response.stability import ac_roots, dc_roots, nc_roots
 
 # no shrinking phase: a failure is reported as drawn (shrinking would cost minutes)
 BUDGET = settings(max_examples=8, derandomize=True, deadline=None, database=None,
@@ -98,9 +98,9 @@ def test_outside_the_domain_every_cascade_is_refused_at_once(which, u):
     """No input may hang or exhaust memory: beyond a limit the refusal comes first."""
     import time
 
-    from rowcouple import domain
-    from rowcouple.cascade import FlatPlateCascade
-    from rowcouple.errors import DomainError
+    from rowcouple.base import domain
+    from rowcouple.isolated.cascade import FlatPlateCascade
+    from rowcouple.base.errors import DomainError
 
     args = dict(space_chord=1.0, stagger_deg=30.0, mach=0.5, reduced_frequency=1.0, ibpa_deg=10.0)
     if which == "lam":

@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from rowcouple.configurations import configuration_I, configuration_II, kaji_okazaki_pair
-from rowcouple.rows import FLOW_TOLERANCE, BladeRow, RowSystem
+from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair
+from rowcouple.flow.rows import FLOW_TOLERANCE, BladeRow, RowSystem
 
 SIN60 = math.sin(math.radians(60.0))
 
@@ -228,7 +228,7 @@ def test_the_earlier_field_names_still_read_and_replace():
 
 def test_row_index_constants_name_the_rows_they_claim():
     """Each configuration's index constants point at the row of that name and kind."""
-    from rowcouple import configurations as cf
+    from rowcouple.flow import configurations as cf
 
     cases = [
         (configuration_I(), {"stator 1": cf.I_STATOR_1, "rotor": cf.I_ROTOR, "stator 2": cf.I_STATOR_2}),
@@ -249,17 +249,21 @@ def test_row_index_constants_name_the_rows_they_claim():
 
 
 def test_no_other_module_defines_row_indices():
-    """Row indices are defined once, in rowcouple.configurations, named after their system:
+    """Row indices are defined once, in rowcouple.flow.configurations, named after their system:
     no module keeps its own ROTOR/STATOR/MIDDLE integer (two once meant different systems)."""
     import ast
     import pathlib
 
     import rowcouple
-    from rowcouple import forced, noise, paper, reconstruction, widgets
+    from rowcouple.response import forced
+    from rowcouple.response import noise
+    from rowcouple.paper import data as paper
+    from rowcouple.paper import reconstruction
+    from rowcouple.pictures import widgets
 
     pattern = ("ROTOR", "STATOR", "MIDDLE")
     found = []
-    for path in sorted(pathlib.Path(rowcouple.__file__).parent.glob("*.py")):
+    for path in sorted(pathlib.Path(rowcouple.__file__).parent.rglob("*.py")):
         for node in ast.parse(path.read_text()).body:
             if not isinstance(node, ast.Assign):
                 continue

@@ -1,4 +1,4 @@
-"""rowcouple.schematic draws the rows where the geometry puts them.
+"""rowcouple.pictures.schematic draws the rows where the geometry puts them.
 
 The expected numbers are the geometry's own facts (axial extent c cos(stagger),
 the paper's leading-edge stations, pitch c/solidity), not read back from the
@@ -18,8 +18,8 @@ matplotlib.use("Agg")
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from rowcouple import schematic  # noqa: E402
-from rowcouple.configurations import configuration_I, configuration_II, kaji_okazaki_pair  # noqa: E402
+from rowcouple.pictures import schematic  # noqa: E402
+from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair  # noqa: E402
 
 
 def axes():
@@ -131,7 +131,7 @@ def test_gallery_geometry_table_rebuilds_the_configurations():
         schematic.system_from_table(table, "III")
 
 
-@pytest.mark.parametrize("module", ["rowcouple.schematic", "rowcouple.wavefield", "rowcouple.linked_explorer"])
+@pytest.mark.parametrize("module", ["rowcouple.pictures.schematic", "rowcouple.pictures.wavefield", "rowcouple.pictures.linked_explorer"])
 def test_docstring_examples(module):
     import doctest
     import importlib

@@ -1,4 +1,4 @@
-"""Tests for rowcouple.stability: NC (Eq. 24), AC (Eq. 23) and DC (Eq. 9) sweeps."""
+"""Tests for rowcouple.response.stability: NC (Eq. 24), AC (Eq. 23) and DC (Eq. 9) sweeps."""
 
 from __future__ import annotations
 
@@ -7,9 +7,9 @@ import dataclasses
 import numpy as np
 import pytest
 
-from rowcouple import aeroelastic as ae
-from rowcouple import stability as st
-from rowcouple.configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
+from rowcouple.response import structure as ae
+from rowcouple.response import stability as st
+from rowcouple.flow.configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 
 LAM = 1.0
 ROTOR, STATOR = I_ROTOR, II_STATOR  # the rows studied: configuration I's rotor, II's stator
@@ -246,7 +246,7 @@ def test_bad_input_is_rejected():
 def test_every_least_stable_returns_the_root_and_its_ibpa(config_I_sweep):
     """NC, AC and DC results (and the widget's data) answer least_stable() alike:
     ``(root, beta_deg)`` of the largest real part over the sweep."""
-    from rowcouple.widgets import root_locus_data
+    from rowcouple.pictures.widgets import root_locus_data
 
     system, betas, cs, dc = config_I_sweep
     for res in (st.nc_roots(system, ROTOR, LAM, betas, couplings=cs),

@@ -1,16 +1,16 @@
-"""The batched one-wave sweep (rowcouple.sweep) against the one-IBPA path (couple())."""
+"""The batched one-wave sweep (rowcouple.coupling.sweep) against the one-IBPA path (couple())."""
 
 import numpy as np
 import pytest
 
-from rowcouple import isolated
-from rowcouple.configurations import configuration_I, configuration_II, kaji_okazaki_pair
-from rowcouple.coupling import couple
-from rowcouple.errors import ResonanceError
-from rowcouple.kinematics import cut_on_window_deg
-from rowcouple.stability import (ac_roots, coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many,
+from rowcouple.isolated import interface as isolated
+from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair
+from rowcouple.coupling.system import couple
+from rowcouple.base.errors import ResonanceError
+from rowcouple.flow.kinematics import cut_on_window_deg
+from rowcouple.response.stability import (ac_roots, coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many,
                                  nc_roots)
-from rowcouple.sweep import CoupledSweep, couple_sweep, couple_sweeps
+from rowcouple.coupling.sweep import CoupledSweep, couple_sweep, couple_sweeps
 
 FIELDS = ("C", "CG", "C_isolated", "CG_isolated", "incoming", "leaving_upstream", "leaving_downstream",
           "incoming_modes", "leaving_upstream_modes", "leaving_downstream_modes")
@@ -178,7 +178,7 @@ def test_coupled_modes_are_stacked_from_couple():
 
 
 def test_a_sweep_over_m_equals_couple_with_m():
-    from rowcouple import forced
+    from rowcouple.response import forced
 
     system = configuration_II(0.3, 1.45)
     exc = forced.wake_excitation(system)
@@ -194,7 +194,7 @@ def test_a_sweep_over_m_equals_couple_with_m():
 
 
 def test_wake_excitations_of_a_gap_study_equal_one_by_one():
-    from rowcouple import forced
+    from rowcouple.response import forced
 
     systems = [configuration_II(g, 1.55) for g in (0.1, 0.45, 0.9)]
     for s, exc in zip(systems, forced.wake_excitations(systems)):

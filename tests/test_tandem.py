@@ -1,4 +1,4 @@
-"""The direct two-row solution (rowcouple.tandem): its kernel, its limits, its invariances.
+"""The direct two-row solution (rowcouple.coupling.tandem): its kernel, its limits, its invariances.
 
 Case: s/c = 1, stagger 30 deg, M = 0.5. At lambda = 1 the r = 0 mode of row A
 is cut on for -24.9 < beta < 44.0 deg (beta = 20 deg: one mode cut on); at
@@ -12,10 +12,10 @@ import math
 import numpy as np
 import pytest
 
-from rowcouple import tandem
-from rowcouple.cascade import CascadeResponse, FlatPlateCascade
-from rowcouple.coupling import couple
-from rowcouple.modes import resonant_ibpa_rad
+from rowcouple.coupling import tandem
+from rowcouple.isolated.cascade import CascadeResponse, FlatPlateCascade
+from rowcouple.coupling.system import couple
+from rowcouple.flow.modes import resonant_ibpa_rad
 
 S, XI, M = 1.0, 30.0, 0.5
 CASES = [(1.0, 20.0), (2 * np.pi, 90.0)]
@@ -212,7 +212,7 @@ def test_bad_input_names_the_parameter(kw, match):
 @pytest.mark.parametrize("lam,beta", CASES + [(1.0, 120.0)])
 def test_one_kept_mode_is_exactly_the_one_mode_model_with_decaying_waves(blades, lam, beta):
     # Truncating both cross-kernels to the excitation's mode p = 0 (acoustic, cut on or
-    # off, and convected) is the wave model of rowcouple.coupling with include_decaying:
+    # off, and convected) is the wave model of rowcouple.coupling.system with include_decaying:
     # the same isolated rows, the same single mode. Agreement to rounding at every gap,
     # also the small ones where the full answer differs by tens of percent.
     for g in (0.25, 0.5):

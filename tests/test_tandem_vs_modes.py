@@ -1,7 +1,7 @@
 """The coupled-mode model against the direct two-row solution (issue's acceptance test).
 
 Two stationary rows (s_A/c = 1, stagger 30 deg, M = 0.5, row A in torsion at
-lambda = 1, beta_A = 20 deg, one mode cut on). :func:`rowcouple.tandem.delta_moment`
+lambda = 1, beta_A = 20 deg, one mode cut on). :func:`rowcouple.coupling.tandem.delta_moment`
 solves both rows' loadings in one linear system with the periodic kernel (no wave
 model); ``couple(..., modes=K, include_decaying=True)`` is the coupled-mode wave model.
 ``benchmarks/tandem_vs_modes.py 32`` prints all 24 cases (3 excitations, s_B = s_A and
@@ -11,8 +11,8 @@ solution truncated to the same modes the two agree to 8e-13 at every K.
 
 import pytest
 
-from rowcouple import tandem
-from rowcouple.coupling import couple
+from rowcouple.coupling import tandem
+from rowcouple.coupling.system import couple
 
 CASE = dict(space_chord=1.0, stagger_deg=30.0, mach=0.5)
 LAM, BETA, K = 1.0, 20.0, 18

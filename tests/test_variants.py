@@ -1,15 +1,16 @@
-"""Variants of the coupling bookkeeping (rowcouple.variants) and their use by the drivers."""
+"""Variants of the coupling bookkeeping (rowcouple.coupling.reference_points) and their use by the drivers."""
 
 import dataclasses
 
 import numpy as np
 import pytest
 
-from rowcouple import forced, stability
-from rowcouple.configurations import I_ROTOR, configuration_I, configuration_II
-from rowcouple import isolated
-from rowcouple.coupling import couple, isolated_row_coefficients
-from rowcouple.variants import SLOTS, VARIANTS, Variant, all_assignments, resolve_variant
+from rowcouple.response import forced
+from rowcouple.response import stability
+from rowcouple.flow.configurations import I_ROTOR, configuration_I, configuration_II
+from rowcouple.isolated import interface as isolated
+from rowcouple.coupling.system import couple, isolated_row_coefficients
+from rowcouple.coupling.reference_points import SLOTS, VARIANTS, Variant, all_assignments, resolve_variant
 
 _FIELDS = ("C", "CG", "C_isolated", "CG_isolated", "incoming", "leaving_upstream", "leaving_downstream")
 
@@ -186,7 +187,7 @@ def test_fig10_baseline_normalisation():
 
 # ------------------------------------------------------------------------------ widgets
 def test_widgets_accept_the_variant():
-    from rowcouple import widgets
+    from rowcouple.pictures import widgets
 
     f = widgets.root_locus_data("I", coupling="AC")
     p = widgets.root_locus_data("I", coupling="AC", variant="paper")
@@ -199,7 +200,7 @@ def test_widgets_accept_the_variant():
 
 
 # --------------------------------------------------------------- the reconstruction (coarse)
-from rowcouple import reconstruction as rc  # noqa: E402
+from rowcouple.paper import reconstruction as rc  # noqa: E402
 
 
 def test_faithful_claims_on_the_coarse_grid():
@@ -252,7 +253,7 @@ def test_sub_resonant_shortcut_matches_couple():
 
 # ------------------------------------------------------------------ exercise checkers
 def test_exercise_checkers_say_what_is_wrong_without_the_answer():
-    from rowcouple.exercises import check_scan_row, check_trailing_edge_phases
+    from rowcouple.teaching.exercises import check_scan_row, check_trailing_edge_phases
 
     v = Variant(out_up="TE")
     assert check_scan_row(None, None, None).startswith("Not answered yet")

@@ -1,9 +1,9 @@
-"""The wave field of rowcouple.wavefield, checked against the physics it must obey.
+"""The wave field of rowcouple.pictures.wavefield, checked against the physics it must obey.
 
 None of these checks reads the field's own formulas back: the convected wave and
 convection equations are evaluated by finite differences of the field; the
 frequency in a row's frame is read from the field's time series and compared with
-Eq. (10) (rowcouple.kinematics.row_frequency); continuity across a gap compares
+Eq. (10) (rowcouple.flow.kinematics.row_frequency); continuity across a gap compares
 the field with what the row upstream sends (its scattering matrix applied to
 what it receives); and the field sampled at each row's reference point, converted
 to that row's own (LINSUB) normalisation, is fed through the isolated-row table to
@@ -20,10 +20,10 @@ import pytest
 
 matplotlib.use("Agg")
 
-from rowcouple.configurations import configuration_I, configuration_II, kaji_okazaki_pair  # noqa: E402
-from rowcouple.coupling import couple, isolated_row_coefficients  # noqa: E402
-from rowcouple.kinematics import row_frequency  # noqa: E402
-from rowcouple import wavefield as wf  # noqa: E402
+from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair  # noqa: E402
+from rowcouple.coupling.system import couple, isolated_row_coefficients  # noqa: E402
+from rowcouple.flow.kinematics import row_frequency  # noqa: E402
+from rowcouple.pictures import wavefield as wf  # noqa: E402
 
 CASES = {
     "I-90": (configuration_I(), 1, 1.0, dict(ibpa_deg=90.0)),

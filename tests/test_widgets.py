@@ -1,7 +1,7 @@
-"""The explorers of rowcouple.widgets: plot functions, data, error handling, widgets.
+"""The explorers of rowcouple.pictures.widgets: plot functions, data, error handling, widgets.
 
 The plot functions are run with the paper's values and must draw exactly the
-points of the paper's figures (the same numbers as rowcouple.paper); parameter
+points of the paper's figures (the same numbers as rowcouple.paper.data); parameter
 combinations the model cannot solve must give a message, not an exception; the
 ipywidgets front ends must build, with the controls the notebooks describe. How
 long an update takes is measured and reported, not tested.
@@ -19,8 +19,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from rowcouple import paper, widgets  # noqa: E402
-from rowcouple.configurations import configuration_I, configuration_II  # noqa: E402
+from rowcouple.paper import data as paper
+from rowcouple.pictures import widgets  # noqa: E402
+from rowcouple.flow.configurations import configuration_I, configuration_II  # noqa: E402
 
 
 @pytest.fixture(autouse=True)
@@ -131,7 +132,7 @@ def test_plot_root_locus_paper_values_is_fig3():
     assert ax.get_xlabel() == widgets.plotting.ROOT_XLABEL
     labels = [t.get_text() for t in ax.texts if t.get_gid() == "beta-label"]
     # every other beta (multiples of 30) beside its point, AC and NC apart inside the window;
-    # AC = NC below resonance share one label, so do -180 and 180 (rowcouple.plotting)
+    # AC = NC below resonance share one label, so do -180 and 180 (rowcouple.pictures.plotting)
     assert labels.count("90") == 2 and labels.count("\u00b1180") == 1
     assert "165" not in labels and "75" not in labels
     assert 12 <= len(labels) <= 7 + 2 * 5          # 7 shared below resonance, 5 cut-on pairs
@@ -309,6 +310,6 @@ def test_import_rowcouple_does_not_import_ipywidgets():
     import subprocess
     import sys
 
-    code = "import sys, rowcouple, rowcouple.widgets; print('ipywidgets' in sys.modules)"
+    code = "import sys, rowcouple, rowcouple.pictures.widgets; print('ipywidgets' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"

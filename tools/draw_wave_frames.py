@@ -14,8 +14,8 @@ import pathlib
 import sys
 import warnings
 
-from rowcouple.configurations import configuration_I
-from rowcouple.wavefield import GALLERY_CASE, animate_field, wave_field
+from rowcouple.flow.configurations import configuration_I
+from rowcouple.pictures.wavefield import GALLERY_CASE, animate_field, wave_field
 
 N_FRAMES = 24
 SHOWN = (0, 8, 16)

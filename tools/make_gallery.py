@@ -15,7 +15,7 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from rowcouple import figures  # noqa: E402
+from rowcouple.paper import figures  # noqa: E402
 
 
 def main(argv=None):

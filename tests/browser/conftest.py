@@ -1,7 +1,7 @@
 """Fixtures for the browser tests: a throwaway JupyterLab server and headless Chromium.
 
 Nothing here downloads anything. The browser is Debian's ``chromium`` package
-(``scripts/install_browser.sh`` installs it), driven by the Python package
+(``tools/install_browser.sh`` installs it), driven by the Python package
 ``playwright`` through ``executable_path``; Playwright's own browser download does
 not work on this project's machines and is never called.
 
@@ -89,7 +89,7 @@ def sync_playwright_api():
 def chromium_executable() -> Path:
     require(
         CHROMIUM.is_file() and os.access(CHROMIUM, os.X_OK),
-        f"{CHROMIUM} not found; install it with: bash scripts/install_browser.sh",
+        f"{CHROMIUM} not found; install it with: bash tools/install_browser.sh",
     )
     return CHROMIUM
 

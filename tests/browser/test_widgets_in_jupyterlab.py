@@ -70,7 +70,7 @@ CONTROLS_TO_MOVE: dict[str, tuple[Control, ...]] = {
     "notebooks/10_Explore_Roots_And_Responses.ipynb": (
         Control("first", interact=0),       # root locus explorer: the gap
         Control("first", interact=1),       # forced response explorer: the gap
-        # the linked root/field explorer (rowcouple.linked_explorer), third interact:
+        # the linked root/field explorer (rowcouple.pictures.linked_explorer), third interact:
         Control("slider", 0, interact=2),   # select another root (beta): locus ring, mode and field move
         Control("slider", 1, interact=2),   # the gap behind Fig. 6: the field changes
         Control("dropdown", 1, interact=2),  # coupling AC -> DC: the DC eigenvector's field

@@ -9,9 +9,9 @@ import pathlib
 
 import numpy as np
 
-from rowcouple.configurations import configuration_I, configuration_II, kaji_okazaki_pair
-from rowcouple.coupling import couple
-from rowcouple.forced import wake_excitation
+from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair
+from rowcouple.coupling.system import couple
+from rowcouple.response.forced import wake_excitation
 
 
 def cases():

@@ -1,0 +1,84 @@
+"""Exceptions raised by rowcouple.
+
+Every user error is a :class:`ValueError` (or, for an argument of the wrong
+type, :class:`InputTypeError`, which is both a :class:`TypeError` and a
+:class:`ValueError`), so ``except ValueError`` catches every bad input. The
+subclasses carry what a caller needs as attributes, so that nobody has to parse
+the message text.
+
+Examples
+--------
+>>> from rowcouple.isolated.linsub import linsub_table, resonant_ibpa_deg
+>>> b1, b2 = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)   # the rotor's cut-on window
+>>> try:
+...     linsub_table(1 / 1.4, 60.0, 0.8, 1.0, b2)
+... except ResonanceError as exc:
+...     print(exc.r, round(exc.boundary_deg, 2), isinstance(exc, ValueError))
+0 146.36 True
+"""
+
+from __future__ import annotations
+
+__all__ = ["ResonanceError", "InputTypeError", "DomainError"]
+
+
+class InputTypeError(TypeError, ValueError):
+    """An argument of the wrong type (a string where a number is needed, ...).
+
+    Attributes
+    ----------
+    parameter : str
+        Name of the offending parameter.
+    """
+
+    def __init__(self, message, *, parameter=None):
+        super().__init__(message)
+        self.parameter = parameter
+
+
+class DomainError(ValueError):
+    """An input outside the supported domain (:mod:`rowcouple.base.domain`).
+
+    Attributes
+    ----------
+    parameter : str
+        Name of the parameter at fault.
+    value : float
+        Its value.
+    limit : float
+        The limit it exceeds.
+    """
+
+    def __init__(self, message, *, parameter, value, limit):
+        super().__init__(message)
+        self.parameter = parameter
+        self.value = value
+        self.limit = limit
+
+
+class ResonanceError(ValueError):
+    """An acoustic mode exactly on its cut-on boundary, where the linear theory is singular.
+
+    Attributes
+    ----------
+    row : str or None
+        Name (or index) of the row whose IBPA is on the boundary; ``None`` for an
+        isolated cascade.
+    ibpa_deg : float
+        The interblade phase angle given for that row, [deg].
+    r : int
+        Mode index of the resonant acoustic mode (:math:`\\beta_r = \\hat\\beta + 2\\pi r`).
+    boundary_deg : float
+        The cut-on boundary in the row's own reduced IBPA, [deg].
+    distance_deg : float
+        How far the (reduced) IBPA is from the boundary, [deg].
+    """
+
+    def __init__(self, message, *, row=None, ibpa_deg=None, r=None, boundary_deg=None,
+                 distance_deg=None):
+        super().__init__(message)
+        self.row = row
+        self.ibpa_deg = ibpa_deg
+        self.r = r
+        self.boundary_deg = boundary_deg
+        self.distance_deg = distance_deg

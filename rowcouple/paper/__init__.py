@@ -1,0 +1,19 @@
+"""Layer 7, paper: Buffum's figures and claims, reproduced.
+
+* :mod:`~rowcouple.paper.data`: the data of every figure and the claims table
+  (``paper_claims.csv``);
+* :mod:`~rowcouple.paper.reconstruction`: the labelled reconstruction of the
+  program behind the published figures;
+* :mod:`~rowcouple.paper.figures`: ``rowcouple figures``, which writes them all.
+
+May import every layer below it, pictures included.
+
+``rowcouple.paper`` was a module before 0.2: its names are still served here,
+with a :class:`DeprecationWarning` naming :mod:`rowcouple.paper.data`.
+"""
+
+
+def __getattr__(name):
+    from .._moved import forward
+
+    return forward("paper", name)

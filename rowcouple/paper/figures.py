@@ -1,0 +1,394 @@
+r"""Write every figure of the paper, its data and the claims table: :func:`write_all`.
+
+``python -m rowcouple figures --out DIR [--variant paper]`` calls :func:`write_all`.
+For every figure of the registry :data:`rowcouple.paper.data.FIGURES` it writes
+
+* ``fig2.csv`` .. ``fig10.csv``, the data of :mod:`rowcouple.paper.data` with a header
+  row of exactly its columns (:data:`rowcouple.paper.data.COLUMNS`);
+* ``fig2.png`` .. ``fig10.png``, drawn by :mod:`rowcouple.pictures.plotting` on the Agg
+  canvas (no display, no global backend change); each PNG records the SHA-256 of
+  the CSV it was drawn from (:data:`DATA_TAG`);
+
+and then
+
+* ``claims.csv`` (figure, claim, paper, reproduced, variant) from
+  :func:`rowcouple.paper.data.claims`: the same bytes on every run;
+* ``timings.csv`` (figure, compute_s, draw_s): the seconds, which change every run.
+
+The output directory is checked (:func:`check_out_dir`) before any work. The
+figures of one registry group share cached sweeps and are computed, written and
+drawn in one worker process (``jobs`` processes, longest group first); a line per
+figure reports progress on stderr as it finishes.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import importlib
+import multiprocessing
+import os
+import sys
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import data as paper
+
+from rowcouple.pictures import plotting
+from rowcouple.base.threads import single_threaded_blas
+
+__all__ = ["write_all", "generate", "Run", "check_out_dir", "planned_files", "write_csv", "format_table",
+           "summary", "file_sha256", "DATA_TAG", "FIG2_OPTIONS", "TITLES", "TIMING_COLUMNS"]
+
+#: Options passed to :func:`rowcouple.response.noise.fig2_data` (:data:`rowcouple.paper.data.FIG2_OPTIONS`).
+FIG2_OPTIONS = paper.FIG2_OPTIONS
+#: Title of each figure (from the registry).
+TITLES = {name: spec.title for name, spec in paper.FIGURES.items() if spec.columns}
+#: Columns of ``timings.csv``.
+TIMING_COLUMNS = ("figure", "compute_s", "draw_s")
+
+#: Prefix of the PNG text chunk that records the SHA-256 of the figure's CSV data.
+DATA_TAG = "rowcouple data sha256"
+
+
+def file_sha256(path):
+    """SHA-256 hex digest of a file's bytes."""
+    with open(path, "rb") as fh:
+        return hashlib.sha256(fh.read()).hexdigest()
+
+
+def _fmt(value):
+    if isinstance(value, (float, np.floating)):
+        return f"{float(value):.10g}"
+    return str(value)
+
+
+def write_csv(path, columns, table):
+    """Write ``table`` (dict of equal-length arrays) with a header row of ``columns``."""
+    n = len(table[columns[0]]) if columns else 0
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(columns)
+        for i in range(n):
+            w.writerow([_fmt(table[c][i]) for c in columns])
+    return path
+
+
+def format_table(table, columns):
+    """The claims (or any) table as aligned text columns."""
+    cols = [[str(c)] + [str(v) for v in table[c]] for c in columns]
+    widths = [max(len(s) for s in col) for col in cols]
+    lines = []
+    for i in range(len(cols[0])):
+        lines.append("  ".join(col[i].ljust(w) for col, w in zip(cols, widths)).rstrip())
+        if i == 0:
+            lines.append("  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+# ------------------------------------------------------------ output directory
+def planned_files(out_dir):
+    """Every file :func:`write_all` writes into ``out_dir``, in the order it lists them."""
+    names = []
+    for name in paper.COLUMNS:
+        names += [f"{name}.csv", f"{name}.png"]
+    return [os.path.join(out_dir, n) for n in names + ["claims.csv", "timings.csv"]]
+
+
+def check_out_dir(out_dir):
+    """Make sure ``out_dir`` is (or can be made) a writable directory, before any work.
+
+    Creates it (and its parents) if missing, then writes and removes a probe file,
+    so a read-only directory is found here and not after the computation (a test of
+    the permission bits alone would pass for root). Returns the path.
+
+    Raises
+    ------
+    ValueError
+        ``out_dir`` is empty, is a file, lies under a file, or cannot be created
+        or written; the message names the path and the reason.
+    """
+    path = os.fspath(out_dir) if out_dir is not None else ""
+    if not str(path).strip():
+        raise ValueError("the output directory (--out) is empty: give a directory to write the figures into")
+    if os.path.exists(path) and not os.path.isdir(path):
+        raise ValueError(f"the output directory {path!r} is a file, not a directory")
+    parent = os.path.abspath(path)
+    while not os.path.exists(parent):
+        parent = os.path.dirname(parent)
+    if not os.path.isdir(parent):
+        raise ValueError(f"cannot create the output directory {path!r}: {parent!r} is a file")
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as exc:
+        raise ValueError(f"cannot create the output directory {path!r}: {exc.strerror or exc}") from None
+    try:
+        with tempfile.NamedTemporaryFile(dir=path, prefix=".rowcouple-write-test-"):
+            pass
+    except OSError as exc:
+        raise ValueError(f"cannot write into the output directory {path!r}: {exc.strerror or exc}") from None
+    return path
+
+
+# ------------------------------------------------------------------ one group
+def _draw(spec, table):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=spec.size, constrained_layout=True)
+    FigureCanvasAgg(fig)
+    if "." in spec.draw:  # a module's own whole-figure drawing, e.g. "schematic.gallery_draw"
+        module, name = spec.draw.split(".")
+        getattr(importlib.import_module(f"rowcouple.pictures.{module}"), name)(table, fig, **spec.draw_options)
+        fig.suptitle(spec.title, fontsize=10)
+        return fig
+    draw = getattr(plotting, spec.draw)
+    if spec.panels > 1:
+        draw(table, [fig.add_subplot(1, spec.panels, k + 1) for k in range(spec.panels)], **spec.draw_options)
+        fig.suptitle(spec.title, fontsize=10)
+    else:
+        draw(table, fig.add_subplot(1, 1, 1), title=spec.title, **spec.draw_options)
+    return fig
+
+
+def _write_figure(spec, table, out_dir):
+    """CSV, then the PNG that names the CSV's SHA-256; returns the two paths."""
+    csv_path = write_csv(os.path.join(out_dir, f"{spec.name}.csv"), spec.columns, table)
+    png_path = os.path.join(out_dir, f"{spec.name}.png")
+    # the PNG names the data it was drawn from, so a stale image can be detected
+    _draw(spec, table).savefig(png_path, dpi=130,
+                               metadata={"Description": f"{DATA_TAG} {file_sha256(csv_path)}"})
+    return [csv_path, png_path]
+
+
+def _group_task(group, variant, out_dir, options, verbose, reuse):
+    """Compute, write and draw every figure of one registry group (in a worker)."""
+    data, timings, written = {}, {}, []
+    with single_threaded_blas():
+        for spec in paper.FIGURES.values():
+            if spec.group != group:
+                continue
+            t0 = time.perf_counter()
+            if spec.name in reuse:
+                table = reuse[spec.name]
+            else:
+                table = spec.data(variant=variant, **options.get(spec.name, {}))
+            data[spec.name] = table
+            t1 = time.perf_counter()
+            if not spec.columns:
+                continue
+            written += _write_figure(spec, table, out_dir)
+            t2 = time.perf_counter()
+            timings[spec.name] = (t1 - t0, t2 - t1)
+            if verbose:
+                print(f"  {spec.name:5s} done: {t1 - t0:5.1f} s data, {t2 - t1:4.1f} s drawing "
+                      f"-> {spec.name}.csv, {spec.name}.png", file=sys.stderr, flush=True)
+    return data, timings, written
+
+
+def _compute(jobs, variant, out_dir, options, verbose, reuse):
+    groups = list(dict.fromkeys(spec.group for spec in paper.FIGURES.values()))
+    results = []
+    if jobs > 1:
+        try:
+            ctx = multiprocessing.get_context("fork") if "fork" in multiprocessing.get_all_start_methods() \
+                else None
+            with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+                futures = [pool.submit(_group_task, g, variant, out_dir, options, verbose,
+                                       {k: v for k, v in reuse.items() if paper.FIGURES[k].group == g})
+                           for g in groups]
+                results = [fut.result() for fut in futures]
+        except (OSError, PermissionError, NotImplementedError) as exc:  # no processes available
+            print(f"note: running serially ({exc})", file=sys.stderr)
+            results = []
+    if not results:
+        results = [_group_task(g, variant, out_dir, options, verbose, reuse) for g in groups]
+    data, timings, written = {}, {}, []
+    for d, t, w in results:
+        data.update(d)
+        timings.update(t)
+        written += w
+    order = {p: k for k, p in enumerate(planned_files(out_dir))}
+    return data, timings, sorted(written, key=order.get)
+
+
+# ------------------------------------------------------------------ the run
+@dataclass
+class Run:
+    """What :func:`generate` did: ``written`` files, figure ``data`` (for reuse, e.g.
+    by the tests), ``timings`` {figure: (compute_s, draw_s)}, the ``claims`` table,
+    the ``variant``, the files that existed before (``overwritten``) and the wall time."""
+
+    written: list
+    data: dict
+    timings: dict
+    claims: dict
+    variant: str
+    overwritten: list
+    wall: float
+
+
+def generate(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
+             variant: str = paper.DEFAULT_VARIANT, reuse=None) -> Run:
+    """Compute every figure, write PNG and CSV files, the claims and the timings.
+
+    Parameters
+    ----------
+    out_dir : str or path
+        Output directory (created if needed; checked before any work).
+    jobs : int, optional
+        Worker processes, >= 1 (1 = serial).
+    fig2_options : dict, optional
+        Passed to :func:`rowcouple.response.noise.fig2_data` (default :data:`FIG2_OPTIONS`).
+    verbose : bool, optional
+        Progress lines on stderr, then the claims summary and the wall time.
+    variant : str, optional
+        Key of :data:`rowcouple.paper.data.VARIANTS` (``"faithful"`` or ``"paper"``).
+    reuse : dict, optional
+        Tables already computed for this variant (or variant-independent, such as
+        Fig. 2), keyed by figure name: written and drawn, not recomputed.
+
+    Returns
+    -------
+    Run
+    """
+    t0 = time.perf_counter()
+    if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1:
+        raise ValueError(f"jobs must be a whole number >= 1, got {jobs!r}")
+    variant = paper._variant(variant)
+    out_dir = check_out_dir(out_dir)
+    overwritten = [p for p in planned_files(out_dir) if os.path.exists(p)]
+    if verbose:
+        if overwritten:
+            print(f"note: overwriting {len(overwritten)} existing files in {out_dir}", file=sys.stderr)
+        print(f"computing the figures ({variant} model) with jobs={jobs} ...", file=sys.stderr, flush=True)
+    options = {"fig2": dict(FIG2_OPTIONS if fig2_options is None else fig2_options)}
+    reuse = dict(reuse or {})
+    unknown = set(reuse) - set(paper.FIGURES)
+    if unknown:
+        raise ValueError(f"reuse: unknown figure names {sorted(unknown)}; valid: {list(paper.FIGURES)}")
+    data, timings, written = _compute(int(jobs), variant, out_dir, options, verbose, reuse)
+    first = {k: v[0] for k, v in timings.items()}
+    table = paper.claims(data, first, variant=variant)
+    written.append(write_csv(os.path.join(out_dir, "claims.csv"), paper.CLAIM_COLUMNS, table))
+    wall = time.perf_counter() - t0
+    rows = {"figure": [], "compute_s": [], "draw_s": []}
+    for name in paper.COLUMNS:
+        if name in timings:
+            rows["figure"].append(name)
+            rows["compute_s"].append(round(timings[name][0], 3))
+            rows["draw_s"].append(round(timings[name][1], 3))
+    rows["figure"].append("total")
+    rows["compute_s"].append(round(wall, 3))
+    rows["draw_s"].append("")
+    written.append(write_csv(os.path.join(out_dir, "timings.csv"), TIMING_COLUMNS, rows))
+    run = Run(written, data, timings, table, variant, overwritten, wall)
+    if verbose:
+        print(summary(run, os.path.join(out_dir, "claims.csv")))
+        print(f"\ntotal wall time {wall:.1f} s with jobs={jobs} (seconds per figure in "
+              f"{os.path.join(out_dir, 'timings.csv')})")
+    return run
+
+
+def write_all(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
+              variant: str = paper.DEFAULT_VARIANT):
+    """:func:`generate`, returning the list of files written (figure order, then
+    ``claims.csv`` and ``timings.csv``)."""
+    return generate(out_dir, jobs=jobs, fig2_options=fig2_options, verbose=verbose, variant=variant).written
+
+
+def summary(run, claims_path=None, width=100):
+    """The claims in a few readable lines: counts per verdict, then every claim that
+    is not reproduced (figure, claim, the paper's value), each cut to ``width``."""
+    verdicts = list(run.claims["verdict"])
+    counts = {v: verdicts.count(v) for v in paper.VERDICTS if v in verdicts}
+    head = ", ".join(f"{n} {v}" for v, n in counts.items())
+    lines = [f"claims of the paper ({run.variant} model): {head} (of {len(verdicts)})"]
+    for fig, claim, pap, verdict in zip(run.claims["figure"], run.claims["claim"], run.claims["paper"],
+                                        verdicts):
+        if verdict in ("differs", "partly"):
+            line = f"  {verdict:8s} Fig. {fig:5s} {claim} (paper: {pap})"
+            lines.append(line if len(line) <= width else line[:width - 3] + "...")
+    if claims_path:
+        lines.append(f"the values of every claim: {claims_path}")
+    return "\n".join(lines)
+
+
+# ------------------------------------------------------------- README gallery
+#: Markers around the generated gallery section of README.md.
+GALLERY_BEGIN = "<!-- gallery: generated by tools/make_gallery.py from the claims.csv files; do not edit -->"
+GALLERY_END = "<!-- gallery end -->"
+#: Figures shown faithful and reconstructed side by side.
+SIDE_BY_SIDE = ("fig3", "fig6")
+
+
+def read_claims(path):
+    """A written ``claims.csv`` as a list of dicts (one per claim)."""
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _cell(text):
+    return str(text).replace("|", r"\|")
+
+
+def card(claims_rows, name):
+    """One-line reproduction card of figure ``name`` from a written claims table:
+    the paper's claim, this package's value, and the verdict."""
+    ids = {(c.figure, c.claim): c for c in paper.claim_table().values()}
+    for row in claims_rows:
+        c = ids.get((row["figure"], row["claim"]))
+        if c is not None and c.card == name:
+            text = row["reproduced"]
+            value, verdict = text[:text.rindex(" [")], text[text.rindex("[") + 1:-1]
+            return _cell(f"*{row['claim']}* — paper: {row['paper']}; here: {value} — **{verdict}**")
+    return ""
+
+
+def gallery_markdown(faithful_claims, paper_claims, root="docs/figures"):
+    """The README gallery section (between :data:`GALLERY_BEGIN` and :data:`GALLERY_END`)
+    from the rows of the faithful and the reconstructed ``claims.csv``."""
+    names = list(paper.PAPER_FIGURES)
+    lines = [GALLERY_BEGIN, "", "| | | |", "|---|---|---|"]
+    for k in range(0, len(names), 3):
+        row = names[k:k + 3]
+        lines.append("| " + " | ".join(f"![Fig. {n[3:]}]({root}/{n}.png)" for n in row) + " |")
+        lines.append("| " + " | ".join(paper.FIGURES[n].caption for n in row) + " |")
+        lines.append("| " + " | ".join(card(faithful_claims, n) for n in row) + " |")
+    pictures = list(paper.PICTURES)
+    if pictures:
+        lines += ["", "The model itself, drawn from the same code (no claim of the paper to compare with):",
+                  "", "| " + " | ".join(" " for _ in pictures) + " |",
+                  "|" + "---|" * len(pictures),
+                  "| " + " | ".join(f"![{paper.FIGURES[n].caption}]({root}/{n}.png)" for n in pictures) + " |",
+                  "| " + " | ".join(paper.FIGURES[n].caption for n in pictures) + " |"]
+    lines += ["", "Faithful and reconstructed, side by side: the left column is the faithful model "
+              "(the paper's method as it states it, every wave referred to the reference blade's "
+              "leading edge; the default), the right column the labelled reconstruction of the program "
+              "behind the published figures (`rowcouple figures --variant paper`: the downstream-running "
+              "acoustic waves referred to the trailing edge), a hypothesis about that program, not a "
+              "correction of the physics.", "",
+              "| faithful (default) | reconstruction (`--variant paper`) |", "|---|---|"]
+    for n in SIDE_BY_SIDE:
+        cap = paper.FIGURES[n].caption
+        lines.append(f"| ![{cap}, faithful]({root}/{n}.png) | ![{cap}, reconstructed]({root}/paper/{n}.png) |")
+        lines.append(f"| {cap}, faithful | {cap}, reconstruction |")
+        lines.append(f"| {card(faithful_claims, n)} | {card(paper_claims, n)} |")
+    lines += ["", GALLERY_END]
+    return "\n".join(lines)
+
+
+def update_readme(readme, faithful_claims_csv, paper_claims_csv, root="docs/figures"):
+    """README text with its gallery section regenerated from the two claims files."""
+    with open(readme, encoding="utf-8") as fh:
+        text = fh.read()
+    if GALLERY_BEGIN not in text or GALLERY_END not in text:
+        raise ValueError(f"{readme} has no gallery markers ({GALLERY_BEGIN!r} ... {GALLERY_END!r})")
+    head, rest = text.split(GALLERY_BEGIN, 1)
+    _, tail = rest.split(GALLERY_END, 1)
+    section = gallery_markdown(read_claims(faithful_claims_csv), read_claims(paper_claims_csv), root)
+    return head + section + tail

@@ -1,0 +1,4 @@
+"""Layer 8, teaching: the notebooks' exercises and their checks.
+
+May import every layer below it.
+"""
