@@ -186,8 +186,8 @@ NOTEBOOK_EXERCISES = ["01.1", "01.2", "01.3", "01.4", "02.1", "02.2", "02.3", "0
                       "03.3", "04.1", "04.2", "04.3", "05.1", "05.2", "05.3", "06.1", "06.2", "06.3",
                       "07.1", "07.2", "07.3", "08.1", "08.2", "08.3", "09.1", "09.2", "09.3", "09.4",
                       "10.1", "10.2"]
-# six root loci, or a 73-IBPA DC sweep (25-30 s each): their references are what notebooks 06, 07 and
-# 10 compute and assert themselves; the checkers are exercised here on everything else.
+# the three references that solve many root loci or a 73-IBPA DC sweep (a few seconds together); the
+# checkers are exercised here on everything else, and tests/test_notebook_exercises.py computes all.
 SLOW = {"06.3", "07.3", "10.1"}
 
 
@@ -208,9 +208,9 @@ def _wrong(r):
 def test_notebook_exercise_checkers(key, capsys):
     """Each checker accepts its reference, rejects a wrong answer without showing the reference,
     and gives a hint (an idea, not a call) when unanswered."""
-    from rowcouple.teaching.exercises import check_exercise, exercise_hint, exercise_keys, exercise_reference
+    from rowcouple.teaching.exercises import _reference, check_exercise, exercise_hint, exercise_keys
     assert set(NOTEBOOK_EXERCISES) == set(exercise_keys())
-    refs = exercise_reference(key)
+    refs = _reference(key)
     assert check_exercise(key, *refs)
     capsys.readouterr()
     assert not check_exercise(key, *[_wrong(r) for r in refs])

@@ -13,15 +13,11 @@ import numpy as np
 
 from .feedback import diagnose
 
-__all__ = ["check_exercise", "exercise_keys", "exercise_hint", "exercise_reference", "check_scan_row",
-           "check_trailing_edge_phases"]
+__all__ = ["check_exercise", "exercise_keys", "exercise_hint", "check_scan_row", "check_trailing_edge_phases"]
 
-# ------------------------------------------------------------ notebook exercises
-# Each exercise of notebooks 01-05 and 10 has a checker here. The checker computes
-# the reference itself with the package, so the student notebook holds neither the
-# solution nor the reference computation (worked solutions: docs/solutions/).
-# A hint gives the idea, not the call; a failed check says what kind of error it is
-# (units, sign, magnitude, shape) and never prints the reference.
+# No public function returns an answer: the references are private (_reference), for
+# the package's own tests; the worked solutions are in docs/solutions/. Every exercise
+# asks about a case that no cell of its notebook computes (tests/test_notebook_exercises.py).
 
 class _Exercise:
     def __init__(self, hint, reference, names, rtol=1e-6, atol=1e-12, kind="number", done=""):
@@ -48,8 +44,8 @@ def exercise_hint(key):
     return _EXERCISES[key].hint
 
 
-def exercise_reference(key):
-    """The reference answer(s), as a tuple (for tests and for the solutions pages)."""
+def _reference(key):
+    """The reference answer(s), as a tuple (private: for the package's tests only)."""
     ex = _EXERCISES[key]
     ref = ex.reference()
     return ref if len(ex.names) > 1 else (ref,)
@@ -82,10 +78,6 @@ def _compare(ex, name, value, ref):
         if abs(float(value) - np.degrees(float(ref))) < 1e-3 * abs(np.degrees(float(ref))) + 1e-9:
             return f"{name}: degrees were given, radians are expected"
         return f"{name}: wrong: check which factor exp(+-i m y) carries the shift"
-    if ex.kind == "bools":
-        if not isinstance(value, (bool, np.bool_)):
-            return f"{name}: True or False is expected"
-        return None if bool(value) == bool(ref) else f"{name}: wrong: is the ratio above or below 1 there?"
     if ex.kind == "list":
         try:
             got = sorted(int(v) for v in value)
@@ -113,7 +105,7 @@ def check_exercise(key, *answers):
     if any(a is None or a is Ellipsis for a in answers):
         print(f"Not answered yet. Hint: {ex.hint}")
         return False
-    refs = exercise_reference(key)
+    refs = _reference(key)
     for name, value, ref in zip(ex.names, answers, refs):
         if ex.kind in ("number", "pair") and isinstance(ref, tuple):
             msg = diagnose(np.asarray(value, dtype=complex) if np.ndim(value) else value, np.asarray(ref),
@@ -180,11 +172,12 @@ def _ex_01_4():
 
 
 @_exercise("02.1", "replacing m by -m in the dispersion relation reflects the window about beta = 0: "
-           "what happens to the lower and the upper end?", ["mirrored_window"], rtol=0.0, atol=0.051,
+           "what happens to the lower and the upper end? The window at reduced frequency 0.7 follows from "
+           "Eq. (14) as in Section 5.", ["mirrored_window"], rtol=0.0, atol=0.051,
            kind="pair", done="A sign convention becomes a physical statement once numbers are compared.")
 def _ex_02_1():
     from rowcouple.isolated.linsub import resonant_ibpa_deg
-    b1, b2 = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)
+    b1, b2 = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 0.7)
     return (round(-b2, 1), round(-b1, 1))
 
 
@@ -202,7 +195,7 @@ def _ex_02_2():
 def _ex_02_3():
     from rowcouple.flow.configurations import I_ROTOR, I_STATOR_1, configuration_I
     from rowcouple.flow.kinematics import wave_kinematics
-    k = wave_kinematics(configuration_I(), I_ROTOR, 1.0, ibpa_deg_j=90.0)
+    k = wave_kinematics(configuration_I(), I_ROTOR, 1.2, ibpa_deg_j=45.0)
     return (float(np.ravel(k.omega[I_STATOR_1])[0]), float(np.ravel(k.ibpa_deg[I_STATOR_1])[0]))
 
 
@@ -226,7 +219,7 @@ def _ex_02_4():
            done="Just inside the window the r = 0 mode propagates, just outside it decays.")
 def _ex_03_1():
     from rowcouple.isolated.linsub import resonant_ibpa_deg
-    return tuple(resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0))
+    return tuple(resonant_ibpa_deg(1 / 1.2, 45.0, 0.7, 1.0))
 
 
 @_exercise("03.2", "at zero frequency the pitch upwash equals the plunge upwash and the shed wake vanishes; "
@@ -248,7 +241,7 @@ def _ex_03_3():
     return complex(FlatPlateCascade(0.05, 0.0, 0.0, 0.0, 0.0).response("plunge").lift)
 
 
-def _rotor_stator_60():
+def _rotor_stator_120():
     import dataclasses as _dc
     from rowcouple.flow.configurations import I_ROTOR, I_STATOR_2, configuration_I
     from rowcouple.flow.kinematics import wave_kinematics
@@ -256,7 +249,7 @@ def _rotor_stator_60():
     sysI = configuration_I()
     rotor, stator_2 = sysI[I_ROTOR], sysI[I_STATOR_2]
     pair = RowSystem.of(rotor, _dc.replace(stator_2, le_x=rotor.te_x + 0.9))
-    k = wave_kinematics(pair, 0, 1.0, ibpa_deg_j=60.0)
+    k = wave_kinematics(pair, 0, 1.0, ibpa_deg_j=120.0)
     return tuple(float(np.real(np.ravel(v)[0])) for v in (k.k_down, k.k_up, k.k_vort))
 
 
@@ -264,7 +257,7 @@ def _rotor_stator_60():
            "period is one full turn of that phase.", ["gap_periods"], rtol=1e-3, kind="pair",
            done="The Fourier analysis of Section 6.2 finds both periods.")
 def _ex_04_1():
-    kd, ku, kv = _rotor_stator_60()
+    kd, ku, kv = _rotor_stator_120()
     return (2 * np.pi / abs(ku - kd), 2 * np.pi / abs(ku - kv))
 
 
@@ -303,38 +296,45 @@ def _ex_05_1():
 
 
 @_exercise("05.2", "the period is 2 pi over the difference of the two acoustic axial wavenumbers of the "
-           "plane wave; Section 4 gives both in closed form.", ["L_a_03"], rtol=1e-3,
+           "plane wave; Section 4 gives both in closed form.", ["L_a_045"], rtol=1e-3,
            done="The frequency grows with M while the upstream wave slows, so the wavelengths shrink.")
 def _ex_05_2():
     from rowcouple.response import noise
-    return noise.gap_period(0.3)["acoustic"]
+    return noise.gap_period(0.45)["acoustic"]
 
 
-@_exercise("05.3", "set the discriminant of the mode to zero and solve for the Mach number.", ["M_r2"],
-           rtol=1e-4)
+@_exercise("05.3", "set the discriminant of the mode, at twice the frequency, to zero and solve for the "
+           "Mach number (one unknown, one equation).", ["M_r3_second"], rtol=1e-4,
+           done="Every harmonic has its own ladder of resonances.")
 def _ex_05_3():
-    from rowcouple.response import noise
-    return noise.mode_cut_on_mach(-2)
+    import scipy.optimize
+    from rowcouple.flow.configurations import PAIR_STATOR, kaji_okazaki_pair
+    from rowcouple.flow.modes import acoustic_discriminant
+
+    def R2(M):
+        st = kaji_okazaki_pair(M, 0.5)[PAIR_STATOR]
+        return float(acoustic_discriminant(4 * np.pi * M, -6 * np.pi, st.mach_axial, st.mach_tangential_relative))
+    return float(scipy.optimize.brentq(R2, 0.6, 0.75, xtol=1e-12))
 
 
-@_exercise("10.1", "move the Mach slider up one step at a time and watch the rightmost AC root; the answer "
-           "is the first grid value at which it crosses the neutral line.", ["flutter_mach_10"], rtol=1e-9,
-           done="Compare the cut-on window at that Mach number with the one at M = 0.8.")
+@_exercise("10.1", "step the solidity slider through its values and watch the rightmost AC root and the "
+           "dashed lines of the cut-on window.", ["flutter_solidity", "flutter_beta"], rtol=1e-9,
+           done="That IBPA sits just inside the window's upper end: a root next to a resonance.")
 def _ex_10_1():
     from rowcouple.pictures.widgets import root_locus_data
-    for M in (0.6, 0.65, 0.7, 0.75, 0.8, 0.85):
-        root, _ = root_locus_data("I", 0.1, 1.4, M, "AC").least_stable()
-        if root.real > 0:
-            return M
-    return float("nan")
+    worst = max((root_locus_data("I", 0.1, s, 0.8, "AC").least_stable()[::-1] + (s,)
+                 for s in np.round(np.arange(1.2, 1.6001, 0.05), 2)), key=lambda t: t[1].real)
+    return (float(worst[2]), float(worst[0]))
 
 
-@_exercise("10.2", "read the peak response ratio off the forced-response explorer at the two gaps and "
-           "compare each with 1.", ["ratio_above_1_at_gap_0", "ratio_above_1_at_gap_1"], kind="bools")
+@_exercise("10.2", "read the AC peak response ratio off the forced-response explorer at each end of the "
+           "gap range and subtract.", ["ratio_change"], rtol=0.0, atol=2e-4,
+           done="Compare the size of the change with the spread of the paper's Fig. 10.")
 def _ex_10_2():
     from rowcouple.response.forced import peak_ratio
     from rowcouple.flow.configurations import configuration_II
-    return tuple(bool(peak_ratio(configuration_II(upstream_gap=g))["AC"] > 1.0) for g in (0.0, 1.0))
+    r = [float(peak_ratio(configuration_II(upstream_gap=g))["AC"]) for g in (0.0, 1.0)]
+    return r[1] - r[0]
 
 
 # notebooks 06-09 ------------------------------------------------------------------
@@ -361,17 +361,13 @@ def _ex_06_2():
     return float(1.0 / (1.0 + m45 * (0.0 - rotor.blade_mach) / (1.0 * rotor.relative_speed)))
 
 
-@_exercise("06.3", "raise the Mach number one slider step at a time and watch the least stable AC root; "
-           "note the IBPA where it first crosses the neutral line.", ["my_flutter_mach", "my_flutter_beta"],
-           rtol=1e-9, done="The cut-on window has widened: the coupling that stabilises at M = 0.8 "
-                           "destabilises here.")
+@_exercise("06.3", "solve the AC problem of the faster rotor over the 15 deg grid and take the root with "
+           "the largest real part.", ["my_flutter_re"], rtol=1e-3,
+           done="The cut-on window has widened: the coupling that stabilises at M = 0.8 "
+                "destabilises here.")
 def _ex_06_3():
     from rowcouple.pictures.widgets import root_locus_data
-    for M in (0.6, 0.65, 0.7, 0.75, 0.8, 0.85):
-        root, b = root_locus_data("I", 0.1, 1.4, M, "AC").least_stable()
-        if root.real > 0:
-            return (M, float(b))
-    return (float("nan"), float("nan"))
+    return float(root_locus_data("I", 0.1, 1.4, 0.85, "AC").least_stable()[0].real)
 
 
 @_exercise("07.1", "the rotors' frame frequency is the stator's plus m times the difference of frame speeds "
@@ -399,14 +395,17 @@ def _ex_07_2():
     return float(st[0].real)
 
 
-@_exercise("07.3", "only rows at negative frame frequency can change; match every root of one solution "
-           "to the nearest root of the other, IBPA by IBPA, and take the largest distance.", ["formal_shift"],
+@_exercise("07.3", "only rows at negative frame frequency can change, and the damping does not change the "
+           "aerodynamic coefficients; match every root of one solution to the nearest root of the other, "
+           "IBPA by IBPA, and take the largest distance.", ["formal_shift_g01"],
            rtol=0.05, done="The shift is about 2g: the sign flips the structural damping term.")
 def _ex_07_3():
     from rowcouple.flow.configurations import II_STATOR, configuration_II
     from rowcouple.paper import data as paper
     from rowcouple.response.stability import dc_roots, stability_sweep
     system = configuration_II()
+    for row in range(len(system)):
+        system = system.replace_row(row, damping=0.01)
     sweep = stability_sweep(system, II_STATOR, paper.LAMBDA, paper.FIG7_BETAS)
     beta, dc = sweep["NC"].beta_deg, sweep["DC"]
     formal = dc_roots(system, II_STATOR, paper.LAMBDA, beta, couplings=sweep["couplings"], hysteresis="formal")
@@ -423,12 +422,12 @@ def _stator_II():
 
 
 @_exercise("08.1", "away from resonance the structure dominates the response, so the ratio is set by the "
-           "gust coefficients alone (Section 6).", ["far_ratio_155"], rtol=0.0, atol=1e-3,
+           "gust coefficients alone (Section 6).", ["far_ratio_140"], rtol=0.0, atol=1e-3,
            done="The gust coefficient alone sets the ratio far from resonance.")
 def _ex_08_1():
     from rowcouple.flow.configurations import configuration_II
     from rowcouple.response.forced import forced_response
-    return float(forced_response(configuration_II(0.5, 1.55), [0.3]).ratio_ac[0])
+    return float(forced_response(configuration_II(0.5, 1.40), [0.3]).ratio_ac[0])
 
 
 @_exercise("08.2", "the peak of a single-row response depends on Im(C) through the aerodynamic damping; "
@@ -520,26 +519,13 @@ from rowcouple.coupling.reference_points import resolve_variant  # noqa: E402
 
 
 def check_scan_row(variant, fig3_unstable, fig6_unstable_to, grid=_rc.COARSE, slots=None):
-    """Exercise 1 of notebook 11: one row of the reference-point scan, repeated by hand.
+    """Exercise 1 of notebook 11: one row of the reference-point scan, repeated by hand; returns a message.
 
-    Parameters
-    ----------
-    variant : Variant
-        The assignment the student built.
-    fig3_unstable : sequence of float or None
-        The unstable AC IBPAs of the configuration-I rotor on the 15° grid, [deg]
-        (an empty list if there are none).
-    fig6_unstable_to : float or None
-        The largest delta/c of the run of unstable gaps starting at 0 on the coarse
-        grid (delta every 0.1, beta every 5°), or ``float("nan")`` if the rotor is stable at
-        delta = 0, [chord].
-    grid : rowcouple.paper.reconstruction.ScanGrid
-    slots : sequence of str, optional
-        The trailing-edge slots the exercise asks for (any assignment if None).
-
-    Returns
-    -------
-    str
+    ``variant`` is the student's Variant; ``fig3_unstable`` the unstable AC IBPAs of the
+    configuration-I rotor on the 15° grid [deg] (empty if none); ``fig6_unstable_to`` the largest
+    delta/c of the run of unstable gaps from 0 on the coarse grid (delta every 0.1, beta every
+    5°), or ``float("nan")`` if the rotor is stable at delta = 0; ``slots``: the trailing-edge
+    slots the exercise asks for (any if None).
     """
     if variant is None or fig3_unstable is None or fig6_unstable_to is None:
         return ("Not answered yet. Build the Variant, pass it as variant= to the AC roots over the "
@@ -581,18 +567,9 @@ def check_scan_row(variant, fig3_unstable, fig6_unstable_to, grid=_rc.COARSE, sl
 
 
 def check_trailing_edge_phases(tangential_deg, axial_deg, beta_deg=90.0):
-    """Exercise 2 of notebook 11: the two parts of the trailing-edge phase of the rotor's A+.
+    """Exercise 2 of notebook 11: the two parts of the trailing-edge phase of the rotor's A+ at ``beta_deg``.
 
-    Parameters
-    ----------
-    tangential_deg : float or None
-        :math:`m\\,c\\sin\\xi` for the configuration-I rotor at ``beta_deg``, [deg].
-    axial_deg : float or None
-        :math:`k^+ c\\cos\\xi` at the same IBPA, [deg].
-
-    Returns
-    -------
-    str
+    ``tangential_deg`` is :math:`m\\,c\\sin\\xi`, ``axial_deg`` :math:`k^+ c\\cos\\xi` [deg]; returns a message.
     """
     if tangential_deg is None or axial_deg is None:
         return ("Not answered yet. The trailing edge sits c cos(xi) downstream and c sin(xi) along y of the "
