@@ -113,7 +113,8 @@ def test_notebook_11_outputs_do_not_show_its_answers():
     code = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code")
     slots = re.search(r"check_scan_row\(.*slots=(\[[^\]]*\])", code).group(1)
     label = Variant(**{s: "TE" for s in json.loads(slots.replace("'", '"'))}).label
-    assert not [c for c, t in texts if label in t], f"the stored scan table shows the row {label!r}"
+    row = re.compile(re.escape(label) + r"(?![,\w])")              # not the start of a longer label
+    assert not [c for c, t in texts if row.search(t)], f"the stored scan table shows the row {label!r}"
     rotor = configuration_I()[I_ROTOR]
     kin = wave_kinematics(configuration_I(), I_ROTOR, 1.0, ibpa_deg_j=90.0)
     for v in (np.degrees(float(np.ravel(kin.m)[0]) * rotor.chord * np.sin(rotor.stagger)),

@@ -11,6 +11,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from rowcouple.flow.configurations import (II_ROTOR_1, II_ROTOR_3, II_STATOR, I_ROTOR, I_STATOR_1,
+    I_STATOR_2, PAIR_STATOR, configuration_I, configuration_II, kaji_okazaki_pair)
+from rowcouple.flow.kinematics import wave_kinematics
+from rowcouple.coupling.system import couple
+from rowcouple.isolated.linsub import linsub_table, resonant_ibpa_deg
+from rowcouple.response.forced import forced_response, peak_ratio, single_row_peak, wake_excitation
+from rowcouple.response.stability import dc_roots, stability_sweep
+from rowcouple.flow.modes import acoustic_discriminant
+
 from .feedback import diagnose
 
 __all__ = ["check_exercise", "exercise_keys", "exercise_hint", "check_scan_row", "check_trailing_edge_phases"]
@@ -176,7 +185,6 @@ def _ex_01_4():
            "Eq. (14) as in Section 5.", ["mirrored_window"], rtol=0.0, atol=0.051,
            kind="pair", done="A sign convention becomes a physical statement once numbers are compared.")
 def _ex_02_1():
-    from rowcouple.isolated.linsub import resonant_ibpa_deg
     b1, b2 = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 0.7)
     return (round(-b2, 1), round(-b1, 1))
 
@@ -185,7 +193,6 @@ def _ex_02_1():
            "you know at reduced frequency 1.", ["lam_onset"], rtol=5e-3,
            done="Far below the forcing frequency 16.32: at forced response the coupling mode propagates.")
 def _ex_02_2():
-    from rowcouple.isolated.linsub import resonant_ibpa_deg
     return 55.4 / resonant_ibpa_deg(1 / 1.3, 0.0, 0.4, 1.0)[1]
 
 
@@ -193,8 +200,6 @@ def _ex_02_2():
            "and Eq. (10) shifts the frequency by m times the difference of frame speeds; the stator's blade "
            "phase is m s_stator.", ["omega_stator_1", "ibpa_stator_1"], rtol=1e-3)
 def _ex_02_3():
-    from rowcouple.flow.configurations import I_ROTOR, I_STATOR_1, configuration_I
-    from rowcouple.flow.kinematics import wave_kinematics
     k = wave_kinematics(configuration_I(), I_ROTOR, 1.2, ibpa_deg_j=45.0)
     return (float(np.ravel(k.omega[I_STATOR_1])[0]), float(np.ravel(k.ibpa_deg[I_STATOR_1])[0]))
 
@@ -203,8 +208,6 @@ def _ex_02_3():
            "of the modes 2 m_g - 2 pi r'/s_stator and keep those inside the window.", ["cut_on_r_prime"],
            kind="list", done="Several propagating modes, where the paper's model keeps one.")
 def _ex_02_4():
-    from rowcouple.flow.configurations import II_ROTOR_1, II_STATOR, configuration_II
-    from rowcouple.flow.kinematics import wave_kinematics
     sysII = configuration_II()
     rotor, stator = sysII[II_ROTOR_1], sysII[II_STATOR]
     m_g = 2 * np.pi / rotor.spacing
@@ -218,7 +221,6 @@ def _ex_02_4():
            "degrees.", ["my_window"], rtol=1e-5, kind="pair",
            done="Just inside the window the r = 0 mode propagates, just outside it decays.")
 def _ex_03_1():
-    from rowcouple.isolated.linsub import resonant_ibpa_deg
     return tuple(resonant_ibpa_deg(1 / 1.2, 45.0, 0.7, 1.0))
 
 
@@ -227,7 +229,6 @@ def _ex_03_1():
            ["steady_gap"], rtol=0.1,
            done="The table is continuous at zero frequency; torsion equals bending and the wake vanishes there.")
 def _ex_03_2():
-    from rowcouple.isolated.linsub import linsub_table
     g = (1 / 1.4, 60.0, 0.8)
     T0, T1 = linsub_table(*g, 0.0, 90.0), linsub_table(*g, 1e-3, 90.0)
     return float(np.max(np.abs(T1[:3, :3] - T0[:3, :3])) / np.max(np.abs(T0[:3, :3])))
@@ -243,8 +244,6 @@ def _ex_03_3():
 
 def _rotor_stator_120():
     import dataclasses as _dc
-    from rowcouple.flow.configurations import I_ROTOR, I_STATOR_2, configuration_I
-    from rowcouple.flow.kinematics import wave_kinematics
     from rowcouple.flow.rows import RowSystem
     sysI = configuration_I()
     rotor, stator_2 = sysI[I_ROTOR], sysI[I_STATOR_2]
@@ -265,8 +264,6 @@ def _ex_04_1():
            "feels row j's motion only if a wave can get from j to k.", ["zero_entries"], kind="set",
            done="C_31 is not zero: stator 1's wake passes through the rotor and reaches stator 2.")
 def _ex_04_2():
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
-    from rowcouple.coupling.system import couple
     C = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=-60.0).C
     return {(k + 1, j + 1) for k in range(3) for j in range(3) if C[k, j] == 0}
 
@@ -275,8 +272,6 @@ def _ex_04_2():
            "exp(+-i m y), with m = beta_2 / s_rotor.", ["clock_factors"], rtol=1e-6, kind="pair",
            done="The two factors are inverse to each other; a row's own coefficient is unchanged.")
 def _ex_04_3():
-    from rowcouple.flow.configurations import I_ROTOR, I_STATOR_2, configuration_I
-    from rowcouple.coupling.system import couple
     base = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0)
     moved = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0, tangential_offsets=[0.0, 0.0, 0.25])
     r, s2 = I_ROTOR, I_STATOR_2
@@ -287,8 +282,6 @@ def _ex_04_3():
            "Section 3 to the new frequency and keep the modes where it is positive.", ["cut_on_second"],
            kind="list", done="At the second harmonic the pair already exchanges more than one propagating mode.")
 def _ex_05_1():
-    from rowcouple.flow.configurations import PAIR_STATOR, kaji_okazaki_pair
-    from rowcouple.flow.modes import acoustic_discriminant
     st = kaji_okazaki_pair(0.5, 0.5)[PAIR_STATOR]
     rp = np.arange(-6, 7)
     R2 = acoustic_discriminant(2 * 2 * np.pi * 0.5, 2 * np.pi * rp, st.mach_axial, st.mach_tangential_relative)
@@ -308,8 +301,6 @@ def _ex_05_2():
            done="Every harmonic has its own ladder of resonances.")
 def _ex_05_3():
     import scipy.optimize
-    from rowcouple.flow.configurations import PAIR_STATOR, kaji_okazaki_pair
-    from rowcouple.flow.modes import acoustic_discriminant
 
     def R2(M):
         st = kaji_okazaki_pair(M, 0.5)[PAIR_STATOR]
@@ -331,8 +322,6 @@ def _ex_10_1():
            "gap range and subtract.", ["ratio_change"], rtol=0.0, atol=2e-4,
            done="Compare the size of the change with the spread of the paper's Fig. 10.")
 def _ex_10_2():
-    from rowcouple.response.forced import peak_ratio
-    from rowcouple.flow.configurations import configuration_II
     r = [float(peak_ratio(configuration_II(upstream_gap=g))["AC"]) for g in (0.0, 1.0)]
     return r[1] - r[0]
 
@@ -343,8 +332,6 @@ def _ex_10_2():
            done="The first-order formula drops the change of Re(C), which shifts the frequency and, at "
                 "second order, the damping.")
 def _ex_06_1():
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
-    from rowcouple.coupling.system import couple
     cs = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=60.0)
     rotor = configuration_I()[I_ROTOR]
     P2 = float(_ae().inertia_parameter(1.0, rotor.radius_of_gyration, rotor.mass_ratio))
@@ -355,7 +342,6 @@ def _ex_06_1():
            "the ratio is one over one plus the relative frequency shift d_l.", ["my_stator_ratio_45"],
            rtol=0.0, atol=2e-3, done="A faster rotor raises d_l, so the stator group moves down.")
 def _ex_06_2():
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
     rotor = configuration_I()[I_ROTOR]
     m45 = np.radians(45.0) / rotor.spacing
     return float(1.0 / (1.0 + m45 * (0.0 - rotor.blade_mach) / (1.0 * rotor.relative_speed)))
@@ -374,7 +360,6 @@ def _ex_06_3():
            "(Eq. (10)); set it to zero and convert m to the stator's blade phase.", ["beta_frozen"], rtol=1e-3,
            done="Both the frozen-pattern IBPA and the window grow in proportion to the frequency.")
 def _ex_07_1():
-    from rowcouple.flow.configurations import II_ROTOR_1, II_STATOR, configuration_II
     system = configuration_II()
     rotor, stator = system[II_ROTOR_1], system[II_STATOR]
     omega_s = 2.0 * stator.relative_speed / stator.chord
@@ -386,8 +371,6 @@ def _ex_07_1():
            "their structural terms do; solve the DC problem at 15 deg and pick the stator-dominated root.",
            ["stator_re_detuned"], rtol=0.0, atol=2e-4, done="Detuning helps the stator, not the rotors.")
 def _ex_07_2():
-    from rowcouple.flow.configurations import II_ROTOR_1, II_ROTOR_3, II_STATOR, configuration_II
-    from rowcouple.response.stability import dc_roots
     detuned = (configuration_II().replace_row(II_ROTOR_1, natural_frequency_ratio=1.5)
                .replace_row(II_ROTOR_3, natural_frequency_ratio=1.5))
     res = dc_roots(detuned, II_STATOR, 1.0, [15.0])
@@ -400,9 +383,7 @@ def _ex_07_2():
            "IBPA by IBPA, and take the largest distance.", ["formal_shift_g01"],
            rtol=0.05, done="The shift is about 2g: the sign flips the structural damping term.")
 def _ex_07_3():
-    from rowcouple.flow.configurations import II_STATOR, configuration_II
     from rowcouple.paper import data as paper
-    from rowcouple.response.stability import dc_roots, stability_sweep
     system = configuration_II()
     for row in range(len(system)):
         system = system.replace_row(row, damping=0.01)
@@ -414,8 +395,6 @@ def _ex_07_3():
 
 
 def _stator_II():
-    from rowcouple.flow.configurations import configuration_II
-    from rowcouple.response.forced import wake_excitation
     system = configuration_II()
     exc = wake_excitation(system)
     return system, exc
@@ -425,8 +404,6 @@ def _stator_II():
            "gust coefficients alone (Section 6).", ["far_ratio_140"], rtol=0.0, atol=1e-3,
            done="The gust coefficient alone sets the ratio far from resonance.")
 def _ex_08_1():
-    from rowcouple.flow.configurations import configuration_II
-    from rowcouple.response.forced import forced_response
     return float(forced_response(configuration_II(0.5, 1.40), [0.3]).ratio_ac[0])
 
 
@@ -436,8 +413,6 @@ def _ex_08_1():
            done="The reflections would have to make the stator aerodynamically unstable.")
 def _ex_08_2():
     import scipy.optimize
-    from rowcouple.response.forced import single_row_peak
-    from rowcouple.flow.configurations import II_STATOR
     system, exc = _stator_II()
     j = II_STATOR
     cs, st = exc.coupled, system[j]
@@ -454,14 +429,10 @@ def _ex_08_2():
            "rotors add aerodynamic damping.", ["peak_ratio_low_g"], rtol=0.0, atol=1e-3,
            done="Further from the paper's 1.45 than with g = 0.005.")
 def _ex_08_3():
-    from rowcouple.flow.configurations import II_STATOR, configuration_II
-    from rowcouple.response.forced import peak_ratio
     return float(peak_ratio(configuration_II().replace_row(II_STATOR, damping=0.001))["AC"])
 
 
 def _k_down_rotor_I(beta):
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
-    from rowcouple.flow.kinematics import wave_kinematics
     return complex(np.ravel(wave_kinematics(configuration_I(), I_ROTOR, 1.0, ibpa_deg_j=beta).k_down)[0])
 
 
@@ -477,7 +448,6 @@ def _ex_09_1():
                                      "undiminished.")
 def _ex_09_2():
     import scipy.optimize
-    from rowcouple.isolated.linsub import resonant_ibpa_deg
     upper = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)[1]
     f = lambda b: float(np.exp(-0.9 * abs(_k_down_rotor_I(b).imag))) - 0.5
     return float(scipy.optimize.brentq(f, upper + 1e-6, 180.0, xtol=1e-10))
@@ -488,8 +458,6 @@ def _ex_09_2():
            ["clocking_phase"], kind="angle", atol=1e-6,
            done="C_22 collects the phase once on the way out and once, reversed, on the way back.")
 def _ex_09_3():
-    from rowcouple.flow.configurations import I_ROTOR, I_STATOR_1, configuration_I
-    from rowcouple.coupling.system import couple
     base = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0)
     shifted = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0, tangential_offsets=[0.25, 0.0, 0.0])
     return float(np.angle(shifted.C[I_STATOR_1, I_ROTOR] / base.C[I_STATOR_1, I_ROTOR]))
@@ -499,8 +467,6 @@ def _ex_09_3():
            "Re(root) = 0 for Im(C) with Re(C) held.", ["im_c_neutral"], rtol=0.0, atol=2e-3)
 def _ex_09_4():
     import scipy.optimize
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
-    from rowcouple.coupling.system import couple
     rotor = configuration_I()[I_ROTOR]
     c22 = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0).C[I_ROTOR, I_ROTOR]
     ae = _ae()
@@ -509,12 +475,24 @@ def _ex_09_4():
     return float(scipy.optimize.brentq(root, -1.0, 1.0, xtol=1e-12))
 
 
+@_exercise("13.1", "both coefficients are those of a single aerofoil in the same stream: they depend on the "
+           "Mach number and the reduced frequency only.", ["my_singularity"], rtol=1e-6, kind="pair")
+def _ex_13_1():
+    B = np.sqrt(1 - 0.6**2)
+    return (B / (2 * np.pi), 3.0 / (2 * np.pi * B))
+
+
+@_exercise("13.2", "evaluate the cascade factor first, then the lift relative to the inlet flow.",
+           ["weinig_lift_02"], rtol=1e-6, done="Already close to the full turning -s.")
+def _ex_13_2():
+    q = (0.4 / np.pi) * np.tanh(np.pi / 0.4)
+    return float(-np.pi * q / (1 + np.pi * q / 0.4))
+
+
 # ---------------------------------------------------------------------------
 # Notebook 11 (why the published figures differ): checkers that compute the scan
 # themselves and say what differs, never the expected values.
 from rowcouple.paper import reconstruction as _rc  # noqa: E402  (after the light helpers above)
-from rowcouple.flow.configurations import I_ROTOR, configuration_I  # noqa: E402
-from rowcouple.flow.kinematics import wave_kinematics  # noqa: E402
 from rowcouple.coupling.reference_points import resolve_variant  # noqa: E402
 
 
