@@ -20,6 +20,8 @@ from rowcouple.response.forced import forced_response, peak_ratio, single_row_pe
 from rowcouple.response.stability import dc_roots, stability_sweep
 from rowcouple.flow.modes import acoustic_discriminant
 
+from rowcouple.response import forced, noise
+
 from .feedback import diagnose
 
 __all__ = ["check_exercise", "exercise_keys", "exercise_hint", "check_scan_row", "check_trailing_edge_phases"]
@@ -292,7 +294,6 @@ def _ex_05_1():
            "plane wave; Section 4 gives both in closed form.", ["L_a_045"], rtol=1e-3,
            done="The frequency grows with M while the upstream wave slows, so the wavelengths shrink.")
 def _ex_05_2():
-    from rowcouple.response import noise
     return noise.gap_period(0.45)["acoustic"]
 
 
@@ -483,10 +484,25 @@ def _ex_13_1():
 
 
 @_exercise("13.2", "evaluate the cascade factor first, then the lift relative to the inlet flow.",
-           ["weinig_lift_02"], rtol=1e-6, done="Already close to the full turning -s.")
+           ["weinig_lift_08"], rtol=1e-6, done="Between the isolated aerofoil and the full turning -s.")
 def _ex_13_2():
-    q = (0.4 / np.pi) * np.tanh(np.pi / 0.4)
-    return float(-np.pi * q / (1 + np.pi * q / 0.4))
+    q = (1.6 / np.pi) * np.tanh(np.pi / 1.6)
+    return float(-np.pi * q / (1 + np.pi * q / 1.6))
+
+
+@_exercise("12.1", "keep one scattering order and the decaying waves, and compute the peak ratio at that gap "
+           "alone.", ["peak_ratio_k1_035"], rtol=1e-4, done="Compare it with the one-mode value on the curve.")
+def _ex_12_1():
+    return float(forced.peak_ratio_vs_gap([0.35], 1.55, modes=1, include_decaying=True)["AC"][0])
+
+
+@_exercise("12.2", "sum the energy flux of every downstream wave of the coupled-mode solution and divide by the "
+           "flux of the one-mode wave.", ["flux_ratio_065"], rtol=1e-4, done="About twice: half the sound is "
+           "in the mode the paper drops.")
+def _ex_12_2():
+    one = noise.downstream_modes(0.65, noise.DEFAULT_GAP)
+    many = noise.downstream_modes(0.65, noise.DEFAULT_GAP, modes=1, include_decaying=True)
+    return float(sum(w["flux"] for w in many) / one[0]["flux"])
 
 
 # ---------------------------------------------------------------------------
