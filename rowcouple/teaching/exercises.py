@@ -169,7 +169,7 @@ _SYN_OFF = np.array([[0.0, 0.04 + 0.02j, 0.01 - 0.01j],
 
 
 @_exercise("01.4", "the determinant changes through products of off-diagonal entries; compare the shift "
-           "of the rotor's root for the two values of epsilon on a log scale.", ["coupling_exponent"],
+           "of the rotor's root for the two values of the factor on a log scale.", ["coupling_exponent"],
            rtol=0.0, atol=0.1, done="The shift is of second order in the coupling.")
 def _ex_01_4():
     ae = _ae()
