@@ -58,7 +58,7 @@ TABLE_START, TABLE_END = "<!-- nomenclature-table", "<!-- end-nomenclature-table
 STUDY_PLAN = {
     "01": ("core", "2 h"),
     "02": ("core", "2 h"),
-    "03": ("core", "2.5 h (core sections), +1.5 h optional appendix"),
+    "03": ("core", "2.5 h"),
     "04": ("core", "2.5 h"),
     "05": ("optional", "1.5 h"),
     "06": ("core", "2 h"),
@@ -68,6 +68,7 @@ STUDY_PLAN = {
     "10": ("optional", "45 min"),
     "11": ("optional", "2 h"),
     "12": ("optional", "1.5 h"),
+    "13": ("optional", "1.5 h"),
 }
 DEFAULT_PLAN = ("optional", "—")
 
@@ -235,9 +236,10 @@ def index_notebook(entries: list[dict]) -> dict:
          "earlier notebooks it builds on.\n\n" + order + "\n\n"
          "**The core path** reads straight through the model: " + core_path + ". The optional "
          "notebooks, and the sections headed *Optional* inside the core ones, are detours: "
-         "verification in depth, the validation against Kaji & Okazaki, the model's "
-         "assumptions relaxed, and why the published figures differ. Nothing on the core path "
-         "depends on them. A course plan, learning outcomes and the graded assignments are in "
+         "the validation against Kaji & Okazaki, the model's assumptions relaxed, the evidence "
+         "for why the published figures differ (notebooks 06 and 08 say where and why on the "
+         "core path), what one mode misses, and the cascade solver verified in depth. Nothing "
+         "on the core path depends on them. A course plan, learning outcomes and the graded assignments are in "
          "[docs/teaching.md](../docs/teaching.md)."),
         ("index-table",
          "## Notebooks, equations and figures\n\n"
