@@ -69,7 +69,7 @@ MOVED: dict[str, tuple[str, ...]] = {
 BECAME_PACKAGES: dict[str, tuple[str, ...]] = {
     "coupling": ("coupling.system",),
     "isolated": ("isolated.interface",),
-    "paper": ("paper.data",),
+    "paper": ("paper.data", "paper.verdicts"),
 }
 
 _ROOT = __name__.rpartition(".")[0]

@@ -56,6 +56,7 @@ from rowcouple.response import structure as ae
 from rowcouple.flow.configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 from rowcouple.flow.kinematics import wave_kinematics
 from rowcouple.response.stability import ROOT_COLUMNS, coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many
+from rowcouple.pictures import published
 from rowcouple.coupling.reference_points import SLOT_LABELS, SLOTS, all_assignments, resolve_variant
 
 __all__ = ["ScanGrid", "COARSE", "FINE", "PAPER_CLAIMS", "FIG3_NEAR", "fig3_roots", "fig6_least_stable", "fig7_roots",
@@ -70,12 +71,13 @@ DELTA_TRANSFORMS = ("conjugate", "negate")
 #: a root this close to Re = 0 sits on the line in a figure of the paper's scale.
 FIG3_NEAR = 0.005
 
-#: The published values the verdicts compare with.
+#: The published values the verdicts compare with (read from the registry
+#: :mod:`rowcouple.pictures.published`; the name is kept from before it).
 PAPER_CLAIMS = {
-    "fig3_unstable_15": (75.0, 90.0, 105.0, 120.0),
-    "fig6_unstable_below": 0.31,
-    "fig6_stabilising_above": 0.8,
-    "fig8_unstable": (10.0, 15.0),
+    "fig3_unstable_15": published.values("fig3.ac_flutter_betas"),
+    "fig6_unstable_below": published.value("fig6.unstable_below"),
+    "fig6_stabilising_above": published.value("fig6.stabilising_above"),
+    "fig8_unstable": published.values("fig8.unstable_betas"),
 }
 
 

@@ -1,7 +1,7 @@
 r"""A root, its mode and its waves: the root locus linked to the wave field.
 
 :func:`plot_linked` draws, for the middle row of configuration I or II
-(:func:`rowcouple.pictures.widgets.root_locus_data`), three linked panels:
+(:func:`rowcouple.pictures.explorer_data.root_locus_data`), three linked panels:
 
 1. the root locus (NC and AC, or all DC roots) with the selected root ringed;
 2. that root's mode: the torsion amplitude and phase of every row. For AC (and
@@ -38,6 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import palette
 from . import plotting
 
 from . import schematic
@@ -45,7 +46,7 @@ from . import schematic
 from . import wavefield
 from rowcouple.coupling.system import couple
 from rowcouple.response.stability import dc_roots
-from .widgets import ROOT_LOCUS_REDUCED_FREQUENCY, _choice, root_locus_data
+from .explorer_data import ROOT_LOCUS_REDUCED_FREQUENCY, _choice, root_locus_data
 
 __all__ = ["LinkedData", "linked_data", "plot_linked", "linked_explorer", "LINKED_COUPLINGS", "FRAMES"]
 
@@ -61,7 +62,7 @@ class LinkedData:
 
     Attributes
     ----------
-    locus : rowcouple.pictures.widgets.LocusData
+    locus : rowcouple.pictures.explorer_data.LocusData
     beta_deg : float
         IBPA of the studied row, [deg].
     root : complex
@@ -103,7 +104,7 @@ def linked_data(configuration="I", gap=None, coupling="AC", beta=90.0, row=None,
         middle row; if no root is, the root with the largest component in
         that row); ignored for AC.
     rotor_solidity, mach : float, optional
-        As in :func:`rowcouple.pictures.widgets.explorer_system` (default: the paper's).
+        As in :func:`rowcouple.pictures.explorer_data.explorer_system` (default: the paper's).
 
     Returns
     -------
@@ -152,7 +153,7 @@ def linked_data(configuration="I", gap=None, coupling="AC", beta=90.0, row=None,
 def _draw_mode(ax, data, names):
     n = len(data.mode)
     amp, ph = np.abs(data.mode), np.degrees(np.angle(data.mode))
-    colours = [schematic.ROW_COLOURS[k % len(schematic.ROW_COLOURS)] for k in range(n)]
+    colours = palette.row_colours(data.locus.system)
     ax.bar(range(n), amp, color=colours, alpha=0.8)
     for k in range(n):
         text = f"{amp[k]:.3g}, {ph[k]:+.0f}\u00b0" if amp[k] > 1e-9 else "rigid"
@@ -160,7 +161,7 @@ def _draw_mode(ax, data, names):
     ax.set_xticks(range(n))
     ax.set_xticklabels(names, fontsize=plotting.FONT_SIZE)
     ax.set_ylim(0, 1.25)
-    ax.set_ylabel("torsion amplitude (amplitude, phase above)", fontsize=plotting.FONT_SIZE)
+    ax.set_ylabel("torsion amplitude [-] (phase above each bar)", fontsize=plotting.FONT_SIZE)
     ax.tick_params(labelsize=plotting.FONT_SIZE)
 
 

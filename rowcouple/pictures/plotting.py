@@ -34,6 +34,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import palette
+from . import published
+
 __all__ = [
     "PAPER_FIG3_FLUTTER_BETA_DEG",
     "PAPER_FIG6_UNSTABLE_BELOW",
@@ -55,54 +58,64 @@ __all__ = [
     "ROOT_YLABEL",
 ]
 
-ROOT_XLABEL = r"Re$(i\omega/\omega_u)$"
-ROOT_YLABEL = r"Im$(i\omega/\omega_u)$"
+ROOT_XLABEL = r"Re$(i\omega/\omega_u)$ [-]"
+ROOT_YLABEL = r"Im$(i\omega/\omega_u)$ [-]"
 _STYLE = {
     "NC": dict(marker="o", mfc="none", color="0.25", ms=8.5, mew=1.2),
     "AC": dict(marker="s", mfc="none", color="tab:blue", ms=5.5, mew=1.2),
     "DC": dict(marker="^", mfc="none", color="tab:red", ms=6.5, mew=1.2),
     "DC_all": dict(marker="v", mfc="none", color="tab:orange", ms=6.5, mew=1.2),
 }
-_ROW_COLOURS = ("tab:green", "tab:red", "tab:purple", "tab:brown", "tab:olive")
 
+#: Legend title of a root locus: what the marker and its fill say.
+LOCUS_LEGEND_TITLE = "marker: solution; fill: \u03b2 (colour bar)"
+#: Legend title of a DC root locus: what the edge and the fill of a marker say.
+DC_LEGEND_TITLE = ("edge: row dominating the mode\n(two of a kind: dark upstream, light downstream)\n"
+                   "fill: \u03b2 (colour bar)")
 #: Smallest font of legends, ticks and axis labels, [pt] (at the saved size).
 FONT_SIZE = 9
 #: Size of the beta labels beside root-locus points, [pt].
 LABEL_SIZE = 7.5
 #: Cyclic colour map of beta in (-180, 180] deg (the fill colour of every root).
 BETA_CMAP = "twilight_shifted"
-#: Fill of the unstable half-plane Re(i omega/omega_u) > 0.
-UNSTABLE_COLOUR = "#fbe3e3"
+#: Fill of the unstable half-plane Re(i omega/omega_u) > 0 (:data:`rowcouple.pictures.palette.UNSTABLE_COLOUR`).
+UNSTABLE_COLOUR = palette.UNSTABLE_COLOUR
 
 # The paper's stated values, drawn on the figures so the reader compares without
-# reading the text (Buffum 1995, the text on each figure; numbers as printed there).
+# reading the text: names kept from before the registry; every number is read from
+# :mod:`rowcouple.pictures.published`, their one home.
 #: Fig. 3: the AC roots with 75 <= beta_2 <= 120 deg flutter (Re > 0), [deg].
-PAPER_FIG3_FLUTTER_BETA_DEG = (75.0, 120.0)
+PAPER_FIG3_FLUTTER_BETA_DEG = (min(published.values("fig3.ac_flutter_betas")),
+                               max(published.values("fig3.ac_flutter_betas")))
 #: Fig. 6: the rotor is unstable for delta/c below this, [-].
-PAPER_FIG6_UNSTABLE_BELOW = 0.31
+PAPER_FIG6_UNSTABLE_BELOW = published.value("fig6.unstable_below")
 #: Fig. 6: the coupling is stabilising for delta/c above this, [-].
-PAPER_FIG6_STABILISING_ABOVE = 0.8
+PAPER_FIG6_STABILISING_ABOVE = published.value("fig6.stabilising_above")
 #: Fig. 9: AC response over the isolated response at resonance ("nearly 45 % greater"), [-].
-PAPER_FIG9_PEAK_RATIO = 1.45
+PAPER_FIG9_PEAK_RATIO = published.value("fig9.peak_ratio")
 #: Fig. 9: the same away from resonance ("about 20 % greater"), [-].
-PAPER_FIG9_OFF_RESONANCE_RATIO = 1.2
+PAPER_FIG9_OFF_RESONANCE_RATIO = published.value("fig9.off_resonance_ratio")
 #: Fig. 10: rotor solidity whose peak ratio spans PAPER_FIG10_HIGH_RANGE, [-].
-PAPER_FIG10_HIGH_SOLIDITY = 1.55
+PAPER_FIG10_HIGH_SOLIDITY = published.value("fig10.high_solidity")
 #: Fig. 10: "nearly 60 % above to 15 % below the isolated stator", [-].
-PAPER_FIG10_HIGH_RANGE = (0.85, 1.60)
+PAPER_FIG10_HIGH_RANGE = (published.value("fig10.high_min"), published.value("fig10.high_max"))
 #: Fig. 10: rotor solidity whose peak ratio stays near PAPER_FIG10_LOW_LEVEL, [-].
-PAPER_FIG10_LOW_SOLIDITY = 1.45
+PAPER_FIG10_LOW_SOLIDITY = published.value("fig10.low_solidity")
 #: Fig. 10: "about 13 % greater than the isolated stator", [-].
-PAPER_FIG10_LOW_LEVEL = 1.13
+PAPER_FIG10_LOW_LEVEL = published.value("fig10.low_level")
 #: Fig. 2: what the amplitude axis shows (:func:`rowcouple.response.noise.downstream_amplitude`).
-FIG2_AMPLITUDE_LABEL = (r"$|p^+|/\rho V_2^2$ per unit stator gust $w/V_2$" "\n"
+FIG2_AMPLITUDE_LABEL = (r"$|p^+|/\rho V_2^2$ per unit stator gust $w/V_2$ [-]" "\n"
                         "(downstream-running wave, at the stator leading edge)")
-_PAPER = dict(color="tab:purple", lw=1.1, ls=(0, (4, 2)), zorder=1)
+_PAPER = dict(color=palette.PAPER_COLOUR, lw=1.1, ls=(0, (4, 2)), zorder=1)
+#: Rotor solidities of Fig. 10, light to dark grey (an order; no red, no role colour, not the paper's purple).
+_SOLIDITY_COLOURS = ("0.68", "0.38", "0.0")
 
 
-def _finish(ax, title, legend_size=FONT_SIZE, loc="best"):
+def _finish(ax, title, legend_size=FONT_SIZE, loc="best", legend_title=None):
     """Legend, tick fonts and optional title, shared by every figure; returns ``ax``."""
-    ax.legend(loc=loc, fontsize=legend_size)
+    legend = ax.legend(loc=loc, fontsize=legend_size, title=legend_title, title_fontsize=legend_size)
+    if legend_title:
+        legend._legend_box.align = "left"
     ax.tick_params(labelsize=FONT_SIZE)
     ax.xaxis.label.set_size(max(FONT_SIZE, ax.xaxis.label.get_size()))
     ax.yaxis.label.set_size(max(FONT_SIZE, ax.yaxis.label.get_size()))
@@ -311,14 +324,14 @@ def root_locus(data, ax=None, solutions=None, label=True, title=None, paper_flut
     if paper_flutter_band is not None:
         lo, hi = sorted(float(v) for v in paper_flutter_band)
         m = (sol == "AC") & (beta >= lo) & (beta <= hi)
-        ax.plot(re[m], im[m], ls="none", marker="o", ms=14, mfc="none", mec="tab:purple", mew=1.4,
+        ax.plot(re[m], im[m], ls="none", marker="o", ms=14, mfc="none", mec=palette.PAPER_COLOUR, mew=1.4,
                 zorder=1, label=f"paper: AC flutters for {lo:g}\u00b0 \u2264 \u03b2 \u2264 {hi:g}\u00b0")
     ax.set_xlabel(ROOT_XLABEL)
     ax.set_ylabel(ROOT_YLABEL)
     _neutral_line(ax)
     if colourbar and fill is not None:
         _beta_colourbar(ax, fill)
-    _finish(ax, title, loc="upper left")
+    _finish(ax, title, loc="upper left", legend_title=LOCUS_LEGEND_TITLE)
     items = [(x, y, _beta_text(b), c) for x, y, b, c in labels if wanted & set(b)]
     _place_labels(ax, items, np.column_stack([re[shown], im[shown]]))
     return ax
@@ -352,11 +365,15 @@ def dc_root_locus(data, ax=None, row_names=None, label=True, title=None, coincid
     rows = np.asarray(data["row"], int)
     re, im, beta = (np.asarray(data[k], float) for k in ("re", "im", "beta_deg"))
     fill = None
+    n_rows = max(len(row_names) if row_names is not None else 0, int(rows.max()) + 1 if rows.size else 0)
+    names = [row_names[r] if row_names is not None and r < len(row_names) else f"row {r}" for r in range(n_rows)]
+    colours = palette.row_colours(names)
+    where = palette.position_names(names)
     for r in sorted(set(rows.tolist())):
         m = rows == r
-        name = row_names[r] if row_names is not None and 0 <= r < len(row_names) else f"row {r}"
+        shade = where[r][where[r].find(" ("):] if " (" in where[r] else ""
         ax.plot(re[m], im[m], ls="none", marker="o", mfc="none", ms=7.5, mew=1.6, zorder=3,
-                color=_ROW_COLOURS[r % len(_ROW_COLOURS)], label=f"dominated by {name}")
+                color=colours[r], label=f"{names[r]}{shade}")
         fill = _beta_fill(ax, re[m], im[m], beta[m], 22.0, _beta_limits(beta))
     items = []
     if label and re.size:
@@ -372,13 +389,13 @@ def dc_root_locus(data, ax=None, row_names=None, label=True, title=None, coincid
             done |= same
             if beta[i] in wanted:
                 text = f"{beta[i]:g}" + (f" ({int(same.sum())})" if same.sum() > 1 else "")
-                items.append((re[i], im[i], text, _ROW_COLOURS[rows[i] % len(_ROW_COLOURS)]))
+                items.append((re[i], im[i], text, colours[rows[i]]))
     ax.set_xlabel(ROOT_XLABEL)
     ax.set_ylabel(ROOT_YLABEL)
     _neutral_line(ax)
     if colourbar and fill is not None:
         _beta_colourbar(ax, fill)
-    _finish(ax, title, loc="upper left")
+    _finish(ax, title, loc="upper left", legend_title=DC_LEGEND_TITLE)
     _place_labels(ax, items, np.column_stack([re, im]))
     return ax
 
@@ -422,13 +439,72 @@ def least_stable_vs_gap(data, ax=None, title=None, paper_thresholds=False):
         ax.axvline(a, label=f"paper: rotor unstable for $\\delta/c$ < {a:g}", **_PAPER)
         ax.axvline(b, label=f"paper: coupling stabilising for $\\delta/c$ > {b:g}",
                    **dict(_PAPER, ls=(0, (1, 1.5))))
-    ax.set_xlabel(r"$\delta/c$")
-    ax.set_ylabel(r"Re$(i\omega/\omega_u)$ of least stable root")
+    ax.set_xlabel(r"$\delta/c$ [-]")
+    ax.set_ylabel(r"Re$(i\omega/\omega_u)$ of least stable root [-]")
     return _finish(ax, title)
+
+
+def _fitted_limits(ys, include=(1.0,)):
+    """y limits that fit the curves ``ys`` (and the isolated level 1), with a margin."""
+    y = np.concatenate([np.ravel(np.asarray(v, float)) for v in ys] + [np.asarray(include, float)])
+    y = y[np.isfinite(y)]
+    lo, hi = float(y.min()), float(y.max())
+    span = max(hi - lo, 1e-3 * max(abs(hi), 1.0))
+    return lo - 0.08 * span, hi + 0.08 * span
+
+
+def _paper_where_readable(ax, curves, levels, draw_paper, loc="upper right"):
+    """Draw the paper's values on ``ax`` when they sit near the curves, else in an inset.
+
+    The main axis always fits the curves (:func:`_fitted_limits`), so a curve that
+    stays within a few per cent of 1 is not squashed by a published level far
+    above it. If a published level lies more than half the curves' span outside
+    that range, the axis gets headroom and an inset (``gid`` ``"paper-inset"``)
+    shows the same curves on one scale with the published values; otherwise they
+    are drawn on ``ax``.
+
+    Parameters
+    ----------
+    curves : list of (x, y, style)
+        The curves drawn on ``ax`` (redrawn small in the inset).
+    levels : sequence of float
+        Every published value the figure marks.
+    draw_paper : callable
+        ``draw_paper(target_ax)`` draws the published values on ``target_ax``.
+
+    Returns
+    -------
+    matplotlib.axes.Axes or None
+        The inset, if one was needed.
+    """
+    lo, hi = _fitted_limits([c[1] for c in curves])
+    span = hi - lo
+    if all(lo - 0.5 * span <= v <= hi + 0.5 * span for v in levels):
+        draw_paper(ax)
+        ax.set_ylim(min(lo, *levels) - 0.05 * span, max(hi, *levels) + 0.05 * span)
+        return None
+    ax.set_ylim(lo, hi + 1.6 * span)                      # the upper part holds the inset and the legend
+    inset = ax.inset_axes([0.085, 0.54, 0.37, 0.38])
+    inset.set_gid("paper-inset")
+    for x, y, style in curves:
+        inset.plot(x, y, **dict(style, label=None, lw=1.2))
+    inset.axhline(1.0, color="0.5", lw=0.7)
+    draw_paper(inset)
+    everything = np.concatenate([np.ravel(c[1]) for c in curves] + [np.asarray(levels, float), [1.0]])
+    a, b = float(np.nanmin(everything)), float(np.nanmax(everything))
+    inset.set_ylim(a - 0.08 * (b - a), b + 0.08 * (b - a))
+    inset.tick_params(labelsize=FONT_SIZE - 1)
+    inset.set_title("with the paper's values", fontsize=FONT_SIZE, pad=3)
+    inset.set_facecolor("white")
+    return inset
 
 
 def response_ratio(data, ax=None, title=None, paper_levels=False):
     """Stator response over isolated-stator response against omega/omega_u (Fig. 9).
+
+    The axis fits the curves; the paper's levels are drawn on it when they are
+    near the curves, else in an inset on one scale with them
+    (:func:`_paper_where_readable`).
 
     Parameters
     ----------
@@ -444,31 +520,49 @@ def response_ratio(data, ax=None, title=None, paper_levels=False):
     """
     ax = _axes(ax)
     sol = np.asarray(data["solution"])
+    curves = []
     for name in dict.fromkeys(sol.tolist()):
         m = sol == name
         style = {"AC": dict(ls="-", color="tab:blue"), "DC": dict(ls="--", color="tab:red")}.get(name, {})
-        ax.plot(data["frequency_ratio"][m], data["response_ratio"][m], label=name, **style)
+        x, y = np.asarray(data["frequency_ratio"])[m], np.asarray(data["response_ratio"])[m]
+        ax.plot(x, y, label=name, **style)
+        curves.append((x, y, style))
     ax.axhline(1.0, color="0.5", lw=0.8)
     if paper_levels:
-        ax.axhline(PAPER_FIG9_PEAK_RATIO, label=f"paper: {PAPER_FIG9_PEAK_RATIO:g} at resonance", **_PAPER)
-        ax.axhline(PAPER_FIG9_OFF_RESONANCE_RATIO, label=f"paper: {PAPER_FIG9_OFF_RESONANCE_RATIO:g} "
-                   "away from resonance", **dict(_PAPER, ls=(0, (1, 1.5))))
-    ax.set_xlabel(r"$\omega_2/\omega_{u2}$")
-    ax.set_ylabel(r"$|\alpha_2| / |\alpha_{2,\mathrm{isolated}}|$")
-    return _finish(ax, title, loc="center right" if paper_levels else "best")
+        def draw_paper(target):
+            target.axhline(PAPER_FIG9_PEAK_RATIO, label=f"paper: {PAPER_FIG9_PEAK_RATIO:g} at resonance",
+                           **_PAPER)
+            target.axhline(PAPER_FIG9_OFF_RESONANCE_RATIO, label=f"paper: {PAPER_FIG9_OFF_RESONANCE_RATIO:g} "
+                           "away from resonance", **dict(_PAPER, ls=(0, (1, 1.5))))
+
+        inset = _paper_where_readable(ax, curves, (PAPER_FIG9_PEAK_RATIO, PAPER_FIG9_OFF_RESONANCE_RATIO),
+                                      draw_paper)
+        if inset is not None:                        # the inset's paper lines named in the one legend
+            ax.plot([], [], label=f"paper: {PAPER_FIG9_PEAK_RATIO:g} at resonance (inset)", **_PAPER)
+            ax.plot([], [], label=f"paper: {PAPER_FIG9_OFF_RESONANCE_RATIO:g} away from resonance (inset)",
+                    **dict(_PAPER, ls=(0, (1, 1.5))))
+    ax.set_xlabel(r"$\omega_2/\omega_{u2}$ [-]")
+    ax.set_ylabel(r"$|\alpha_2| / |\alpha_{2,\mathrm{isolated}}|$ [-]")
+    return _finish(ax, title, loc="upper right" if paper_levels else "best")
 
 
 def peak_ratio_vs_gap(data, ax=None, title=None, paper_levels=False):
     """Peak stator response ratio against the upstream gap, per rotor solidity (Fig. 10).
+
+    Solidities in a sequential colour (light to dark: 1.45, 1.5, 1.55); AC solid,
+    DC dashed. The paper's values are drawn in the paper's colour
+    (:data:`rowcouple.pictures.palette.PAPER_COLOUR`, never the pink of
+    "unstable"), on the axis when they are near the curves, else in an inset on
+    one scale with them (:func:`_paper_where_readable`).
 
     Parameters
     ----------
     data : dict
         Columns ``rotor_solidity, gap_over_c, solution, peak_response_ratio``.
     paper_levels : bool, optional
-        Draw the paper's levels in the colour of their solidity: the range
-        :data:`PAPER_FIG10_HIGH_RANGE` of solidity 1.55 (shaded between its two
-        ends) and :data:`PAPER_FIG10_LOW_LEVEL` of solidity 1.45.
+        Draw the paper's values: the range :data:`PAPER_FIG10_HIGH_RANGE` of
+        solidity 1.55 (a hatched band between its two ends) and
+        :data:`PAPER_FIG10_LOW_LEVEL` of solidity 1.45 (dotted).
 
     Returns
     -------
@@ -477,29 +571,36 @@ def peak_ratio_vs_gap(data, ax=None, title=None, paper_levels=False):
     ax = _axes(ax)
     sol = np.asarray(data["solution"])
     sols = np.asarray(data["rotor_solidity"], float)
-    colours = dict(zip(sorted(set(sols.tolist())), ("tab:green", "tab:blue", "tab:red", "tab:purple")))
+    colours = dict(zip(sorted(set(sols.tolist())), _SOLIDITY_COLOURS * 2))
+    curves = []
     for s in sorted(set(sols.tolist())):
         for name in dict.fromkeys(sol.tolist()):
             m = (sols == s) & (sol == name)
             order = np.argsort(data["gap_over_c"][m])
-            ax.plot(data["gap_over_c"][m][order], data["peak_response_ratio"][m][order],
-                    ls="-" if name == "AC" else "--", color=colours.get(s),
-                    label=f"(c/s) rotor = {s:g}, {name}")
+            style = dict(ls="-" if name == "AC" else "--", color=colours.get(s))
+            x, y = np.asarray(data["gap_over_c"])[m][order], np.asarray(data["peak_response_ratio"])[m][order]
+            ax.plot(x, y, label=f"rotor c/s = {s:g}, {name}", **style)
+            curves.append((x, y, style))
     ax.axhline(1.0, color="0.5", lw=0.8)
     if paper_levels:
         lo, hi = PAPER_FIG10_HIGH_RANGE
-        c_hi = colours.get(PAPER_FIG10_HIGH_SOLIDITY, "tab:red")
-        c_lo = colours.get(PAPER_FIG10_LOW_SOLIDITY, "tab:green")
-        ax.axhspan(lo, hi, color=c_hi, alpha=0.07, lw=0, zorder=-2)
-        for v in (lo, hi):
-            ax.axhline(v, **dict(_PAPER, color=c_hi, lw=0.9))
-        ax.plot([], [], **dict(_PAPER, color=c_hi, lw=0.9),
-                label=f"paper, (c/s) = {PAPER_FIG10_HIGH_SOLIDITY:g}: {lo:g} to {hi:g}")
-        ax.axhline(PAPER_FIG10_LOW_LEVEL, label=f"paper, (c/s) = {PAPER_FIG10_LOW_SOLIDITY:g}: "
-                   f"\u2248 {PAPER_FIG10_LOW_LEVEL:g}", **dict(_PAPER, color=c_lo, ls=(0, (1, 1.5)), lw=1.4))
-    ax.set_xlabel("upstream axial gap / c")
-    ax.set_ylabel("peak response / peak isolated response")
-    return _finish(ax, title)
+        band = f"paper, c/s = {PAPER_FIG10_HIGH_SOLIDITY:g}: {lo:g} to {hi:g}"
+        level = f"paper, c/s = {PAPER_FIG10_LOW_SOLIDITY:g}: \u2248 {PAPER_FIG10_LOW_LEVEL:g}"
+
+        def draw_paper(target):
+            target.axhspan(lo, hi, facecolor="none", edgecolor=palette.PAPER_COLOUR, hatch="///", lw=0,
+                           alpha=0.35, zorder=-2, gid="paper-band")
+            for v in (lo, hi):
+                target.axhline(v, **dict(_PAPER, lw=0.9))
+            target.axhline(PAPER_FIG10_LOW_LEVEL, **dict(_PAPER, ls=(0, (1, 1.5)), lw=1.4))
+
+        inset = _paper_where_readable(ax, curves, (lo, hi, PAPER_FIG10_LOW_LEVEL), draw_paper)
+        suffix = " (inset)" if inset is not None else ""
+        ax.plot([], [], **dict(_PAPER, lw=0.9), label=band + suffix)
+        ax.plot([], [], **dict(_PAPER, ls=(0, (1, 1.5)), lw=1.4), label=level + suffix)
+    ax.set_xlabel("upstream axial gap / c [-]")
+    ax.set_ylabel("peak response / peak isolated response [-]")
+    return _finish(ax, title, loc="upper right" if paper_levels else "best")
 
 
 def noise_amplitude(data, ax=None, title=None):
@@ -554,7 +655,7 @@ def noise_amplitude(data, ax=None, title=None):
             order = np.argsort(x[m])
             a.plot(x[m][order], amp[m][order], label=f"{name} ({what})",
                    ls="-" if name != "isolated" else "--")
-        a.set_xlabel(xlabel, fontsize=FONT_SIZE + 1)
+        a.set_xlabel(f"{xlabel} [-]", fontsize=FONT_SIZE + 1)
         a.set_ylabel(FIG2_AMPLITUDE_LABEL, fontsize=FONT_SIZE)
         a.legend(loc="best", fontsize=FONT_SIZE)
         a.tick_params(labelsize=FONT_SIZE)

@@ -29,11 +29,13 @@ import math
 import numpy as np
 
 from rowcouple.flow.rows import RowSystem
+from .palette import row_colours
 
 __all__ = ["blade_segments", "draw_blades", "draw_system", "frame_speed", "ROW_COLOURS", "GEOMETRY_COLUMNS",
            "geometry_table", "system_from_table", "gallery_data", "gallery_draw"]
 
-#: One colour per row (upstream first), shared with the wave-field pictures.
+#: Colours by list position, kept for code written before 0.2; the pictures colour a
+#: row by its role (:func:`rowcouple.pictures.palette.row_colours`).
 ROW_COLOURS = ("tab:green", "tab:red", "tab:purple", "tab:brown", "tab:olive")
 
 
@@ -102,8 +104,12 @@ def blade_segments(system, y_range, t=0.0, frame="absolute", tangential_offsets=
 
 
 def draw_blades(ax, system, y_range, t=0.0, frame="absolute", tangential_offsets=None, lw=2.2,
-                colours=ROW_COLOURS):
-    """Draw the blades of :func:`blade_segments` on ``ax``; returns the line artists."""
+                colours=None):
+    """Draw the blades of :func:`blade_segments` on ``ax``; returns the line artists.
+
+    ``colours``: one per row (default: by role, :func:`rowcouple.pictures.palette.row_colours`).
+    """
+    colours = row_colours(_system(system)) if colours is None else colours
     lines = []
     for l, n, (x0, y0), (x1, y1) in blade_segments(system, y_range, t, frame, tangential_offsets):
         line, = ax.plot([x0, x1], [y0, y1], color=colours[l % len(colours)], lw=lw,
@@ -169,8 +175,9 @@ def draw_system(system, ax=None, n_blades=3, t=0.0, frame="absolute", tangential
     up = max([u for u in speeds if u > 1e-12] + [0.0]) if velocities else 0.0
     down = min([u for u in speeds if u < -1e-12] + [0.0]) if velocities else 0.0
     y_label = y_top + 0.25 + up
+    colours = row_colours(system)
     for l, row in enumerate(system):
-        colour = ROW_COLOURS[l % len(ROW_COLOURS)]
+        colour = colours[l]
         xm = 0.5 * (row.le_x + row.te_x)
         name = row.name or f"row {l}"
         ax.text(xm, y_label, name, ha="center", va="bottom", fontsize=fontsize, color=colour,

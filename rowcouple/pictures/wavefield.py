@@ -84,6 +84,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import palette
 from . import schematic
 from rowcouple.coupling.system import CoupledSystem, couple
 from rowcouple.flow.rows import RowSystem
@@ -351,7 +352,7 @@ def _frame_name(field, frame):
 
 
 def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", grid=None, vmax=None,
-               colorbar=True, blades=True, title=None, fontsize=9):
+               colorbar=True, blades=True, title=None, fontsize=9, row_labels=True):
     r"""Draw one quantity of the field at time t in ``frame`` (rows blank, blades on top).
 
     Parameters
@@ -369,6 +370,9 @@ def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", gri
         animation share it).
     colorbar, blades : bool
     title : str, optional
+    row_labels : bool
+        Name each row (its :attr:`~rowcouple.flow.rows.BladeRow.name`, in its role's
+        colour, :mod:`rowcouple.pictures.palette`) at the top of the axes.
 
     Returns
     -------
@@ -394,6 +398,8 @@ def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", gri
         schematic.draw_blades(ax, field.system, (y[0] - 3.0, y[-1]), t, frame, lw=1.8)
     ax.set_xlim(x[0], x[-1])
     ax.set_ylim(y[0], y[-1])
+    if row_labels:
+        _label_rows(ax, field.system, fontsize)
     ax.set_xlabel("axial x / c", fontsize=fontsize)
     ax.set_ylabel("y / c" if frame == "absolute" else "y' / c", fontsize=fontsize)
     ax.tick_params(labelsize=fontsize)
@@ -405,6 +411,19 @@ def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", gri
         title = f"{_LABELS[quantity]}, {_frame_name(field, frame)}, t = {t:.3f} c/a"
     ax.set_title(title, fontsize=fontsize)
     return ax
+
+
+def _label_rows(ax, system, fontsize):
+    """Each row's name over its blades, at the top of the axes, in its role's colour."""
+    colours = palette.row_colours(system)
+    x0, x1 = ax.get_xlim()
+    for l, row in enumerate(system):
+        xm = 0.5 * (row.le_x + row.te_x)
+        if not x0 <= xm <= x1:
+            continue
+        ax.text(xm, 0.97, row.name or f"row {l}", transform=ax.get_xaxis_transform(), ha="center", va="top",
+                fontsize=fontsize, color=colours[l], fontweight="bold", gid=f"row-label-{l}",
+                bbox=dict(boxstyle="round,pad=0.2", fc="white", ec=colours[l], lw=0.8, alpha=0.9))
 
 
 def _case(field):
