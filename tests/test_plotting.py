@@ -22,7 +22,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from rowcouple.paper import data as paper
-from rowcouple.pictures import plotting  # noqa: E402
+from rowcouple.pictures import plotting, published  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -84,18 +84,29 @@ def test_fig3_rings_the_paper_flutter_band(tables):
     lo, hi = plotting.PAPER_FIG3_FLUTTER_BETA_DEG
     t = tables["fig3"]
     sel = (t["solution"] == "AC") & (t["beta_deg"] >= lo) & (t["beta_deg"] <= hi)
-    assert (lo, hi) == (75.0, 120.0) and sel.sum() == 4
+    betas = published.values("fig3.ac_flutter_betas")
+    assert (lo, hi) == (min(betas), max(betas)) and sel.sum() == len(betas)
     np.testing.assert_array_equal(np.sort(ring[0].get_xdata()), np.sort(t["re"][sel]))
 
 
 def line_values(ax, axis):
+    """The paper's lines, named on ``ax``, drawn on it or in its inset (:func:`paper_lines`)."""
     out = {}
-    for ln in ax.lines:
-        if ln.get_label().startswith("paper"):
-            data = ln.get_xdata() if axis == "x" else ln.get_ydata()
-            if len(data):
-                out[ln.get_label()] = float(data[0])
+    for k, ln in enumerate(paper_lines(ax)):
+        data = ln.get_xdata() if axis == "x" else ln.get_ydata()
+        if len(data):
+            out[f"{ln.get_label()} {k}"] = float(data[0])
     return out
+
+
+def paper_lines(ax):
+    """Lines in the paper's colour on ``ax`` or in its inset of the paper's values."""
+    from matplotlib.colors import same_color
+
+    from rowcouple.pictures import palette
+
+    return [ln for a in [ax, *ax.child_axes] for ln in a.lines
+            if same_color(ln.get_color(), palette.PAPER_COLOUR) and len(ln.get_xdata())]
 
 
 def test_paper_values_on_figs_6_9_10():
@@ -106,15 +117,15 @@ def test_paper_values_on_figs_6_9_10():
     fig9 = {"frequency_ratio": np.array([0.95, 1.05]), "solution": np.array(["AC", "AC"]),
             "response_ratio": np.array([1.0, 1.1])}
     _, ax = drawn("fig9", fig9)
-    assert sorted(line_values(ax, "y").values()) == [1.2, 1.45]
+    assert sorted(line_values(ax, "y").values()) == [published.value("fig9.off_resonance_ratio"),
+                                                     published.value("fig9.peak_ratio")]
     fig10 = {"rotor_solidity": np.array([1.45, 1.45, 1.55, 1.55]), "gap_over_c": np.array([0.0, 1.0] * 2),
              "solution": np.array(["AC"] * 4), "peak_response_ratio": np.array([1.0, 1.1, 0.9, 1.2])}
     _, ax = drawn("fig10", fig10)
-    values = sorted(v for ln in ax.lines for v in ln.get_ydata()[:1]
-                    if ln.get_linestyle() != "-" and ln.get_color() != "0.5")
-    assert np.allclose(sorted(set(np.round(values, 6))), [0.85, 1.13, 1.6])
-    assert plotting.PAPER_FIG10_HIGH_RANGE == (0.85, 1.60) and plotting.PAPER_FIG10_LOW_LEVEL == 1.13
-    assert plotting.PAPER_FIG9_PEAK_RATIO == 1.45 and plotting.PAPER_FIG9_OFF_RESONANCE_RATIO == 1.2
+    values = sorted(line_values(ax, "y").values())
+    assert np.allclose(sorted(set(np.round(values, 6))), sorted(published.values("fig10.high_min")
+                                                                 + published.values("fig10.low_level")
+                                                                 + published.values("fig10.high_max")))
 
 
 def test_fig2_axis_states_the_normalisation():
@@ -140,3 +151,71 @@ def test_fig2_axis_states_the_normalisation():
 def test_draw_figure_rejects_unknown_names():
     with pytest.raises(ValueError, match="name"):
         paper.draw_figure("fig11", {})
+
+
+def test_figs_9_and_10_fit_their_curves_and_show_the_paper_in_an_inset():
+    """A curve within 2 % of 1 is not squashed by the paper's 1.45: the axis fits it,
+    and the paper's values are read in an inset on one scale with the curves."""
+    x = np.linspace(0.95, 1.05, 11)
+    fig9 = {"frequency_ratio": np.concatenate([x, x]), "solution": np.array(["AC"] * 11 + ["DC"] * 11),
+            "response_ratio": np.concatenate([1.01 + 0.01 * x, 1.012 + 0.01 * x])}
+    _, ax = drawn("fig9", fig9)
+    lo, hi = ax.get_ylim()
+    assert hi < 1.1 and lo > 0.98
+    (inset,) = ax.child_axes
+    assert inset.get_gid() == "paper-inset" and inset.get_ylim()[1] > published.value("fig9.peak_ratio")
+    # near the curves, the levels are drawn on the axis itself: no inset
+    fig9["response_ratio"] = np.concatenate([1.0 + 0.45 * np.exp(-((x - 1) / 0.01) ** 2)] * 2)
+    _, ax = drawn("fig9", fig9)
+    assert not ax.child_axes and ax.get_ylim()[1] > published.value("fig9.peak_ratio")
+
+
+def test_fig10_paper_band_is_the_paper_colour_not_the_unstable_pink():
+    from matplotlib.colors import same_color
+
+    from rowcouple.pictures import palette
+
+    fig10 = {"rotor_solidity": np.array([1.45, 1.45, 1.55, 1.55]), "gap_over_c": np.array([0.0, 1.0] * 2),
+             "solution": np.array(["AC"] * 4), "peak_response_ratio": np.array([1.0, 1.02, 0.99, 1.01])}
+    _, ax = drawn("fig10", fig10)
+    patches = [p for a in [ax, *ax.child_axes] for p in a.patches]
+    band = [p for p in patches if p.get_gid() == "paper-band"]
+    assert len(band) == 1
+    assert same_color(band[0].get_edgecolor()[:3], palette.PAPER_COLOUR)
+    assert not any(same_color(p.get_facecolor()[:3], palette.UNSTABLE_COLOUR) for p in patches)
+    assert not any(same_color(ln.get_color(), "tab:red") for ln in ax.lines)
+
+
+def test_one_colour_per_row_role_in_figs_4_and_8(tables):
+    """A rotor is the rotor colour in Fig. 4 (the middle row) and in Fig. 8 (the outer rows):
+    the colour follows the role, not the index; the legend says what edge and fill mean."""
+    from matplotlib.colors import same_color, to_rgb
+
+    from rowcouple.pictures import palette
+
+    def edge_colours(name):
+        _, ax = drawn(name, tables[name])
+        assert "edge" in ax.get_legend().get_title().get_text()
+        assert "fill" in ax.get_legend().get_title().get_text()
+        return {ln.get_label(): to_rgb(ln.get_color()) for ln in ax.lines if ln.get_marker() == "o"}
+
+    fig4, fig8 = edge_colours("fig4"), edge_colours("fig8")
+    assert same_color(fig4["rotor"], palette.ROLE_COLOURS["rotor"])
+    assert same_color(fig8["stator"], palette.ROLE_COLOURS["stator"])
+    rotors = [c for k, c in fig8.items() if k.startswith("rotor")]
+    stators = [c for k, c in fig4.items() if k.startswith("stator")]
+    # the two rotors of Fig. 8 are shades of the rotor colour, the two stators of Fig. 4 of the stator's
+    for shades, role in ((rotors, "rotor"), (stators, "stator")):
+        base = np.array(to_rgb(palette.ROLE_COLOURS[role]))
+        assert len(shades) == 2 and not same_color(*shades)
+        for c in shades:                  # on the line from the role's colour to black or to white
+            c = np.array(c)
+            to_black, to_white = c / base, (c - base) / (1.0 - base)
+            assert np.allclose(to_black, to_black[0], atol=1e-4) or np.allclose(to_white, to_white[0], atol=1e-4)
+
+
+def test_every_root_locus_axis_states_its_unit(tables):
+    for name in ("fig3", "fig4", "fig6"):
+        data = tables.get(name) or paper.fig6(deltas=[0.0, 0.5], betas=[90.0])
+        _, ax = drawn(name, data)
+        assert ax.get_xlabel().endswith("[-]") and ax.get_ylabel().endswith("[-]"), name

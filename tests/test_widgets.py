@@ -140,8 +140,8 @@ def test_plot_root_locus_paper_values_is_fig3():
 
 @pytest.mark.parametrize("coupling, expected", [
     ("NC", {"NC": 25}),
-    ("DC", {"NC (isolated)": 25, "dominated by stator 1": 12, "dominated by rotor": 11,
-            "dominated by stator 2": 10}),
+    ("DC", {"NC (isolated)": 25, "stator 1 (upstream)": 12, "rotor": 11,
+            "stator 2 (downstream)": 10}),
 ])
 def test_plot_root_locus_nc_and_dc_points(coupling, expected):
     ax = widgets.plot_root_locus(coupling=coupling)
