@@ -15,15 +15,16 @@ module's names the same way (:func:`forward`).
 
 Examples
 --------
->>> import warnings
+>>> import sys, warnings
+>>> _ = sys.modules.pop("rowcouple.linsub", None)  # as in a session that never imported it
 >>> with warnings.catch_warnings(record=True) as caught:
 ...     warnings.simplefilter("always")
 ...     from rowcouple.linsub import linsub_table
 >>> import rowcouple.isolated.linsub
 >>> linsub_table is rowcouple.isolated.linsub.linsub_table
 True
->>> str(caught[0].message)
-'rowcouple.linsub moved to rowcouple.isolated.linsub; import it from there'
+>>> print(caught[0].message)
+rowcouple.linsub moved to rowcouple.isolated.linsub; import it from there
 """
 
 from __future__ import annotations
