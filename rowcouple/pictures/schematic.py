@@ -31,7 +31,7 @@ import numpy as np
 from rowcouple.flow.rows import RowSystem
 from .palette import row_colours
 
-__all__ = ["blade_segments", "draw_blades", "draw_system", "frame_speed", "ROW_COLOURS", "GEOMETRY_COLUMNS",
+__all__ = ["blade_segments", "draw_blades", "label_rows", "draw_system", "frame_speed", "ROW_COLOURS", "GEOMETRY_COLUMNS",
            "geometry_table", "system_from_table", "gallery_data", "gallery_draw"]
 
 #: Colours by list position, kept for code written before 0.2; the pictures colour a
@@ -116,6 +116,25 @@ def draw_blades(ax, system, y_range, t=0.0, frame="absolute", tangential_offsets
                         solid_capstyle="round", gid=f"blade-{l}-{n}")
         lines.append(line)
     return lines
+
+
+def label_rows(ax, system, fontsize=9):
+    """Write each row's name over its blades, at the top of ``ax``, in its role's colour.
+
+    The name is :attr:`~rowcouple.flow.rows.BladeRow.name` (``"row l"`` if empty); the
+    colour :func:`rowcouple.pictures.palette.row_colours`. Rows outside the x limits
+    are skipped. Returns the text artists (``gid`` ``"row-label-l"``).
+    """
+    system = _system(system)
+    colours, (x0, x1), out = row_colours(system), ax.get_xlim(), []
+    for l, row in enumerate(system):
+        xm = 0.5 * (row.le_x + row.te_x)
+        if x0 <= xm <= x1:
+            out.append(ax.text(xm, 0.97, row.name or f"row {l}", transform=ax.get_xaxis_transform(), ha="center",
+                               va="top", fontsize=fontsize, color=colours[l], fontweight="bold",
+                               gid=f"row-label-{l}", bbox=dict(boxstyle="round,pad=0.2", fc="white",
+                                                              ec=colours[l], lw=0.8, alpha=0.9)))
+    return out
 
 
 def draw_system(system, ax=None, n_blades=3, t=0.0, frame="absolute", tangential_offsets=None,

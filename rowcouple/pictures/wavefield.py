@@ -84,7 +84,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import palette
 from . import schematic
 from rowcouple.coupling.system import CoupledSystem, couple
 from rowcouple.flow.rows import RowSystem
@@ -371,8 +370,7 @@ def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", gri
     colorbar, blades : bool
     title : str, optional
     row_labels : bool
-        Name each row (its :attr:`~rowcouple.flow.rows.BladeRow.name`, in its role's
-        colour, :mod:`rowcouple.pictures.palette`) at the top of the axes.
+        Name each row at the top of the axes (:func:`rowcouple.pictures.schematic.label_rows`).
 
     Returns
     -------
@@ -399,7 +397,7 @@ def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", gri
     ax.set_xlim(x[0], x[-1])
     ax.set_ylim(y[0], y[-1])
     if row_labels:
-        _label_rows(ax, field.system, fontsize)
+        schematic.label_rows(ax, field.system, fontsize)
     ax.set_xlabel("axial x / c", fontsize=fontsize)
     ax.set_ylabel("y / c" if frame == "absolute" else "y' / c", fontsize=fontsize)
     ax.tick_params(labelsize=fontsize)
@@ -411,19 +409,6 @@ def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", gri
         title = f"{_LABELS[quantity]}, {_frame_name(field, frame)}, t = {t:.3f} c/a"
     ax.set_title(title, fontsize=fontsize)
     return ax
-
-
-def _label_rows(ax, system, fontsize):
-    """Each row's name over its blades, at the top of the axes, in its role's colour."""
-    colours = palette.row_colours(system)
-    x0, x1 = ax.get_xlim()
-    for l, row in enumerate(system):
-        xm = 0.5 * (row.le_x + row.te_x)
-        if not x0 <= xm <= x1:
-            continue
-        ax.text(xm, 0.97, row.name or f"row {l}", transform=ax.get_xaxis_transform(), ha="center", va="top",
-                fontsize=fontsize, color=colours[l], fontweight="bold", gid=f"row-label-{l}",
-                bbox=dict(boxstyle="round,pad=0.2", fc="white", ec=colours[l], lw=0.8, alpha=0.9))
 
 
 def _case(field):
