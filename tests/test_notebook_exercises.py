@@ -161,3 +161,31 @@ def test_no_public_function_returns_an_answer():
     assert not hasattr(exercises, "exercise_reference") and "exercise_reference" not in dir(rc)
     assert all(not name.startswith("_") for name in exercises.__all__)
     assert "_reference" not in exercises.__all__
+
+
+def _wrong(ref):
+    if isinstance(ref, set):
+        return set(list(ref)[1:]) | {(9, 9)}
+    if isinstance(ref, list):
+        return ref + [99]
+    if isinstance(ref, tuple):
+        return tuple(-np.asarray(ref))
+    return -ref
+
+
+@pytest.mark.parametrize("key", _keys())
+def test_the_checker_marks_without_revealing(key, capsys):
+    """The reference passes; a wrong answer gets 'Not yet.' and no digits of the reference; no
+    answer gets the hint."""
+    from rowcouple.teaching.exercises import _reference, check_exercise
+    refs = _reference(key)
+    assert check_exercise(key, *refs)
+    capsys.readouterr()
+    assert not check_exercise(key, *[_wrong(r) for r in refs])
+    out = capsys.readouterr().out
+    assert out.startswith("Not yet."), out
+    for value in [v for r in refs for v in _scalars(r)]:
+        digits = f"{abs(value):.4g}".replace("e", "")[:5]
+        assert len(digits.strip("0.")) < 2 or digits not in out, f"{key}: the message shows {digits}: {out}"
+    assert not check_exercise(key, *[None] * len(refs))
+    assert capsys.readouterr().out.startswith("Not answered yet. Hint:")
