@@ -46,7 +46,7 @@ MOVED: dict[str, tuple[str, ...]] = {
     "configurations": ("flow.configurations",),
     "kinematics": ("flow.kinematics",),
     "lattice": ("flow.lattice",),
-    "cascade": ("isolated.cascade",),
+    "cascade": ("isolated.cascade", "isolated.kernel", "isolated.batched"),
     "linsub": ("isolated.linsub",),
     "sweep": ("coupling.sweep",),
     "tandem": ("coupling.tandem",),

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from rowcouple import FlatPlateCascade, linsub_table
-from rowcouple.isolated import cascade as cascade_module
+from rowcouple.isolated import kernel as kernel_module
 from rowcouple.isolated.linsub import table_from_cascade, tables_from_cascades
 
 CASES = {
@@ -74,7 +74,7 @@ def test_kernel_argument_is_checked():
 
 
 def test_log_product_weights_are_exact_for_polynomials():
-    v, w, wlog = cascade_module._log_gauss(12)
+    v, w, wlog = kernel_module._log_gauss(12)
     for k in range(12):
         assert np.sum(wlog * v**k) == pytest.approx(-1.0 / (k + 1) ** 2, rel=1e-12, abs=1e-14)
     assert np.sum(w * v**5) == pytest.approx(1.0 / 6.0, rel=1e-14)
@@ -85,18 +85,18 @@ def test_tensor_nodes_are_converged(name, tol, monkeypatch):
     # the tables change by less than their rounding floor with 1.5 times the nodes (the
     # stator's floor is 4e-12: tests/test_cascade_convergence.py)
     table = linsub_table(*CASES[name])
-    old = cascade_module._tensor_nodes
-    monkeypatch.setattr(cascade_module, "_tensor_nodes", lambda n, q: int(1.5 * old(n, q)))
-    monkeypatch.setattr(cascade_module, "_TENSORS", type(cascade_module._TENSORS)())
+    old = kernel_module._tensor_nodes
+    monkeypatch.setattr(kernel_module, "_tensor_nodes", lambda n, q: int(1.5 * old(n, q)))
+    monkeypatch.setattr(kernel_module, "_TENSORS", type(kernel_module._TENSORS)())
     assert _err(table, linsub_table(*CASES[name])) < tol
 
 
 def test_tensor_cache_respects_its_size_limit(monkeypatch):
-    monkeypatch.setattr(cascade_module, "TENSOR_CACHE_BYTES", 1)
-    monkeypatch.setattr(cascade_module, "_TENSORS", type(cascade_module._TENSORS)())
-    cascade_module._product_tensor(8, 32)
-    cascade_module._product_tensor(12, 32)
-    assert list(cascade_module._TENSORS) == [(12, 32)]  # only the newest one is kept
+    monkeypatch.setattr(kernel_module, "TENSOR_CACHE_BYTES", 1)
+    monkeypatch.setattr(kernel_module, "_TENSORS", type(kernel_module._TENSORS)())
+    kernel_module._product_tensor(8, 32)
+    kernel_module._product_tensor(12, 32)
+    assert list(kernel_module._TENSORS) == [(12, 32)]  # only the newest one is kept
 
 
 GEOM = (1 / 1.4, 60.0, 0.8, 1.0)

@@ -4,7 +4,10 @@
   (:class:`~rowcouple.isolated.interface.IsolatedRowModel`), the normalisation of
   its answers, and the cache every coupled solve reads;
 * :mod:`~rowcouple.isolated.cascade`: the flat-plate cascade (Whitehead's LINSUB
-  method), the first such model;
+  method), the first such model: one cascade at one IBPA, its conventions and its
+  response; built from
+* :mod:`~rowcouple.isolated.kernel`: its integral equation's kernel and quadrature, and
+* :mod:`~rowcouple.isolated.batched`: the influence matrices of many IBPAs at once;
 * :mod:`~rowcouple.isolated.linsub`: the LINSUB coefficient table of one row.
 
 A second isolated-row model plugs in here by implementing the interface; nothing
