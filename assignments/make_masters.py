@@ -211,7 +211,7 @@ A1 += question("q2", 2, r"""
     """, """
     # HIDDEN
     def test_q2_student_case(gamma, C_hat, params):
-        from rowcouple.response.structure import single_row_gamma
+        from rowcouple.response.eigenproblem import single_row_gamma
         ref = single_row_gamma(C_hat, params["reduced_frequency"], params["radius_of_gyration"],
                                params["mass_ratio"], params["damping"])
         check("gamma", gamma, ref, rtol=1e-9)
@@ -238,7 +238,7 @@ A1 += question("q3", 2, r"""
     """, """
     # HIDDEN
     def test_q3_physics(roots, unstable, gamma, C_hat, params):
-        from rowcouple.response.structure import isolated_roots
+        from rowcouple.response.eigenproblem import isolated_roots
         ref = isolated_roots(C_hat, params["reduced_frequency"], params["radius_of_gyration"],
                              params["mass_ratio"], params["damping"])
         check("roots", roots, ref.root, rtol=1e-9)
@@ -269,7 +269,7 @@ A1 += question("q4", 2, r"""
     """, """
     # HIDDEN
     def test_q4_first_order(damping_estimate):
-        from rowcouple.response.structure import isolated_roots
+        from rowcouple.response.eigenproblem import isolated_roots
         rng = np.random.default_rng(11)
         C = 0.3 * (rng.normal(size=6) + 1j * rng.normal(size=6))
         for P_ in (50.0, 500.0):

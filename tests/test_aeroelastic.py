@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from rowcouple.response import structure as ae
+from rowcouple.response import amplitudes, eigenproblem as eig, structure as ae
 
 # Paper-like structure (configuration tables): r = 0.4, mu = 200, g = 0.5 %.
 R, MU, G = 0.4, 200.0, 0.005
@@ -30,7 +30,7 @@ J = 1
 def dc(coefficients, **kw):
     opts = dict(reference_row=J, frequency_shift=SHIFT, natural_frequency=WU)
     opts.update(kw)
-    return ae.dynamic_coupling_roots(coefficients, LAM, R, MU, DAMP, **opts)
+    return eig.dynamic_coupling_roots(coefficients, LAM, R, MU, DAMP, **opts)
 
 
 def q_of(gamma):
@@ -79,7 +79,7 @@ def test_single_row_closed_form_satisfies_s_plus_c_zero():
     rng = np.random.default_rng(0)
     c = rng.normal(size=7) + 1j * rng.normal(size=7)
     lam = rng.uniform(0.2, 3.0, size=7)
-    for func in (ae.isolated_roots, ae.aerodynamic_coupling_roots):   # Eq. (24), Eq. (23)
+    for func in (eig.isolated_roots, eig.aerodynamic_coupling_roots):   # Eq. (24), Eq. (23)
         res = func(c, lam, R, MU, G)
         residual = ae.structural_coefficient(res.gamma, lam, R, MU, G) + c
         np.testing.assert_allclose(residual, 0.0, atol=1e-12)
@@ -89,25 +89,25 @@ def test_single_row_closed_form_satisfies_s_plus_c_zero():
 
 
 def test_pure_structure_root():
-    res = ae.isolated_roots(0.0, 1.0, R, MU, G)
+    res = eig.isolated_roots(0.0, 1.0, R, MU, G)
     expected = 1j / np.sqrt(1.0 / (1.0 + 2j * G))
     assert complex(res.root) == pytest.approx(expected, rel=1e-15)
     assert complex(res.root) == pytest.approx(1j - G, abs=G**2)       # ~ i - g
     assert res.root.real < 0 and bool(res.stable)
-    assert complex(ae.isolated_roots(0.0, 1.0, R, MU, 0.0).root) == 1j
+    assert complex(eig.isolated_roots(0.0, 1.0, R, MU, 0.0).root) == 1j
 
 
 def test_aerodynamic_damping_sign():
     # Im(C) > 0 feeds energy in: Re(root) ~ Im(C)/(2P) - g.
     p = p_of(1.0)
     for im_c in (-0.2, 0.0, 0.2):
-        root = complex(ae.aerodynamic_coupling_roots(1j * im_c, 1.0, R, MU, G).root)
+        root = complex(eig.aerodynamic_coupling_roots(1j * im_c, 1.0, R, MU, G).root)
         assert root.real == pytest.approx(im_c / (2 * p) - G, abs=1e-4)
-    assert not bool(ae.aerodynamic_coupling_roots(0.2j, 1.0, R, MU, G).stable)
+    assert not bool(eig.aerodynamic_coupling_roots(0.2j, 1.0, R, MU, G).stable)
 
 
 def test_row_roots_are_frozen():
-    res = ae.isolated_roots([0.1, 0.2], 1.0, R, MU, G)
+    res = eig.isolated_roots([0.1, 0.2], 1.0, R, MU, G)
     with pytest.raises(dataclasses.FrozenInstanceError):
         res.gamma = 0
     with pytest.raises(ValueError):
@@ -140,7 +140,7 @@ def test_dc_decoupled_gives_each_rows_ac_root():
     for rt in roots:
         l = rt.dominant_row
         np.testing.assert_allclose(rt.eigenvector, np.eye(3)[l], atol=1e-12)
-        ac_l = complex(ae.single_row_gamma(DIAG[l], LAM[l], R, MU, DAMP[l]))   # Eq. (23), row l
+        ac_l = complex(eig.single_row_gamma(DIAG[l], LAM[l], R, MU, DAMP[l]))   # Eq. (23), row l
         # gamma_l back from Eq. (12) with the converged ratios satisfies row l's closed form.
         gl = ae.row_gammas(rt.gamma, rt.omega_ratios, WU / WU[J])
         np.testing.assert_allclose(gl, rt.row_gammas, rtol=1e-14)
@@ -204,19 +204,19 @@ def test_dc_secant_converges_where_plain_iteration_diverges(shift):
     lam = 1.0 + d
     c = np.diag(DIAG)
     kw = dict(reference_row=J, frequency_shift=d)
-    with pytest.raises(ae.ConvergenceError):
-        ae.dynamic_coupling_roots(c, lam, R, MU, DAMP, accelerate=False, **kw)
-    roots = ae.dynamic_coupling_roots(c, lam, R, MU, DAMP, **kw)
+    with pytest.raises(eig.ConvergenceError):
+        eig.dynamic_coupling_roots(c, lam, R, MU, DAMP, accelerate=False, **kw)
+    roots = eig.dynamic_coupling_roots(c, lam, R, MU, DAMP, **kw)
     # Each track stays on its own row despite large steps in Im(q).
     assert sorted(rt.dominant_row for rt in roots) == [0, 1, 2]
     for rt in roots:
         l = rt.dominant_row
-        ac_l = complex(ae.single_row_gamma(DIAG[l], lam[l], R, MU, DAMP[l]))
+        ac_l = complex(eig.single_row_gamma(DIAG[l], lam[l], R, MU, DAMP[l]))
         assert rt.row_gammas[l] == pytest.approx(ac_l, rel=1e-8)
 
 
 def test_dc_non_convergence_raises_with_diagnostics():
-    with pytest.raises(ae.ConvergenceError) as info:
+    with pytest.raises(eig.ConvergenceError) as info:
         dc(np.diag(DIAG), max_iter=1)
     err = info.value
     assert isinstance(err, RuntimeError)
@@ -231,17 +231,17 @@ def test_dc_batch_matches_single_cases():
     rng = np.random.default_rng(11)
     cases = np.array([np.diag(DIAG) + 0.02 * k * (rng.normal(size=(3, 3)) + 1j * rng.normal(size=(3, 3)))
                       for k in range(5)])
-    batch = ae.dynamic_coupling_roots_batch(cases, LAM, R, MU, DAMP, reference_row=J,
-                                            frequency_shift=SHIFT, natural_frequency=WU)
+    batch = eig.dynamic_coupling_roots_batch(cases, LAM, R, MU, DAMP, reference_row=J,
+                                             frequency_shift=SHIFT, natural_frequency=WU)
     assert batch.gamma.shape == (5, 3) and batch.eigenvector.shape == (5, 3, 3)
     for k in range(5):
         single = dc(cases[k])
         for a, b in zip(batch.case(k), single):
             assert a.gamma == pytest.approx(b.gamma, rel=1e-9)
             assert a.dominant_row == b.dominant_row
-    with pytest.raises(ae.ConvergenceError) as info:
-        ae.dynamic_coupling_roots_batch(cases, LAM, R, MU, DAMP, reference_row=J,
-                                        frequency_shift=SHIFT, natural_frequency=WU, max_iter=2)
+    with pytest.raises(eig.ConvergenceError) as info:
+        eig.dynamic_coupling_roots_batch(cases, LAM, R, MU, DAMP, reference_row=J,
+                                         frequency_shift=SHIFT, natural_frequency=WU, max_iter=2)
     assert info.value.case_index is not None and len(info.value.case_index) == 1
 
 
@@ -260,14 +260,14 @@ C_HAT, CG_HAT, UPWASH = -0.05 - 0.02j, 0.8 + 0.3j, 0.01
 
 def test_forced_response_zero_coupling_equals_isolated():
     lam = np.array([8.0, 16.32, 9.0])
-    iso = ae.isolated_response(X, C_HAT, CG_HAT, UPWASH, lam[J], R, MU, G)
+    iso = amplitudes.isolated_response(X, C_HAT, CG_HAT, UPWASH, lam[J], R, MU, G)
     c = np.diag([0.3 + 0.1j, C_HAT, -0.2 - 0.4j])
     cg = np.diag([0.5, CG_HAT, 0.7])
-    b = ae.gust_forcing(cg, [0.0, UPWASH, 0.0])
+    b = amplitudes.gust_forcing(cg, [0.0, UPWASH, 0.0])
     assert b[J] == pytest.approx(-UPWASH * CG_HAT)
-    ac = ae.aerodynamic_coupling_response(X, c[J, J], b[J], lam[J], R, MU, G)
-    full = ae.dynamic_coupling_response(X, c, b, lam, R, MU, G, reference_row=J,
-                                        frequency_shift=[-0.5, 0.0, -0.45], natural_frequency=WU)
+    ac = amplitudes.aerodynamic_coupling_response(X, c[J, J], b[J], lam[J], R, MU, G)
+    full = amplitudes.dynamic_coupling_response(X, c, b, lam, R, MU, G, reference_row=J,
+                                                frequency_shift=[-0.5, 0.0, -0.45], natural_frequency=WU)
     assert full.shape == (X.size, 3)
     np.testing.assert_allclose(ac, iso, rtol=1e-13)
     np.testing.assert_allclose(full[:, J], iso, rtol=1e-12)
@@ -276,7 +276,7 @@ def test_forced_response_zero_coupling_equals_isolated():
 
 def test_forced_response_resonance_near_natural_frequency():
     lam = 1.0
-    amp = np.abs(ae.isolated_response(X, C_HAT, CG_HAT, UPWASH, lam, R, MU, G))
+    amp = np.abs(amplitudes.isolated_response(X, C_HAT, CG_HAT, UPWASH, lam, R, MU, G))
     x_peak = X[np.argmax(amp)]
     p = p_of(lam)
     assert abs(x_peak - 1.0) < 2 * abs(C_HAT) / p            # light aerodynamic loading
@@ -292,8 +292,8 @@ def test_dc_response_solves_eq7():
     c = np.diag(DIAG) + 0.1 * (rng.normal(size=(3, 3)) + 1j * rng.normal(size=(3, 3)))
     b = rng.normal(size=3) + 1j * rng.normal(size=3)
     x = np.array([0.8, 1.0, 1.3])
-    alpha = ae.dynamic_coupling_response(x, c, b, LAM, R, MU, DAMP, reference_row=J,
-                                         frequency_shift=SHIFT, natural_frequency=WU)
+    alpha = amplitudes.dynamic_coupling_response(x, c, b, LAM, R, MU, DAMP, reference_row=J,
+                                                 frequency_shift=SHIFT, natural_frequency=WU)
     for xi, al in zip(x, alpha):
         ratios = 1 / (1 + SHIFT)                               # real frequency: q = 1
         a = ae.system_matrix(1 / xi**2, c, ratios, LAM, R, MU, DAMP, WU / WU[J])
@@ -312,26 +312,26 @@ GOOD = dict(reduced_frequency=1.0, radius_of_gyration=R, mass_ratio=MU, damping=
 def test_single_row_rejects_bad_structure(name, value):
     kw = dict(GOOD, **{name: value})
     with pytest.raises(ValueError, match=name):
-        ae.isolated_roots(0.1, **kw)
+        eig.isolated_roots(0.1, **kw)
     with pytest.raises(ValueError, match=name):
-        ae.isolated_response(1.0, 0.1, 0.5, 0.01, **kw)
+        amplitudes.isolated_response(1.0, 0.1, 0.5, 0.01, **kw)
 
 
 def test_single_row_rejects_nan_coefficient_and_bad_shapes():
     with pytest.raises(ValueError, match="isolated_coefficient|coefficient"):
-        ae.isolated_roots(complex("nan+1j"), **GOOD)
+        eig.isolated_roots(complex("nan+1j"), **GOOD)
     with pytest.raises(ValueError, match="self_coefficient"):
-        ae.aerodynamic_coupling_roots(np.array([1j, np.nan]), **GOOD)
+        eig.aerodynamic_coupling_roots(np.array([1j, np.nan]), **GOOD)
     with pytest.raises(ValueError, match="reduced_frequency"):
-        ae.isolated_roots([0.1, 0.2, 0.3], [1.0, 2.0], R, MU, G)
+        eig.isolated_roots([0.1, 0.2, 0.3], [1.0, 2.0], R, MU, G)
     with pytest.raises(ValueError, match="frequency_ratio"):
-        ae.isolated_response([0.9, 0.0], 0.1, 0.5, 0.01, **GOOD)
+        amplitudes.isolated_response([0.9, 0.0], 0.1, 0.5, 0.01, **GOOD)
     with pytest.raises(ValueError, match="forcing"):
-        ae.aerodynamic_coupling_response([0.9, 1.0], 0.1, [1.0, 2.0, 3.0], **GOOD)
+        amplitudes.aerodynamic_coupling_response([0.9, 1.0], 0.1, [1.0, 2.0, 3.0], **GOOD)
     with pytest.raises(ValueError, match="mass_ratio"):
-        ae.isolated_roots(0.1, 1.0, R, 200.0 + 1j, G)               # complex where real is due
+        eig.isolated_roots(0.1, 1.0, R, 200.0 + 1j, G)               # complex where real is due
     with pytest.raises(ValueError, match="damping"):
-        ae.isolated_roots(0.1, 1.0, R, MU, "small")
+        eig.isolated_roots(0.1, 1.0, R, MU, "small")
 
 
 @pytest.mark.parametrize("change, name", [
@@ -356,17 +356,17 @@ def test_dc_rejects_bad_input(change, name):
               natural_frequency=WU)
     kw.update(change)
     with pytest.raises(ValueError, match=name):
-        ae.dynamic_coupling_roots(**kw)
+        eig.dynamic_coupling_roots(**kw)
 
 
 def test_dc_response_rejects_bad_input():
     args = (np.diag(DIAG), [0.0, 1.0, 0.0], LAM, R, MU, DAMP)
     kw = dict(reference_row=J, frequency_shift=SHIFT)
     with pytest.raises(ValueError, match="forcing"):
-        ae.dynamic_coupling_response(1.0, args[0], [1.0, 0.0], *args[2:], **kw)
+        amplitudes.dynamic_coupling_response(1.0, args[0], [1.0, 0.0], *args[2:], **kw)
     with pytest.raises(ValueError, match="frequency_ratio"):
-        ae.dynamic_coupling_response(-1.0, *args, **kw)
+        amplitudes.dynamic_coupling_response(-1.0, *args, **kw)
     with pytest.raises(ValueError, match="frequency_ratio"):
-        ae.dynamic_coupling_response(np.ones(4), np.array([args[0]] * 3), *args[1:], **kw)
+        amplitudes.dynamic_coupling_response(np.ones(4), np.array([args[0]] * 3), *args[1:], **kw)
     with pytest.raises(ValueError, match="reduced_frequency"):
-        ae.dynamic_coupling_response(1.0, *args[:2], [1.4, 1.0, -0.7], *args[3:], **kw)
+        amplitudes.dynamic_coupling_response(1.0, *args[:2], [1.4, 1.0, -0.7], *args[3:], **kw)

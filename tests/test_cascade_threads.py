@@ -54,7 +54,7 @@ def test_one_thread_inside_linsub_table_and_restored_after(two_threads, monkeypa
 
 
 def test_one_thread_inside_root_solvers_and_forced_response(two_threads, monkeypatch):
-    seen = _recording(monkeypatch, stability.ae, "single_row_gamma")
+    seen = _recording(monkeypatch, stability, "_single_row_gamma")
     stability.nc_roots(configuration_I(), 0, 1.0, [90.0])
     assert seen and all(active and set(t) == {1} for t, active in seen)
     seen_f = _recording(monkeypatch, forced, "couple")

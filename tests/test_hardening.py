@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import rowcouple
-from rowcouple.response import structure as ae
+from rowcouple.response import amplitudes
 from rowcouple.base import domain
 from rowcouple.response import noise
 from rowcouple.isolated.cascade import FlatPlateCascade
@@ -337,14 +337,14 @@ def test_forced_response_zero_upwash_is_refused():
 def test_undamped_exact_resonance_is_refused_not_inf():
     # S + C = 0 at gamma = 1 when C = 0 and g = 0
     with pytest.raises(ValueError, match="unbounded"):
-        ae.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.0)
+        amplitudes.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.0)
     with pytest.raises(ValueError, match="unbounded"):
-        ae.aerodynamic_coupling_response([0.9, 1.0], 0.0, 1.0, 1.0, 0.4, 200.0, 0.0)
+        amplitudes.aerodynamic_coupling_response([0.9, 1.0], 0.0, 1.0, 1.0, 0.4, 200.0, 0.0)
     with pytest.raises(ValueError, match="unbounded"):
-        ae.dynamic_coupling_response([1.0], np.zeros((2, 2)), [1.0, 0.0], [1.0, 1.0], 0.4, 200.0, 0.0,
-                                     reference_row=0, frequency_shift=[0.0, 0.0])
+        amplitudes.dynamic_coupling_response([1.0], np.zeros((2, 2)), [1.0, 0.0], [1.0, 1.0], 0.4, 200.0, 0.0,
+                                             reference_row=0, frequency_shift=[0.0, 0.0])
     # off resonance, or damped, the answer is finite
-    assert np.isfinite(ae.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.005)).all()
+    assert np.isfinite(amplitudes.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.005)).all()
 
 
 # ---------------------------------------------------------------------- types

@@ -7,8 +7,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from rowcouple.response import structure as ae
-from rowcouple.response import stability as st
+from rowcouple.response import eigenproblem as eig, structure as ae
+from rowcouple.response import roots, stability as st
 from rowcouple.flow.configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 
 LAM = 1.0
@@ -49,13 +49,13 @@ def _own_roots(cs, system, hysteresis="signed"):
         c = cs.C_isolated[l]
         if lam[l] < 0 and hysteresis == "signed":
             # the conjugate problem is at positive frequency with damping +g
-            gam = np.conj(ae.single_row_gamma(np.conj(c), -lam[l], row.radius_gyration,
-                                              row.mass_ratio, row.damping))
+            gam = np.conj(eig.single_row_gamma(np.conj(c), -lam[l], row.radius_gyration,
+                                               row.mass_ratio, row.damping))
         elif lam[l] < 0:
             gam = (1.0 + c / ae.inertia_parameter(lam[l], row.radius_gyration, row.mass_ratio)) \
                 / (1.0 + 2j * row.damping)
         else:
-            gam = ae.single_row_gamma(c, lam[l], row.radius_gyration, row.mass_ratio, row.damping)
+            gam = eig.single_row_gamma(c, lam[l], row.radius_gyration, row.mass_ratio, row.damping)
         out.append(complex(st.reference_frame_root(gam, omega[l] / omega[j] - 1.0)))
     return np.array(out)
 
@@ -79,7 +79,7 @@ def test_nc_and_ac_use_isolated_and_self_coefficients(config_I_sweep):
     np.testing.assert_array_equal(ac.coefficient, [c.C[ROTOR, ROTOR] for c in cs])
     assert nc.cut_on.all() and ac.solution == "AC"
     row = system[ROTOR]
-    ref = ae.isolated_roots(nc.coefficient, LAM, row.radius_gyration, row.mass_ratio, row.damping)
+    ref = eig.isolated_roots(nc.coefficient, LAM, row.radius_gyration, row.mass_ratio, row.damping)
     np.testing.assert_allclose(nc.root, ref.root, rtol=0, atol=1e-15)
 
 
@@ -259,8 +259,8 @@ def test_every_least_stable_returns_the_root_and_its_ibpa(config_I_sweep):
     assert root == per[k] and beta == betas[k]
     assert dc.least_stable()[0].real >= root.real
     # no root dominated by a row that does not exist in any mode shape
-    none = st.DCRoots(**{**{f: getattr(dc, f) for f in dc.__dataclass_fields__},
-                         "solved": np.zeros_like(dc.solved)})
+    none = roots.DCRoots(**{**{f: getattr(dc, f) for f in dc.__dataclass_fields__},
+                            "solved": np.zeros_like(dc.solved)})
     root, beta = none.least_stable()
     assert np.isnan(root.real) and np.isnan(beta)
     data = root_locus_data("I", coupling="DC", beta_step=30.0)
@@ -273,17 +273,17 @@ def test_tables_are_the_figure_columns(config_I_sweep):
     system, betas, cs, dc = config_I_sweep
     ac = st.ac_roots(system, ROTOR, LAM, betas, couplings=cs)
     t = ac.table()
-    assert tuple(t) == st.ROOT_COLUMNS and set(t["solution"]) == {"AC"}
+    assert tuple(t) == roots.ROOT_COLUMNS and set(t["solution"]) == {"AC"}
     np.testing.assert_array_equal(t["re"] + 1j * t["im"], ac.root)
     part = ac.table(ac.cut_on)
     assert len(part["re"]) == int(ac.cut_on.sum())
     d = dc.table()
-    assert tuple(d) == st.DC_COLUMNS
+    assert tuple(d) == roots.DC_COLUMNS
     keep = dc.solved & dc.cut_on
     assert len(d["re"]) == int(keep.sum()) * dc.n_rows
     k = np.flatnonzero(keep)[0]
     np.testing.assert_array_equal(d["re"][:dc.n_rows], dc.root[k].real)
     np.testing.assert_array_equal(d["row"][:dc.n_rows], dc.dominant_row[k])
     assert len(dc.table(cut_on_only=False)["re"]) == int(dc.solved.sum()) * dc.n_rows
-    both = st.concat_tables(st.nc_roots(system, ROTOR, LAM, betas, couplings=cs).table(), t)
+    both = roots.concat_tables(st.nc_roots(system, ROTOR, LAM, betas, couplings=cs).table(), t)
     assert list(both["solution"]) == ["NC"] * len(betas) + ["AC"] * len(betas)

@@ -68,8 +68,8 @@ from rowcouple.pictures import schematic
 from rowcouple.pictures import wavefield
 from rowcouple.flow.configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 from rowcouple.flow.kinematics import cut_on_window_deg
-from rowcouple.response.stability import (ac_roots, concat_tables, coupled_sweeps, dc_roots_many, nc_roots,
-                        stability_sweep)
+from rowcouple.response.roots import concat_tables
+from rowcouple.response.stability import ac_roots, coupled_sweeps, dc_roots_many, nc_roots, stability_sweep
 
 __all__ = [
     "COLUMNS", "PAPER_FIGURES", "draw_figure", "PICTURES", "CLAIM_COLUMNS", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",

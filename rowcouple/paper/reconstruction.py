@@ -52,10 +52,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rowcouple.response import structure as ae
+from rowcouple.response import eigenproblem as eig
 from rowcouple.flow.configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 from rowcouple.flow.kinematics import wave_kinematics
-from rowcouple.response.stability import ROOT_COLUMNS, coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many
+from rowcouple.response.roots import ROOT_COLUMNS
+from rowcouple.response.stability import coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many
 from rowcouple.coupling.reference_points import SLOT_LABELS, SLOTS, all_assignments, resolve_variant
 
 __all__ = ["ScanGrid", "COARSE", "FINE", "PAPER_CLAIMS", "FIG3_NEAR", "fig3_roots", "fig6_least_stable", "fig7_roots",
@@ -143,13 +144,13 @@ def _nc_ac(system, j, betas, variant, delta_transform=None, sweep=None):
     c_ac = np.where(cut, c_iso + _transform(c_jj - c_iso, delta_transform), c_iso)
     row = system[j]
     args = (LAMBDA, row.radius_of_gyration, row.mass_ratio, row.damping)
-    nc = ae.isolated_roots(c_iso, *args).root
-    ac = ae.aerodynamic_coupling_roots(c_ac, *args).root
+    nc = eig.isolated_roots(c_iso, *args).root
+    ac = eig.aerodynamic_coupling_roots(c_ac, *args).root
     return np.asarray(nc).reshape(-1), np.asarray(ac).reshape(-1), cut
 
 
 def _root_table(betas, nc, ac):
-    """NC then AC roots in the columns of Figs. 3 and 7 (:data:`~rowcouple.response.stability.ROOT_COLUMNS`)."""
+    """NC then AC roots in the columns of Figs. 3 and 7 (:data:`~rowcouple.response.roots.ROOT_COLUMNS`)."""
     b = np.concatenate([betas, betas])
     r = np.concatenate([nc, ac])
     return dict(zip(ROOT_COLUMNS, (b, np.array(["NC"] * len(betas) + ["AC"] * len(betas), dtype=object),

@@ -94,7 +94,8 @@ from rowcouple.flow.configurations import I_ROTOR, II_ROTOR_1, II_ROTOR_3, II_ST
 from rowcouple.base.errors import ResonanceError
 from rowcouple.flow.kinematics import cut_on_window_deg
 from rowcouple.flow.rows import RowSystem
-from rowcouple.response.stability import DC_COLUMNS, ROOT_COLUMNS, ac_roots, coupled_sweep, dc_roots, nc_roots
+from rowcouple.response.roots import DC_COLUMNS, ROOT_COLUMNS
+from rowcouple.response.stability import ac_roots, coupled_sweep, dc_roots, nc_roots
 from rowcouple.coupling.sweep import CoupledSweep
 from rowcouple.coupling.reference_points import resolve_variant
 from rowcouple.base.threads import single_threaded_blas

@@ -73,7 +73,8 @@ import scipy.optimize
 
 from rowcouple.base.threads import one_blas_thread
 from rowcouple.base import checks as _checks
-from . import structure as ae
+from . import amplitudes
+from .structure import inertia_parameter
 from rowcouple.flow.configurations import II_ROTOR_1, II_STATOR, configuration_II
 from rowcouple.coupling.system import CoupledSystem, couple
 from rowcouple.flow.kinematics import row_index, wave_kinematics
@@ -237,7 +238,7 @@ def single_row_peak(coefficient, forcing, reduced_frequency, radius_of_gyration,
     frequency_ratio : float
         :math:`\omega/\omega_u = 1/\sqrt{\gamma^*}` at the peak, [-].
     """
-    p = float(ae.inertia_parameter(reduced_frequency, radius_of_gyration, mass_ratio))
+    p = float(inertia_parameter(reduced_frequency, radius_of_gyration, mass_ratio))
     a = p + complex(coefficient)
     b = p * (1.0 + 2j * damping)
     gam = (a * np.conj(b)).real / abs(b) ** 2
@@ -284,7 +285,7 @@ def _dc_problem(system, exc, upwash, stator):
     r, mu, g, nu = row_structure(system)
     w = np.zeros(n, complex)
     w[stator] = upwash
-    b = ae.gust_forcing(cs.CG, w)                                       # Eq. (8c)
+    b = amplitudes.gust_forcing(cs.CG, w)                               # Eq. (8c)
     c, scale = signed_hysteresis(cs.C, lam, r, mu, g)
     return c, b * scale, lam, d, r, mu, g, nu
 
@@ -322,12 +323,12 @@ def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitatio
     cs = exc.coupled
     row = system[stator]
     args = (exc.reduced_frequency, row.radius_of_gyration, row.mass_ratio, row.damping)
-    iso = ae.isolated_response(x, cs.C_isolated[stator], cs.CG_isolated[stator], upwash, *args)
-    ac = ae.aerodynamic_coupling_response(x, cs.C[stator, stator], -upwash * cs.CG[stator, stator],
-                                          *args)
+    iso = amplitudes.isolated_response(x, cs.C_isolated[stator], cs.CG_isolated[stator], upwash, *args)
+    ac = amplitudes.aerodynamic_coupling_response(x, cs.C[stator, stator], -upwash * cs.CG[stator, stator],
+                                                  *args)
     c, b, lam, d, r, mu, g, nu = _dc_problem(system, exc, upwash, stator)
-    dc = ae.dynamic_coupling_response(x, c, b, lam, r, mu, g, reference_row=stator,
-                                      frequency_shift=d, natural_frequency=nu)
+    dc = amplitudes.dynamic_coupling_response(x, c, b, lam, r, mu, g, reference_row=stator,
+                                              frequency_shift=d, natural_frequency=nu)
     return ForcedResponse(x, iso, ac, dc, np.abs(ac) / np.abs(iso), np.abs(dc[:, stator]) / np.abs(iso),
                           exc)
 
@@ -352,7 +353,7 @@ def _dc_peak(system, exc, stator, guess, upwash=1.0):
     """
     c, b, lam, d, r, mu, g, nu = _dc_problem(system, exc, upwash, stator)
     n = len(lam)
-    p_in = np.asarray(ae.inertia_parameter(lam, r, mu), dtype=complex)
+    p_in = np.asarray(inertia_parameter(lam, r, mu), dtype=complex)
     ratio2 = np.asarray(nu, dtype=float) ** 2 / (1.0 + d) ** 2
     A0 = np.asarray(c, dtype=complex) + np.diag(p_in)
     Dg = p_in * (1.0 + 2j * np.asarray(g)) * ratio2
@@ -375,8 +376,8 @@ def _dc_peak(system, exc, stator, guess, upwash=1.0):
     real = roots[np.abs(roots.imag) <= 1e-9 * np.maximum(np.abs(roots), 1.0)].real
     cand_g = np.concatenate([real[(real >= g_lo) & (real <= g_hi)], [g_lo, g_hi]])
     xs = 1.0 / np.sqrt(cand_g)
-    amp = np.abs(ae.dynamic_coupling_response(xs, c, b, lam, r, mu, g, reference_row=stator,
-                                              frequency_shift=d, natural_frequency=nu)[:, stator])
+    amp = np.abs(amplitudes.dynamic_coupling_response(xs, c, b, lam, r, mu, g, reference_row=stator,
+                                                      frequency_shift=d, natural_frequency=nu)[:, stator])
     k = int(np.argmax(amp))
     return float(amp[k]), float(xs[k])
 
@@ -388,8 +389,8 @@ def _dc_peak_search(system, exc, stator, guess, upwash=1.0):
 
     def amp(x):
         x = np.atleast_1d(x)
-        a = ae.dynamic_coupling_response(x, c, b, lam, r, mu, g, reference_row=stator,
-                                         frequency_shift=d, natural_frequency=nu)
+        a = amplitudes.dynamic_coupling_response(x, c, b, lam, r, mu, g, reference_row=stator,
+                                                 frequency_shift=d, natural_frequency=nu)
         return np.abs(a[:, stator])
 
     width = 20.0 * max(system[stator].damping, 1e-3)

@@ -27,17 +27,11 @@ Eq. (11); the aeroelastic solver receives :math:`\lambda_l` and the real shift
 Roots are reported as Eq. (13), :math:`i\omega_j/\omega_{uj}`: the row flutters
 when the real part is positive, and the imaginary part is the ratio of the
 oscillation frequency to the natural frequency of row *j*.
-
-Result types
-------------
-The roots come in two layers. :mod:`rowcouple.response.structure` solves the equations
-for given coefficients, with no notion of an IBPA: ``RowRoots`` (Eqs. (23),
-(24)), ``CoupledRoots`` (Eq. (9), a batch) and ``StabilityRoot`` (one case of
-it). This module sweeps row j's IBPA and returns :class:`SingleRowRoots` (NC,
-AC) and :class:`DCRoots`; both carry ``beta_deg``, ``cut_on``, ``root``,
-``stable`` and ``frequency_ratio`` on the IBPA axis, and ``least_stable()``
-returns ``(root, beta_deg)`` for both (and for the widgets' ``LocusData``);
-:meth:`DCRoots.least_stable_per_ibpa` gives the least stable root at every IBPA.
+The results, :class:`~rowcouple.response.roots.SingleRowRoots` (NC, AC) and
+:class:`~rowcouple.response.roots.DCRoots`, and their tables are
+:mod:`rowcouple.response.roots`; the equations for given coefficients are
+:mod:`rowcouple.response.eigenproblem`. Each public function here checks its inputs
+once and hands the checked values to the private helpers.
 
 Subresonant :math:`\beta_j` in the DC solution
 ----------------------------------------------
@@ -90,25 +84,22 @@ True
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
 import numpy as np
 
 from rowcouple.base.threads import one_blas_thread
 from rowcouple.base import checks as _checks
-from . import structure as ae
 from rowcouple.coupling.system import couple
 from rowcouple.flow.kinematics import row_index
 from rowcouple.flow.rows import RowSystem
 from rowcouple.coupling.sweep import CoupledSweep, as_systems, couple_sweeps
 
+from .eigenproblem import ConvergenceError, RowRoots, _max_iter, _single_row_gamma, _solve_tracks
+from .roots import DCRoots, SingleRowRoots, _freeze
+from .structure import _inertia, _root
+
 __all__ = [
     "ZERO_FREQUENCY",
-    "ROOT_COLUMNS",
-    "DC_COLUMNS",
-    "concat_tables",
-    "SingleRowRoots",
-    "DCRoots",
     "coupled_sweep",
     "coupled_sweeps",
     "nc_roots",
@@ -121,22 +112,12 @@ __all__ = [
     "signed_hysteresis",
 ]
 
-#: Columns of :meth:`SingleRowRoots.table` (NC or AC roots over the IBPA).
-ROOT_COLUMNS = ("beta_deg", "solution", "re", "im")
-#: Columns of :meth:`DCRoots.table` (all DC roots of every solved IBPA).
-DC_COLUMNS = ("beta_deg", "root", "re", "im", "row")
 
 #: A row whose frame frequency satisfies :math:`|\omega_l| \le` this times
 #: :math:`|\omega_j|` counts as being at zero frequency (DC skipped), [-].
 ZERO_FREQUENCY = 1e-9
 
 _HYSTERESIS = ("signed", "formal")
-
-
-def _freeze(a):
-    a = np.array(a)
-    a.flags.writeable = False
-    return a
 
 
 def _betas(betas):
@@ -150,6 +131,22 @@ def _check_hysteresis(hysteresis):
     if hysteresis not in _HYSTERESIS:
         raise ValueError(f"hysteresis must be one of {_HYSTERESIS}, got {hysteresis!r}")
     return hysteresis
+
+
+def _door(systems, j, reduced_frequency, betas):
+    """The inputs every sweep shares, checked and normalised once at a public function:
+    ``(systems, j, lam, b)``, the systems a list of RowSystem (:func:`~rowcouple.coupling.sweep.as_systems`).
+
+    The private functions below take these checked values and do not check them again.
+    """
+    systems = as_systems(systems)
+    return (systems, row_index(systems[0], j), _checks.positive("reduced_frequency", reduced_frequency),
+            _betas(betas))
+
+
+def _dc_door(hysteresis, tol, max_iter):
+    """The DC options, checked once: ``(hysteresis, tol, max_iter)``."""
+    return _check_hysteresis(hysteresis), _checks.positive("tol", tol), _max_iter(max_iter)
 
 
 def row_structure(system: RowSystem):
@@ -193,7 +190,7 @@ def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_
         A sequence of :class:`~rowcouple.coupling.system.CoupledSystem`, one per IBPA,
         with the stacked arrays (``C``, ``C_isolated``, ``frame_frequency`` ...).
     """
-    return coupled_sweeps([system], j, reduced_frequency, betas, **couple_options)[0]
+    return _sweeps(*_door([system], j, reduced_frequency, betas), couple_options)[0]
 
 
 @one_blas_thread
@@ -208,10 +205,11 @@ def coupled_sweeps(systems, j: int, reduced_frequency, betas, **couple_options):
     -------
     tuple of CoupledSweep
     """
-    systems = as_systems(systems)
-    j = row_index(systems[0], j)
-    lam = _checks.positive("reduced_frequency", reduced_frequency)
-    b = _betas(betas)
+    return _sweeps(*_door(systems, j, reduced_frequency, betas), couple_options)
+
+
+def _sweeps(systems, j, lam, b, couple_options):
+    """:func:`coupled_sweeps` of checked inputs (:func:`_door`)."""
     if couple_options.get("modes") is None:
         return couple_sweeps(systems, j, lam, b, **{k: v for k, v in couple_options.items() if k != "modes"})
     return tuple(CoupledSweep.from_couplings(
@@ -227,73 +225,15 @@ def _as_sweep(system, j, lam, b, couplings):
     return CoupledSweep.from_couplings(system, j, lam, b, couplings)
 
 
-@dataclass(frozen=True)
-class SingleRowRoots:
-    r"""NC (Eq. (24)) or AC (Eq. (23)) roots of row j over an IBPA sweep.
-
-    Attributes
-    ----------
-    solution : str
-        ``"NC"`` or ``"AC"``.
-    row : int
-        Index j of the row studied.
-    reduced_frequency : float
-        :math:`\lambda_j`, [-].
-    beta_deg : ndarray, (K,)
-        IBPA of row j, [deg].
-    cut_on : ndarray of bool, (K,)
-        Acoustic mode propagates (Eq. (14)); where False, AC equals NC exactly.
-    coefficient : ndarray of complex, (K,)
-        :math:`\hat C_j` (NC) or :math:`C_{jj}` (AC), per :math:`\rho V_j^2 c_j^2`, [-].
-    gamma : ndarray of complex, (K,)
-        :math:`\gamma_j = \omega_{uj}^2/\omega_j^2`, [-].
-    root : ndarray of complex, (K,)
-        :math:`i\omega_j/\omega_{uj}`, Eq. (13), [-]; ``root.real > 0`` is flutter.
-    stable : ndarray of bool, (K,)
-        ``root.real <= 0``.
-    frequency_ratio : ndarray, (K,)
-        ``root.imag`` = :math:`\mathrm{Re}(\omega_j)/\omega_{uj}`, [-].
-    """
-
-    solution: str
-    row: int
-    reduced_frequency: float
-    beta_deg: np.ndarray
-    cut_on: np.ndarray
-    coefficient: np.ndarray
-    gamma: np.ndarray
-    root: np.ndarray
-    stable: np.ndarray
-    frequency_ratio: np.ndarray
-
-    def least_stable(self):
-        """``(root, beta_deg)`` of the root with the largest real part."""
-        k = int(np.argmax(self.root.real))
-        return complex(self.root[k]), float(self.beta_deg[k])
-
-    def table(self, where=None) -> dict:
-        """The roots as columns :data:`ROOT_COLUMNS` (Figs. 3 and 7): ``beta_deg``,
-        ``solution`` (``"NC"`` or ``"AC"``), ``re`` and ``im`` of Eq. (13); ``where``
-        (a mask or indices over the IBPAs) keeps some of them."""
-        k = np.arange(len(self.beta_deg)) if where is None else np.arange(len(self.beta_deg))[where]
-        return {"beta_deg": np.array(self.beta_deg[k], float),
-                "solution": np.array([self.solution] * len(k), dtype=object),
-                "re": np.array(self.root.real[k], float), "im": np.array(self.root.imag[k], float)}
-
-
-def _single_row(solution, system, j, reduced_frequency, betas, couplings, couple_options):
-    if not isinstance(system, RowSystem):
-        system = RowSystem(tuple(system))
-    j = row_index(system, j)
-    lam = _checks.positive("reduced_frequency", reduced_frequency)
-    b = _betas(betas)
+def _single_row(solution, system, j, lam, b, couplings, couple_options):
+    """NC or AC roots of checked inputs (:func:`_door`)."""
     if couplings is None:
-        couplings = coupled_sweep(system, j, lam, b, **couple_options)
+        couplings = _sweeps([system], j, lam, b, couple_options)[0]
     sweep = _as_sweep(system, j, lam, b, couplings)
-    coef = np.array(sweep.C_isolated[:, j] if solution == "NC" else sweep.C[:, j, j])
+    coef = np.array(sweep.C_isolated[:, j] if solution == "NC" else sweep.C[:, j, j], dtype=complex)
     row = system[j]
-    res = ae.RowRoots.from_gamma(ae.single_row_gamma(coef, lam, row.radius_of_gyration, row.mass_ratio,
-                                                     row.damping))
+    structure = (np.asarray(x, dtype=float) for x in (lam, row.radius_of_gyration, row.mass_ratio, row.damping))
+    res = RowRoots.from_gamma(_single_row_gamma(coef, *structure))
     cut = np.array(sweep.excitation_cut_on[:, j], bool)
     return SingleRowRoots(solution, j, lam, _freeze(b), _freeze(cut), _freeze(coef), res.gamma,
                           res.root, res.stable, res.frequency_ratio)
@@ -324,7 +264,8 @@ def nc_roots(system, j, reduced_frequency, betas, *, couplings=None, **couple_op
     -------
     SingleRowRoots
     """
-    return _single_row("NC", system, j, reduced_frequency, betas, couplings, couple_options)
+    (system,), j, lam, b = _door([system], j, reduced_frequency, betas)
+    return _single_row("NC", system, j, lam, b, couplings, couple_options)
 
 
 @one_blas_thread
@@ -339,146 +280,8 @@ def ac_roots(system, j, reduced_frequency, betas, *, couplings=None, **couple_op
     -------
     SingleRowRoots
     """
-    return _single_row("AC", system, j, reduced_frequency, betas, couplings, couple_options)
-
-
-@dataclass(frozen=True)
-class DCRoots:
-    r"""Dynamic-coupling (DC) roots, Eq. (9), of a row system over row j's IBPAs.
-
-    Axis K runs over the IBPAs, axis n over roots (sorted least stable first) or
-    rows. Entries of skipped IBPAs are NaN (``dominant_row`` -1).
-
-    Attributes
-    ----------
-    row : int
-        Reference row j (roots are in its frequency).
-    reduced_frequency : float
-        :math:`\lambda_j`, [-].
-    beta_deg : ndarray, (K,)
-        IBPA of row j, [deg].
-    cut_on : ndarray of bool, (K,)
-        Acoustic mode propagates (Eq. (14)).
-    coupling : tuple of str, (K,)
-        ``"acoustic+vorticity"`` (cut on: two-way coupling) or
-        ``"vorticity (one-way, downstream)"`` (subresonant: A lower triangular,
-        roots = the rows' own isolated roots; see the module docstring).
-    solved : ndarray of bool, (K,)
-        False where the IBPA was skipped; ``reason`` says why.
-    reason : tuple of str, (K,)
-        Empty where solved.
-    row_reduced_frequency : ndarray, (K, n)
-        :math:`\lambda_l` of every row, Eq. (11), [-] (negative: the row vibrates
-        at negative frequency in its frame).
-    frequency_shift : ndarray, (K, n)
-        :math:`d_l = \omega_l/\omega_j - 1`, Eq. (10), [-].
-    hysteresis : str
-        ``"signed"`` or ``"formal"`` damping for negative-frequency rows.
-    gamma, root : ndarray of complex, (K, n)
-        :math:`\gamma_j` and :math:`i\omega_j/\omega_{uj}` (Eq. (13)) of each root.
-    stable : ndarray of bool, (K, n)
-        ``root.real <= 0`` (False where not solved).
-    frequency_ratio : ndarray, (K, n)
-        ``root.imag``, [-].
-    eigenvector : ndarray of complex, (K, n, n)
-        Mode shape of each root (largest component exactly 1).
-    dominant_row : ndarray of int, (K, n)
-        Row with the largest mode-shape component of each root.
-    row_gammas : ndarray of complex, (K, n, n)
-        :math:`\gamma_l` of every row at each root (Eq. (12)).
-    iterations : ndarray of int, (K, n)
-        Frequency-ratio updates of the DC iteration.
-    """
-
-    row: int
-    reduced_frequency: float
-    beta_deg: np.ndarray
-    cut_on: np.ndarray
-    coupling: tuple
-    solved: np.ndarray
-    reason: tuple
-    row_reduced_frequency: np.ndarray
-    frequency_shift: np.ndarray
-    hysteresis: str
-    gamma: np.ndarray
-    root: np.ndarray
-    stable: np.ndarray
-    frequency_ratio: np.ndarray
-    eigenvector: np.ndarray
-    dominant_row: np.ndarray
-    row_gammas: np.ndarray
-    iterations: np.ndarray
-
-    @property
-    def n_rows(self) -> int:
-        return self.root.shape[-1]
-
-    def group(self, row: int) -> np.ndarray:
-        """Mask (K, n) of the roots whose mode shape is dominated by ``row``."""
-        return self.dominant_row == row
-
-    def least_stable(self, row=None):
-        """``(root, beta_deg)`` of the root with the largest real part over the sweep.
-
-        The same return as :meth:`SingleRowRoots.least_stable`; ``row`` restricts
-        it to the roots whose mode shape that row dominates (Fig. 6's "DC (rotor
-        roots)"). ``(nan, nan)`` if no solved root qualifies.
-        """
-        root, _ = self.least_stable_per_ibpa(row)
-        re = np.where(np.isfinite(root.real), root.real, -np.inf)
-        if not np.isfinite(re).any():
-            return complex(np.nan, np.nan), float("nan")
-        k = int(np.argmax(re))
-        return complex(root[k]), float(self.beta_deg[k])
-
-    def least_stable_per_ibpa(self, row=None):
-        """Least stable root at each IBPA, optionally among roots dominated by ``row``.
-
-        Returns
-        -------
-        root : ndarray of complex, (K,)
-            NaN where the IBPA was skipped or no root is dominated by ``row``.
-        index : ndarray of int, (K,)
-            Root index on axis n (-1 where none).
-        """
-        ok = self.solved[:, None] & np.isfinite(self.root)
-        if row is not None:
-            ok &= self.group(row)
-        re = np.where(ok, self.root.real, -np.inf)
-        idx = np.argmax(re, axis=1)
-        has = ok.any(axis=1)
-        root = np.where(has, self.root[np.arange(len(idx)), idx], np.nan + 0j)
-        return root, np.where(has, idx, -1)
-
-    def table(self, cut_on_only=True) -> dict:
-        """Every root of the solved IBPAs as columns :data:`DC_COLUMNS` (Figs. 4 and 8):
-        ``beta_deg``, ``root`` (index, least stable first), ``re``, ``im`` (Eq. (13)) and
-        ``row`` (the row dominating its mode shape); by default only where the acoustic
-        wave is cut on (the paper draws no subresonant DC root)."""
-        keep = self.solved & (self.cut_on if cut_on_only else True)
-        k, i = np.nonzero(np.broadcast_to(keep[:, None], self.root.shape))
-        return {"beta_deg": np.array(self.beta_deg[k], float), "root": i.astype(int),
-                "re": np.array(self.root.real[k, i], float), "im": np.array(self.root.imag[k, i], float),
-                "row": np.array(self.dominant_row[k, i], int)}
-
-    def off_dominant_fraction(self):
-        """Largest non-dominant mode-shape component of each root, (K, n), [-].
-
-        The mode shapes are scaled so the dominant component is 1; a small value
-        means that root belongs to one row (the rows are effectively decoupled).
-        """
-        mag = np.abs(self.eigenvector)
-        dom = self.dominant_row
-        mask = np.ones(mag.shape, bool)
-        k, r = np.nonzero(dom >= 0)
-        mask[k, r, dom[k, r]] = False
-        out = np.where(mask, mag, 0.0).max(axis=-1)
-        return np.where(dom >= 0, out, np.nan)
-
-
-def concat_tables(*tables) -> dict:
-    """Tables with the same columns (``SingleRowRoots.table`` ...), one after the other."""
-    return {c: np.concatenate([t[c] for t in tables]) for c in tables[0]}
+    (system,), j, lam, b = _door([system], j, reduced_frequency, betas)
+    return _single_row("AC", system, j, lam, b, couplings, couple_options)
 
 
 def reference_frame_root(row_gamma, frequency_shift, natural_frequency_ratio=1.0):
@@ -521,7 +324,7 @@ def reference_frame_root(row_gamma, frequency_shift, natural_frequency_ratio=1.0
     t = (1.0 + d) * s.imag / s.real
     q = 1.0 + 1j * t
     gam_j = gl / nu**2 * ((q + d) / q) ** 2
-    return ae.eigen_root(gam_j)
+    return _root(gam_j)
 
 
 def signed_hysteresis(coefficients, reduced_frequency, radius_of_gyration, mass_ratio, damping):
@@ -558,7 +361,6 @@ def signed_hysteresis(coefficients, reduced_frequency, radius_of_gyration, mass_
     (0.0, [(1+0j), (1+0j)])
     """
     c = np.array(coefficients, dtype=complex)
-    n = c.shape[-1]
     batch = c.shape[:-1]
     lam = np.broadcast_to(np.asarray(reduced_frequency, dtype=float), batch)
     r = np.broadcast_to(np.asarray(radius_of_gyration, dtype=float), batch)
@@ -570,7 +372,7 @@ def signed_hysteresis(coefficients, reduced_frequency, radius_of_gyration, mass_
         return c, scale
     scale[neg] = (1.0 + 2j * g[neg]) / (1.0 - 2j * g[neg])
     shift = np.zeros(batch, complex)
-    shift[neg] = (scale[neg] - 1.0) * ae.inertia_parameter(lam[neg], r[neg], mu[neg])
+    shift[neg] = (scale[neg] - 1.0) * _inertia(lam[neg], r[neg], mu[neg])
     rows = np.nonzero(neg)
     c[rows] *= scale[rows][..., None]                      # row l of A times kappa_l
     c[rows + (rows[-1],)] += shift[rows]                   # C'_ll = kappa_l C_ll + (kappa_l - 1) P_l
@@ -624,17 +426,9 @@ def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis=
     reason; see the module docstring for that case, for negative frame
     frequencies and for the (one-way) subresonant coupling.
     """
-    if not isinstance(system, RowSystem):
-        system = RowSystem(tuple(system))
-    j = row_index(system, j)
-    lam_j = _checks.positive("reduced_frequency", reduced_frequency)
-    hysteresis = _check_hysteresis(hysteresis)
-    b = _betas(betas)
-    if couplings is None:
-        couplings = coupled_sweep(system, j, lam_j, b, **couple_options)
-    problem = _dc_problem(system, j, _as_sweep(system, j, lam_j, b, couplings), hysteresis)
-    _dc_solve([problem], j, tol, max_iter)
-    return _dc_result(problem, j, lam_j, b, hysteresis)
+    systems, j, lam_j, b = _door([system], j, reduced_frequency, betas)
+    return _dc(systems, j, lam_j, b, None if couplings is None else [couplings],
+               *_dc_door(hysteresis, tol, max_iter), couple_options)[0]
 
 
 @one_blas_thread
@@ -657,15 +451,16 @@ def dc_roots_many(systems, j, reduced_frequency, betas, *, couplings=None, hyste
         (the iteration follows every root on its own; if the joint iteration
         fails to converge, each system is solved as :func:`dc_roots` does).
     """
-    systems = as_systems(systems)
-    j = row_index(systems[0], j)
-    lam_j = _checks.positive("reduced_frequency", reduced_frequency)
-    hysteresis = _check_hysteresis(hysteresis)
-    b = _betas(betas)
-    if couplings is None:
-        couplings = coupled_sweeps(systems, j, lam_j, b, **couple_options)
-    elif len(couplings) != len(systems):
+    systems, j, lam_j, b = _door(systems, j, reduced_frequency, betas)
+    if couplings is not None and len(couplings) != len(systems):
         raise ValueError(f"couplings must hold one sweep per system ({len(systems)}), got {len(couplings)}")
+    return _dc(systems, j, lam_j, b, couplings, *_dc_door(hysteresis, tol, max_iter), couple_options)
+
+
+def _dc(systems, j, lam_j, b, couplings, hysteresis, tol, max_iter, couple_options):
+    """DC roots of checked inputs (:func:`_door`, :func:`_dc_door`), one DC iteration for all systems."""
+    if couplings is None:
+        couplings = _sweeps(systems, j, lam_j, b, couple_options)
     problems = [_dc_problem(s, j, _as_sweep(s, j, lam_j, b, cs), hysteresis)
                 for s, cs in zip(systems, couplings)]
     _dc_solve(problems, j, tol, max_iter)
@@ -711,9 +506,9 @@ def _dc_batch(parts, j, tol, max_iter):
     def cat(key):
         return np.concatenate([p[key][ks] for p, ks in parts])
 
-    return ae.dynamic_coupling_roots_batch(
-        cat("coeffs"), cat("lam"), cat("r"), cat("mu"), cat("g"), frequency_shift=cat("shift"),
-        reference_row=j, natural_frequency=cat("nu"), tol=tol, max_iter=max_iter)
+    nu = cat("nu")   # natural frequencies over that of the reference row j (Eq. (12))
+    return _solve_tracks(cat("coeffs"), cat("lam"), cat("r"), cat("mu"), cat("g"), cat("shift"),
+                         nu / nu[..., j:j + 1], tol, max_iter, accelerate=True, single=False)
 
 
 def _dc_solve(problems, j, tol, max_iter):
@@ -725,7 +520,7 @@ def _dc_solve(problems, j, tol, max_iter):
         return
     try:
         res = _dc_batch(parts, j, tol, max_iter)
-    except ae.ConvergenceError:
+    except ConvergenceError:
         if len(parts) > 1:
             for p, _ in parts:
                 _dc_solve([p], j, tol, max_iter)
@@ -734,7 +529,7 @@ def _dc_solve(problems, j, tol, max_iter):
         for k in ks:
             try:
                 _dc_store(p, [k], _dc_batch([(p, np.array([k]))], j, tol, max_iter))
-            except ae.ConvergenceError as exc:
+            except ConvergenceError as exc:
                 p["solved"][k] = False
                 p["reasons"][k] = f"DC iteration did not converge: {exc}"
         return
@@ -746,7 +541,7 @@ def _dc_solve(problems, j, tol, max_iter):
 
 def _dc_result(p, j, lam_j, b, hysteresis):
     solved, gamma = p["solved"], p["gamma"]
-    root = np.where(solved[:, None], ae.eigen_root(np.where(solved[:, None], gamma, 1.0)), np.nan + 0j)
+    root = np.where(solved[:, None], _root(np.where(solved[:, None], gamma, 1.0)), np.nan + 0j)
     coupling = tuple("acoustic+vorticity" if c else "vorticity (one-way, downstream)" for c in p["cut"])
     return DCRoots(
         row=j, reduced_frequency=lam_j, beta_deg=_freeze(b), cut_on=_freeze(p["cut"]), coupling=coupling,
@@ -768,12 +563,13 @@ def stability_sweep(system, j, reduced_frequency, betas, *, hysteresis="signed",
         ``{"NC": SingleRowRoots, "AC": SingleRowRoots, "DC": DCRoots or None,
         "couplings": CoupledSweep}``.
     """
-    cs = coupled_sweep(system, j, reduced_frequency, betas, **couple_options)
+    (system,), j, lam, b = _door([system], j, reduced_frequency, betas)
+    dc_options = _dc_door(hysteresis, 1e-10, 300)   # dc_roots' defaults
+    cs = _sweeps([system], j, lam, b, couple_options)[0]
     out = {
-        "NC": nc_roots(system, j, reduced_frequency, betas, couplings=cs),
-        "AC": ac_roots(system, j, reduced_frequency, betas, couplings=cs),
-        "DC": dc_roots(system, j, reduced_frequency, betas, couplings=cs, hysteresis=hysteresis)
-        if dc else None,
+        "NC": _single_row("NC", system, j, lam, b, cs, {}),
+        "AC": _single_row("AC", system, j, lam, b, cs, {}),
+        "DC": _dc([system], j, lam, b, [cs], *dc_options, {})[0] if dc else None,
         "couplings": cs,
     }
     return out

@@ -1,4 +1,4 @@
-r"""Aeroelastic equations of coupled blade rows: flutter roots and forced response.
+r"""The structure of flexible blade rows: the torsional equations of motion, Eqs. (1)-(8), (10)-(13).
 
 Each row is a row of identical blades vibrating in torsion, one degree of freedom
 per row. The unsteady aerodynamic moments come in as nondimensional influence
@@ -33,7 +33,14 @@ and for all rows at once :math:`A x = B` (Eqs. (6)-(8)) with
 is the chosen *real* reduced frequency (the aerodynamic coefficients are evaluated at
 real frequency); the complex root is carried by :math:`\gamma_j` alone.
 
-Stability (Eq. (9)): :math:`\det A = 0`. The root is reported as (Eq. (13))
+The roots of :math:`\det A = 0` (NC, AC, DC flutter) are
+:mod:`rowcouple.response.eigenproblem`; the forced response :math:`A x = B` at a real
+excitation frequency is :mod:`rowcouple.response.amplitudes`. Both take their inputs
+through the checks of this module, once, at their public functions.
+
+The root (Eq. (13))
+-------------------
+The stability of a row is read from :math:`\gamma_j`, reported as
 
 .. math::
     \frac{i\omega_j}{\omega_{uj}} = \frac{i}{\sqrt{\gamma_j}}
@@ -43,18 +50,12 @@ with the **principal** square root, so :math:`\mathrm{Im}(i/\sqrt{\gamma_j}) =
 frequency to the natural frequency, and the row flutters when
 :math:`\mathrm{Re}(i/\sqrt{\gamma_j}) = -\mathrm{Im}(\omega_j)/\omega_{uj} > 0`.
 
-Three levels of coupling, named as in the paper:
-
-* **NC** -- isolated row, Eq. (24): :math:`S_j + \hat C_j = 0`;
-* **AC** -- aerodynamic coupling, neighbours rigid, Eq. (23): :math:`S_j + C_{jj} = 0`;
-* **DC** -- dynamic coupling, all rows flexible: :math:`\det A = 0`, where the other
-  rows' :math:`\gamma_l` follow from :math:`\gamma_j` by Eq. (12),
-  :math:`\gamma_l = (\omega_{ul}^2/\omega_{uj}^2)\,\gamma_j\,(\omega_j^2/\omega_l^2)`,
-  and the frequency ratios from Eq. (10), :math:`\omega_l = \omega_j + m(U_l - U_j)`:
-  the real parts shift by the frame motion, the imaginary parts are equal. With
-  :math:`q = \omega_j/\mathrm{Re}(\omega_j)` and the known real shift
-  :math:`d_l = (\mathrm{Re}\,\omega_l - \mathrm{Re}\,\omega_j)/\mathrm{Re}\,\omega_j`,
-  :math:`\omega_j/\omega_l = q/(q + d_l)`.
+Eq. (10) links the rows' frequencies, :math:`\omega_l = \omega_j + m(U_l - U_j)`:
+the real parts shift by the frame motion, the imaginary parts are equal. With
+:math:`q = \omega_j/\mathrm{Re}(\omega_j)` and the known real shift
+:math:`d_l = (\mathrm{Re}\,\omega_l - \mathrm{Re}\,\omega_j)/\mathrm{Re}\,\omega_j`,
+:math:`\omega_j/\omega_l = q/(q + d_l)` (:func:`frequency_ratios`), and Eq. (12) gives
+every row's :math:`\gamma_l` from :math:`\gamma_j` (:func:`row_gammas`).
 
 Conventions: row indices are 0-based; ``reference_row`` is the row *j* whose
 stability (or response) is studied and in whose frequency the DC roots are given.
@@ -63,32 +64,18 @@ stability (or response) is studied and in whose frequency the DC roots are given
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from rowcouple.base import checks as _checks
 
 __all__ = [
-    "ConvergenceError",
-    "RowRoots",
-    "StabilityRoot",
-    "CoupledRoots",
     "inertia_parameter",
     "structural_coefficient",
     "eigen_root",
-    "single_row_gamma",
-    "isolated_roots",
-    "aerodynamic_coupling_roots",
     "frequency_ratios",
     "row_gammas",
     "system_matrix",
-    "dynamic_coupling_roots",
-    "dynamic_coupling_roots_batch",
-    "gust_forcing",
-    "isolated_response",
-    "aerodynamic_coupling_response",
-    "dynamic_coupling_response",
 ]
 
 
@@ -192,166 +179,6 @@ def _frame(reference_row, frequency_shift, natural_frequency, lam, n):
     return j, d, wu / wu[..., j:j + 1]
 
 
-def _freeze(a):
-    a = np.array(a)
-    a.flags.writeable = False
-    return a
-
-
-# ----------------------------------------------------------------------- results
-class ConvergenceError(RuntimeError):
-    """A dynamic-coupling root did not converge in the frequency-ratio iteration.
-
-    Attributes
-    ----------
-    root_index : int
-        Index of the root track (in the order the initial eigenvalues were found).
-    case_index : tuple of int or None
-        Index of the failing case in the batch, None for a single case.
-    last_change : float
-        Last relative change of the ratios :math:`\\omega_j/\\omega_l`, [-].
-    iterations : int
-        Length of the iteration history (number of ratio updates made).
-    history : numpy.ndarray
-        Relative change at every iteration, [-].
-    tol : float
-        Requested tolerance, [-].
-    max_iter : int
-        Iteration limit that was reached.
-    """
-
-    def __init__(self, message, *, root_index, case_index, last_change, history, tol, max_iter):
-        super().__init__(message)
-        self.root_index = root_index
-        self.case_index = case_index
-        self.last_change = last_change
-        self.history = np.asarray(history)
-        self.iterations = len(self.history)
-        self.tol = tol
-        self.max_iter = max_iter
-
-
-@dataclass(frozen=True)
-class RowRoots:
-    """Roots of a single-row stability equation (NC, Eq. (24), or AC, Eq. (23)).
-
-    Fields broadcast like the inputs (0-d arrays for scalar input).
-
-    Attributes
-    ----------
-    gamma : numpy.ndarray of complex
-        :math:`\\gamma_j = \\omega_{uj}^2/\\omega_j^2`, [-].
-    root : numpy.ndarray of complex
-        :math:`i\\omega_j/\\omega_{uj} = i/\\sqrt{\\gamma_j}` (Eq. (13), principal
-        root), [-]. ``root.real > 0`` is flutter.
-    stable : numpy.ndarray of bool
-        ``root.real <= 0``.
-    frequency_ratio : numpy.ndarray of float
-        ``root.imag``: oscillation frequency over natural frequency, [-].
-    """
-
-    gamma: np.ndarray
-    root: np.ndarray
-    stable: np.ndarray
-    frequency_ratio: np.ndarray
-
-    @classmethod
-    def from_gamma(cls, gamma):
-        root = eigen_root(gamma)
-        return cls(_freeze(gamma), _freeze(root), _freeze(root.real <= 0.0), _freeze(root.imag))
-
-
-@dataclass(frozen=True)
-class StabilityRoot:
-    """One dynamic-coupling (DC) root of :math:`\\det A = 0` (Eq. (9)).
-
-    Attributes
-    ----------
-    gamma : complex
-        :math:`\\gamma_j` of the reference row *j*, [-].
-    root : complex
-        :math:`i\\omega_j/\\omega_{uj} = i/\\sqrt{\\gamma_j}` (Eq. (13), principal root),
-        [-]. ``root.real > 0`` is flutter (of every row: all share Im(omega)).
-    stable : bool
-        ``root.real <= 0``.
-    frequency_ratio : float
-        ``root.imag`` = Re(omega_j)/omega_uj, [-].
-    eigenvector : numpy.ndarray of complex, shape (n,)
-        Mode shape :math:`x = (\\alpha_1, \\dots, \\alpha_n)`, scaled so that its
-        largest component is exactly 1 (real, positive), [-].
-    dominant_row : int
-        Index of the largest ``abs(eigenvector)`` component.
-    iterations : int
-        Frequency-ratio updates made before convergence.
-    omega_ratios : numpy.ndarray of complex, shape (n,)
-        :math:`\\omega_j/\\omega_l` used in the final solve (Eq. (10)), [-].
-    row_gammas : numpy.ndarray of complex, shape (n,)
-        :math:`\\gamma_l` of every row at the root (Eq. (12)), [-].
-    last_change : float
-        Relative change of the ratios at the final update, [-].
-    """
-
-    gamma: complex
-    root: complex
-    stable: bool
-    frequency_ratio: float
-    eigenvector: np.ndarray
-    dominant_row: int
-    iterations: int
-    omega_ratios: np.ndarray
-    row_gammas: np.ndarray
-    last_change: float
-
-
-@dataclass(frozen=True)
-class CoupledRoots:
-    """DC roots for a batch of cases, as arrays; see :class:`StabilityRoot`.
-
-    The batch shape ``...`` is that of the inputs; axis ``K`` (size n) runs over the
-    roots of each case, sorted least stable first (largest ``root.real``).
-
-    Attributes
-    ----------
-    gamma, root : numpy.ndarray of complex, shape (..., K)
-    stable : numpy.ndarray of bool, shape (..., K)
-    frequency_ratio : numpy.ndarray of float, shape (..., K)
-    eigenvector : numpy.ndarray of complex, shape (..., K, n)
-    dominant_row, iterations : numpy.ndarray of int, shape (..., K)
-    omega_ratios, row_gammas : numpy.ndarray of complex, shape (..., K, n)
-    last_change : numpy.ndarray of float, shape (..., K)
-    """
-
-    gamma: np.ndarray
-    root: np.ndarray
-    stable: np.ndarray
-    frequency_ratio: np.ndarray
-    eigenvector: np.ndarray
-    dominant_row: np.ndarray
-    iterations: np.ndarray
-    omega_ratios: np.ndarray
-    row_gammas: np.ndarray
-    last_change: np.ndarray
-
-    def case(self, *index):
-        """The roots of one case as a tuple of :class:`StabilityRoot`, least stable first."""
-        idx = tuple(index)
-        return tuple(
-            StabilityRoot(
-                gamma=complex(self.gamma[idx + (k,)]),
-                root=complex(self.root[idx + (k,)]),
-                stable=bool(self.stable[idx + (k,)]),
-                frequency_ratio=float(self.frequency_ratio[idx + (k,)]),
-                eigenvector=_freeze(self.eigenvector[idx + (k,)]),
-                dominant_row=int(self.dominant_row[idx + (k,)]),
-                iterations=int(self.iterations[idx + (k,)]),
-                omega_ratios=_freeze(self.omega_ratios[idx + (k,)]),
-                row_gammas=_freeze(self.row_gammas[idx + (k,)]),
-                last_change=float(self.last_change[idx + (k,)]),
-            )
-            for k in range(self.gamma.shape[-1])
-        )
-
-
 # ------------------------------------------------------------------ structural terms
 def inertia_parameter(reduced_frequency, radius_of_gyration, mass_ratio):
     r"""Blade inertia over aerodynamic stiffness, :math:`P = (\pi/16)\lambda^2 r^2 \mu`.
@@ -381,6 +208,11 @@ def inertia_parameter(reduced_frequency, radius_of_gyration, mass_ratio):
     lam = _real_array("reduced_frequency", reduced_frequency, rule="nonzero")
     r = _real_array("radius_of_gyration", radius_of_gyration, rule="positive")
     mu = _real_array("mass_ratio", mass_ratio, rule="positive")
+    return _inertia(lam, r, mu)
+
+
+def _inertia(lam, r, mu):
+    """:func:`inertia_parameter` of checked float arrays (no checks)."""
     return (math.pi / 16.0) * lam**2 * r**2 * mu
 
 
@@ -426,6 +258,11 @@ def structural_coefficient(gamma, reduced_frequency, radius_of_gyration, mass_ra
     return p * (1.0 - (1.0 + 2j * g) * gam)
 
 
+def _structural(gamma, lam, r, mu, g):
+    """:func:`structural_coefficient` of checked arrays (no checks), Eq. (5)."""
+    return _inertia(lam, r, mu) * (1.0 - (1.0 + 2j * g) * gamma)
+
+
 def eigen_root(gamma):
     r"""Root :math:`i\omega_j/\omega_{uj} = i/\sqrt{\gamma_j}`, Eq. (13).
 
@@ -449,101 +286,12 @@ def eigen_root(gamma):
     1j
     """
     gam = _complex_array("gamma", gamma)
-    return 1j / np.sqrt(gam)
+    return _root(gam)
 
 
-# --------------------------------------------------------------------- NC and AC
-def single_row_gamma(coefficient, reduced_frequency, radius_of_gyration, mass_ratio, damping):
-    r"""Closed-form root of :math:`S_j + C = 0` for one row.
-
-    .. math::
-        \gamma_j = \frac{1 + C/P_j}{1 + 2ig_j},\qquad P_j = \frac{\pi}{16}\lambda_j^2 r_j^2\mu_j .
-
-    With the isolated-row coefficient :math:`\hat C_j` this is Eq. (24) (NC); with
-    the coupled self coefficient :math:`C_{jj}` it is Eq. (23) (AC).
-
-    Parameters
-    ----------
-    coefficient : complex or array
-        Aerodynamic moment coefficient per unit torsion, [-].
-    reduced_frequency : float or array
-        Real reduced frequency :math:`\lambda_j > 0`, [-].
-    radius_of_gyration, mass_ratio : float or array
-        :math:`r_j > 0`, :math:`\mu_j > 0`, [-].
-    damping : float or array
-        :math:`g_j \ge 0`, [-].
-
-    Returns
-    -------
-    numpy.ndarray of complex
-        :math:`\gamma_j`, [-], broadcast over the inputs.
-
-    Examples
-    --------
-    >>> complex(single_row_gamma(0.0, 1.0, 0.4, 200.0, 0.0))
-    (1+0j)
-    """
-    c = _complex_array("coefficient", coefficient)
-    lam, r, mu, g = _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping)
-    _broadcast([("coefficient", c), ("reduced_frequency", lam), ("radius_of_gyration", r),
-                ("mass_ratio", mu), ("damping", g)])
-    p = inertia_parameter(lam, r, mu)
-    return (1.0 + c / p) / (1.0 + 2j * g)
-
-
-def isolated_roots(isolated_coefficient, reduced_frequency, radius_of_gyration, mass_ratio, damping):
-    r"""Isolated-row (NC) stability, Eq. (24): :math:`S_j + \hat C_j = 0`.
-
-    Vectorised: pass arrays of :math:`\hat C_j` (for example one per interblade
-    phase angle) to get arrays of roots.
-
-    Parameters
-    ----------
-    isolated_coefficient : complex or array
-        Isolated-row moment coefficient :math:`\hat C_j` per unit torsion, [-].
-    reduced_frequency : float or array
-        Real reduced frequency :math:`\lambda_j > 0`, [-].
-    radius_of_gyration, mass_ratio : float or array
-        :math:`r_j > 0`, :math:`\mu_j > 0`, [-].
-    damping : float or array
-        :math:`g_j \ge 0`, [-].
-
-    Returns
-    -------
-    RowRoots
-        gamma, root (Eq. (13)), stable, frequency_ratio.
-
-    Examples
-    --------
-    >>> res = isolated_roots(0.0, 1.0, 0.4, 200.0, 0.005)
-    >>> bool(res.stable), round(float(res.frequency_ratio), 6)
-    (True, 1.000012)
-    """
-    return RowRoots.from_gamma(single_row_gamma(isolated_coefficient, reduced_frequency,
-                                                radius_of_gyration, mass_ratio, damping))
-
-
-def aerodynamic_coupling_roots(self_coefficient, reduced_frequency, radius_of_gyration, mass_ratio,
-                               damping):
-    r"""Aerodynamic-coupling (AC) stability, Eq. (23): :math:`S_j + C_{jj} = 0`.
-
-    The neighbours are rigid but reflect and transmit waves, all of which is in
-    :math:`C_{jj}`. Same closed form as :func:`isolated_roots`.
-
-    Parameters
-    ----------
-    self_coefficient : complex or array
-        Coupled self influence coefficient :math:`C_{jj}`, [-].
-    reduced_frequency, radius_of_gyration, mass_ratio, damping
-        As in :func:`isolated_roots`.
-
-    Returns
-    -------
-    RowRoots
-    """
-    c = _complex_array("self_coefficient", self_coefficient)
-    return RowRoots.from_gamma(single_row_gamma(c, reduced_frequency, radius_of_gyration,
-                                                mass_ratio, damping))
+def _root(gamma):
+    """:func:`eigen_root` of a checked complex array (no checks)."""
+    return 1j / np.sqrt(gamma)
 
 
 # --------------------------------------------------------------------------- DC
@@ -603,7 +351,12 @@ def row_gammas(gamma, omega_ratios, natural_frequency_ratio=1.0):
     gam = _complex_array("gamma", gamma)
     ratios = _complex_array("omega_ratios", omega_ratios)
     nu = _real_array("natural_frequency_ratio", natural_frequency_ratio, rule="positive")
-    return nu**2 * gam[..., None] * ratios**2
+    return _row_gammas(gam, ratios, nu)
+
+
+def _row_gammas(gamma, omega_ratios, nu):
+    """:func:`row_gammas` of checked arrays (no checks), Eq. (12)."""
+    return nu**2 * gamma[..., None] * omega_ratios**2
 
 
 def system_matrix(gamma, coefficients, omega_ratios, reduced_frequency, radius_of_gyration,
@@ -634,466 +387,6 @@ def system_matrix(gamma, coefficients, omega_ratios, reduced_frequency, radius_o
     n = c.shape[-1]
     lam, r, mu, g = _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping, n)
     gl = row_gammas(gamma, omega_ratios, natural_frequency_ratio)
-    s = structural_coefficient(gl, lam, r, mu, g)
+    s = _structural(gl, lam, r, mu, g)
     return c + s[..., :, None] * np.eye(n)
 
-
-def _normalise(vectors):
-    """Scale each column-stacked vector (..., n) so its largest component is 1."""
-    dom = np.argmax(np.abs(vectors), axis=-1)
-    pivot = np.take_along_axis(vectors, dom[..., None], axis=-1)
-    out = vectors / pivot
-    np.put_along_axis(out, dom[..., None], 1.0, axis=-1)   # exactly 1, not 1 - 1 ulp
-    return out, dom
-
-
-def _solve_tracks(coefficients, reduced_frequency, radius_of_gyration, mass_ratio, damping,
-                  reference_row, frequency_shift, natural_frequency, tol, max_iter, accelerate,
-                  single):
-    c = _coupling_matrix("coefficients", coefficients)
-    n = c.shape[-1]
-    lam, r, mu, g = _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping, n)
-    _, d, nu = _frame(reference_row, frequency_shift, natural_frequency, lam, n)
-    tol = _checks.positive("tol", tol)
-    if isinstance(max_iter, bool) or not isinstance(max_iter, (int, np.integer)) or max_iter < 1:
-        raise ValueError(f"max_iter must be a positive integer, got {max_iter!r}")
-
-    names = ["coefficients", "reduced_frequency", "radius_of_gyration", "mass_ratio", "damping",
-             "frequency_shift", "natural_frequency"]
-    arrays = [c[..., 0], lam, r, mu, g, d, nu]
-    try:
-        batch = np.broadcast_shapes(*[a.shape[:-1] for a in arrays])
-    except ValueError:
-        desc = ", ".join(f"{nm} {a.shape}" for nm, a in zip(names, arrays))
-        raise ValueError(f"batch shapes do not broadcast (last axis is the row): {desc}") from None
-
-    def flat(a):                                                         # (..., n) -> (N, n)
-        return np.broadcast_to(a, batch + a.shape[-1:]).reshape(-1, n)
-
-    p = inertia_parameter(flat(lam), flat(r), flat(mu))                  # (N, n)
-    nu, d = flat(nu), flat(d)
-    e = p * (1.0 + 2j * flat(g)) * nu**2                                 # D = e * ratio^2
-    a0 = np.broadcast_to(c, batch + (n, n)).reshape(-1, n, n) + p[:, :, None] * np.eye(n)
-    big_n = a0.shape[0]
-
-    # Each track is followed in the single real unknown t = Im(q), q = omega_j/Re(omega_j)
-    # = 1 + i t; the ratios omega_j/omega_l = q/(q + d_l) follow from it (Eq. (10)).
-    def ratios_at(t, cases):
-        qq = (1.0 + 1j * t)[:, None]
-        return qq / (qq + d[cases])
-
-    # Initial solve at real frequency (q = 1): one track per eigenvalue.
-    ratio0 = 1.0 / (1.0 + d)                                             # (N, n)
-    w, v = np.linalg.eig(a0 / (e * ratio0**2)[:, :, None])
-    gamma = w.copy()                                                     # (N, K)
-    vec = np.swapaxes(v, -1, -2).copy()                                  # (N, K, n), unit norm
-    ratio = np.repeat(ratio0[:, None, :], n, axis=1).astype(complex)    # (N, K, n)
-    t = np.zeros((big_n, n))
-    t_old = np.full((big_n, n), np.nan)
-    f_old = np.full((big_n, n), np.nan)
-    done = np.zeros((big_n, n), dtype=bool)
-    iters = np.zeros((big_n, n), dtype=int)
-    last = np.full((big_n, n), np.nan)
-    history = np.full((max_iter, big_n, n), np.nan)
-
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for it in range(max_iter):
-            where = np.nonzero(~done)
-            s = 1.0 / np.sqrt(gamma[where])                              # Eq. (13), principal
-            t_root = s.imag / s.real                                     # q = s / Re(s)
-            new = ratios_at(t_root, where[0])
-            change = np.max(np.abs(new - ratio[where]) / np.abs(ratio[where]), axis=-1)
-            history[it][where] = change
-            iters[where] += 1
-            last[where] = change
-            conv = change < tol
-            done[tuple(ix[conv] for ix in where)] = True
-            if done.all():
-                break
-            idx = tuple(ix[~conv] for ix in where)
-            # Next t: the plain update t = t_root (the paper's procedure), or a secant step
-            # on the fixed-point residual f(t) = t_root(t) - t.
-            tk = t[idx]
-            fk = t_root[~conv] - tk
-            step = tk + fk
-            if accelerate:
-                denom = fk - f_old[idx]
-                secant = tk - fk * (tk - t_old[idx]) / denom
-                step = np.where(np.isfinite(secant) & (denom != 0.0), secant, step)
-            t_old[idx], f_old[idx], t[idx] = tk, fk, step
-            ratio[idx] = ratios_at(step, idx[0])
-            # Re-solve the moving tracks (Eq. (12)) and follow the same root: the one
-            # nearest the Rayleigh-quotient prediction from the previous mode shape at
-            # the new ratios, and best aligned with that mode shape.
-            cases = idx[0]
-            dk = e[cases] * ratio[idx] ** 2                               # diag of D, (M, n)
-            wk, vk = np.linalg.eig(a0[cases] / dk[:, :, None])
-            vk = np.swapaxes(vk, -1, -2)                                 # (M, K, n)
-            v_prev = vec[idx]
-            g_pred = (np.einsum("mn,mnk,mk->m", v_prev.conj(), a0[cases], v_prev)
-                      / np.einsum("mn,mn,mn->m", v_prev.conj(), dk, v_prev))
-            scale = np.maximum(np.abs(g_pred), np.finfo(float).tiny)
-            overlap = np.abs(np.einsum("mn,mkn->mk", v_prev.conj(), vk))
-            cost = np.abs(wk - g_pred[:, None]) / scale[:, None] + (1.0 - overlap)
-            pick = np.argmin(np.where(np.isfinite(cost), cost, np.inf), axis=-1)
-            gamma[idx] = np.take_along_axis(wk, pick[:, None], axis=-1)[:, 0]
-            vec[idx] = np.take_along_axis(vk, pick[:, None, None], axis=1)[:, 0]
-
-    if not done.all():
-        bad = np.argwhere(~done)
-        case, k = (int(x) for x in bad[0])
-        case_index = None if single else tuple(int(x) for x in np.unravel_index(case, batch))
-        hist = history[: iters[case, k], case, k]
-        raise ConvergenceError(
-            f"dynamic-coupling root {k} (case {case_index}) did not converge in {max_iter} "
-            f"iterations: last relative change of omega_j/omega_l = {last[case, k]:.3g} "
-            f"(tol {tol:g}); {len(bad)} of {done.size} roots unconverged",
-            root_index=k, case_index=case_index, last_change=float(last[case, k]),
-            history=hist, tol=tol, max_iter=int(max_iter))
-
-    root = eigen_root(gamma)
-    order = np.argsort(-root.real, axis=-1, kind="stable")               # least stable first
-
-    def take(a):
-        return np.take_along_axis(a, order if a.ndim == 2 else order[..., None], axis=1)
-
-    def shape(a):                                                        # (N, ...) -> batch + ...
-        return _freeze(a.reshape(batch + a.shape[1:]))
-
-    gamma, root, vec, ratio, iters, last = map(take, (gamma, root, vec, ratio, iters, last))
-    vec, dom = _normalise(vec)
-    gl = row_gammas(gamma, ratio, nu[:, None, :])                        # Eq. (12)
-    return CoupledRoots(
-        gamma=shape(gamma), root=shape(root), stable=shape(root.real <= 0.0),
-        frequency_ratio=shape(root.imag), eigenvector=shape(vec), dominant_row=shape(dom),
-        iterations=shape(iters), omega_ratios=shape(ratio), row_gammas=shape(gl),
-        last_change=shape(last))
-
-
-def dynamic_coupling_roots_batch(coefficients, reduced_frequency, radius_of_gyration, mass_ratio,
-                                 damping, *, reference_row, frequency_shift, natural_frequency=None,
-                                 tol=1e-10, max_iter=100, accelerate=True):
-    r"""Dynamic-coupling (DC) flutter roots, :math:`\det A = 0` (Eq. (9)), for a batch.
-
-    For fixed ratios :math:`\omega_j/\omega_l`, Eq. (12) makes :math:`A` linear in
-    :math:`\gamma_j`,
-
-    .. math::
-        A(\gamma_j) = A_0 - \gamma_j D,\quad A_0 = \mathrm{diag}(P_l) + C,\quad
-        D = \mathrm{diag}\!\left(P_l (1 + 2ig_l)\frac{\omega_{ul}^2}{\omega_{uj}^2}
-            \frac{\omega_j^2}{\omega_l^2}\right),
-
-    so the n roots are the eigenvalues of :math:`D^{-1}A_0` and the mode shapes its
-    eigenvectors. Each root is then followed through the fixed-point iteration of the
-    paper: from :math:`\gamma_j`, :math:`q = \omega_j/\mathrm{Re}(\omega_j) =
-    (1/\sqrt{\gamma_j})/\mathrm{Re}(1/\sqrt{\gamma_j})` (Eq. (13)); Eq. (10) updates
-    :math:`\omega_j/\omega_l = q/(q + d_l)`; the eigenproblem is solved again and the
-    same root is picked (smallest relative distance from the Rayleigh-quotient
-    estimate :math:`v^H A_0 v / v^H D v` of the previous mode shape :math:`v` at the new
-    ratios, plus misalignment with :math:`v`). It stops when the ratios implied by the root differ from those it
-    was computed with by less than ``tol`` (relative, every row): the update would
-    change every :math:`\omega_j/\omega_l` by less than ``tol``. The start is real
-    frequency, :math:`q = 1`.
-
-    Parameters
-    ----------
-    coefficients : array of complex, shape (..., n, n)
-        Influence coefficients :math:`C_{lk}` at the rows' real reduced frequencies, [-].
-    reduced_frequency : array, shape (..., n)
-        :math:`\lambda_l = \mathrm{Re}(\bar\omega_l)` of every row (Eq. (11)), [-];
-        the reference row's must be > 0, the others nonzero with the sign of
-        :math:`1 + d_l`.
-    radius_of_gyration, mass_ratio : float or array (..., n)
-        :math:`r_l > 0`, :math:`\mu_l > 0`, [-].
-    damping : float or array (..., n)
-        Structural damping :math:`g_l \ge 0`, [-].
-    reference_row : int
-        Row *j* whose frequency the roots are expressed in (0-based).
-    frequency_shift : float or array (..., n)
-        :math:`d_l = (\mathrm{Re}\,\omega_l - \mathrm{Re}\,\omega_j)/\mathrm{Re}\,\omega_j`
-        from the frame speeds, [-]; ``d[j]`` must be 0.
-    natural_frequency : float or array (..., n), optional
-        Undamped natural frequencies :math:`\omega_{ul}` in any common unit; only the
-        ratios to row *j* enter. Default: all equal.
-    tol : float, optional
-        Relative convergence tolerance on :math:`\omega_j/\omega_l`, [-].
-    max_iter : int, optional
-        Maximum number of ratio updates per root.
-    accelerate : bool, optional
-        Take secant steps on :math:`t = \mathrm{Im}(q)` instead of the plain update
-        (same converged root, same stopping test); see Notes. ``False`` is the
-        paper's plain iteration.
-
-    Returns
-    -------
-    CoupledRoots
-        Arrays of shape (..., n) (roots sorted least stable first per case).
-
-    Raises
-    ------
-    ConvergenceError
-        If any root has not converged after ``max_iter`` updates (never a silent
-        last iterate).
-    ValueError
-        For invalid or mismatched inputs (the message names the parameter).
-
-    Notes
-    -----
-    The aerodynamic coefficients, :math:`P_l` and :math:`d_l` are held at the chosen
-    real frequency; only the ratio :math:`\mathrm{Im}(\omega_j)/\mathrm{Re}(\omega_j)`
-    carried by :math:`\gamma_j` feeds back into Eq. (10). With no frame motion
-    (:math:`d_l = 0`) all ratios are 1 and one update confirms convergence. Two
-    tracks may in principle converge onto one root; check ``eigenvector`` if roots
-    coincide. Cost: one n x n eigenproblem per case, root and iteration, vectorised
-    over the batch.
-
-    Because :math:`\mathrm{Re}(q) = 1`, each track is a fixed point in one real
-    unknown :math:`t = \mathrm{Im}(q) = \mathrm{Im}(\omega_j)/\mathrm{Re}(\omega_j)`.
-    For a root that belongs mainly to row :math:`l \ne j` the plain update contracts
-    by about :math:`|d_l/(1 + d_l)|`: slow for large :math:`d_l` (about 100 updates
-    for :math:`d_l = 5`) and divergent for :math:`d_l < -1/2`, which occurs for the
-    rotors of configuration II near the cut-on limits. The secant step converges in a
-    handful of updates in both cases. With :math:`d = 0` the ratios do not depend on
-    :math:`t` and either scheme stops after one update.
-    """
-    return _solve_tracks(coefficients, reduced_frequency, radius_of_gyration, mass_ratio, damping,
-                         reference_row, frequency_shift, natural_frequency, tol, max_iter,
-                         accelerate, single=False)
-
-
-def dynamic_coupling_roots(coefficients, reduced_frequency, radius_of_gyration, mass_ratio, damping,
-                           *, reference_row, frequency_shift, natural_frequency=None, tol=1e-10,
-                           max_iter=100, accelerate=True):
-    r"""Dynamic-coupling (DC) flutter roots of one case, Eqs. (9), (10), (12), (13).
-
-    Same method and parameters as :func:`dynamic_coupling_roots_batch`, with
-    ``coefficients`` of shape (n, n) and per-row parameters of shape (n,) or scalar.
-
-    Returns
-    -------
-    tuple of StabilityRoot
-        The n roots, least stable (largest ``root.real``) first.
-
-    Raises
-    ------
-    ConvergenceError, ValueError
-        As for :func:`dynamic_coupling_roots_batch`.
-
-    Examples
-    --------
-    Two uncoupled identical rows at rest relative to each other give the structural
-    root twice:
-
-    >>> roots = dynamic_coupling_roots(np.zeros((2, 2)), [1.0, 1.0], 0.4, 200.0, 0.0,
-    ...                                reference_row=0, frequency_shift=[0.0, 0.0])
-    >>> [complex(rt.root) for rt in roots]
-    [1j, 1j]
-    """
-    c = _coupling_matrix("coefficients", coefficients)
-    if c.ndim != 2:
-        raise ValueError(f"coefficients must have shape (n, n) here, got {c.shape}; "
-                         "use dynamic_coupling_roots_batch for a batch")
-    res = _solve_tracks(c, reduced_frequency, radius_of_gyration, mass_ratio, damping,
-                        reference_row, frequency_shift, natural_frequency, tol, max_iter,
-                        accelerate, single=True)
-    if res.gamma.ndim != 1:
-        raise ValueError("per-row parameters must have shape (n,) or be scalars here; "
-                         "use dynamic_coupling_roots_batch for a batch")
-    return res.case()
-
-
-# ----------------------------------------------------------------- forced response
-def gust_forcing(gust_coefficients, upwash):
-    r"""Right-hand side :math:`B_l = -\sum_k (w_k/V_k)(CG)_{lk}`, Eq. (8c).
-
-    Parameters
-    ----------
-    gust_coefficients : array of complex, shape (..., n, n)
-        :math:`(CG)_{lk}`: moment coefficient on row *l* per unit gust on row *k*, [-].
-    upwash : array of complex, shape (..., n)
-        Gust upwash ratios :math:`w_k/V_k` (complex amplitudes), [-].
-
-    Returns
-    -------
-    numpy.ndarray of complex, shape (..., n)
-
-    Examples
-    --------
-    >>> gust_forcing([[2.0, 0.0], [1.0, 3.0]], [1.0, 0.0]).real.tolist()
-    [-2.0, -1.0]
-    """
-    cg = _coupling_matrix("gust_coefficients", gust_coefficients)
-    w = _complex_array("upwash", upwash)
-    if w.ndim == 0 or w.shape[-1] != cg.shape[-1]:
-        raise ValueError(f"upwash must have shape (..., {cg.shape[-1]}), got {w.shape}")
-    return -np.einsum("...lk,...k->...l", cg, w)
-
-
-def _gamma_sweep(frequency_ratio):
-    x = _real_array("frequency_ratio", frequency_ratio, rule="positive")
-    return 1.0 / x**2
-
-
-def isolated_response(frequency_ratio, isolated_coefficient, isolated_gust_coefficient, upwash,
-                      reduced_frequency, radius_of_gyration, mass_ratio, damping):
-    r"""Isolated-row (NC) forced response, from Eq. (5) with one row.
-
-    .. math::
-        (S_j + \hat C_j)\,\alpha_j = -\frac{w_j}{V_j}\,\widehat{CG}_j,\qquad
-        \gamma_j = (\omega_{uj}/\omega_j)^2 \text{ real}.
-
-    The excitation frequency (hence :math:`\lambda_j` and the coefficients) is fixed
-    and real; the natural frequency is swept through ``frequency_ratio``.
-
-    Parameters
-    ----------
-    frequency_ratio : float or array
-        :math:`\omega_j/\omega_{uj} > 0`, [-].
-    isolated_coefficient : complex
-        Isolated-row moment coefficient per unit torsion :math:`\hat C_j`, [-].
-    isolated_gust_coefficient : complex
-        Isolated-row moment coefficient per unit gust :math:`\widehat{CG}_j`, [-].
-    upwash : complex
-        :math:`w_j/V_j`, [-].
-    reduced_frequency : float
-        :math:`\lambda_j > 0`, [-].
-    radius_of_gyration, mass_ratio : float
-        :math:`r_j > 0`, :math:`\mu_j > 0`, [-].
-    damping : float
-        :math:`g_j \ge 0`, [-].
-
-    Returns
-    -------
-    numpy.ndarray of complex
-        Torsion amplitude :math:`\alpha_j` [rad], broadcast over the inputs.
-    """
-    cg = _complex_array("isolated_gust_coefficient", isolated_gust_coefficient)
-    w = _complex_array("upwash", upwash)
-    return _one_row_response(frequency_ratio, "isolated_coefficient", isolated_coefficient,
-                             -w * cg, reduced_frequency, radius_of_gyration, mass_ratio, damping)
-
-
-def aerodynamic_coupling_response(frequency_ratio, self_coefficient, forcing, reduced_frequency,
-                                  radius_of_gyration, mass_ratio, damping):
-    r"""Aerodynamic-coupling (AC) forced response, neighbours rigid (Eq. (5) with
-    :math:`\alpha_k = 0`, :math:`k \ne j`).
-
-    .. math::
-        (S_j + C_{jj})\,\alpha_j = B_j = -\sum_k \frac{w_k}{V_k}(CG)_{jk}.
-
-    The forcing is still the full :math:`B_j`: the gusts on the rigid neighbours
-    reach row *j* through the waves they scatter.
-
-    Parameters
-    ----------
-    frequency_ratio : float or array
-        :math:`\omega_j/\omega_{uj} > 0`, [-].
-    self_coefficient : complex or array
-        :math:`C_{jj}`, [-].
-    forcing : complex or array
-        :math:`B_j`, e.g. ``gust_forcing(CG, upwash)[j]``, [-].
-    reduced_frequency, radius_of_gyration, mass_ratio, damping : float or array
-        As in :func:`isolated_response`.
-
-    Returns
-    -------
-    numpy.ndarray of complex
-        :math:`\alpha_j` [rad], broadcast over the inputs.
-    """
-    return _one_row_response(frequency_ratio, "self_coefficient", self_coefficient, forcing,
-                             reduced_frequency, radius_of_gyration, mass_ratio, damping)
-
-
-def _one_row_response(frequency_ratio, name, coefficient, forcing, reduced_frequency,
-                      radius_of_gyration, mass_ratio, damping):
-    """Solve ``(S_j + coefficient) alpha_j = forcing`` over the swept frequency ratio."""
-    gam = _gamma_sweep(frequency_ratio)
-    c = _complex_array(name, coefficient)
-    b = _complex_array("forcing", forcing)
-    lam, r, mu, g = _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping)
-    _broadcast([("frequency_ratio", gam), (name, c), ("forcing", b), ("reduced_frequency", lam),
-                ("radius_of_gyration", r), ("mass_ratio", mu), ("damping", g)])
-    den = structural_coefficient(gam, lam, r, mu, g) + c
-    _refuse_unbounded(np.abs(den) == 0.0, frequency_ratio)
-    return b / den
-
-
-def _refuse_unbounded(singular, frequency_ratio):
-    """Refuse a forced response exactly at an undamped resonance (S + C = 0): unbounded."""
-    if np.any(singular):
-        raise ValueError(
-            "the forced response is unbounded at frequency_ratio "
-            f"{np.ravel(np.broadcast_to(frequency_ratio, np.shape(singular))[singular])[:3].tolist()!r}: "
-            "S + C = 0 there (zero total damping exactly at resonance); give damping > 0 or move "
-            "frequency_ratio off the resonance")
-
-
-def dynamic_coupling_response(frequency_ratio, coefficients, forcing, reduced_frequency,
-                              radius_of_gyration, mass_ratio, damping, *, reference_row,
-                              frequency_shift, natural_frequency=None):
-    r"""Dynamic-coupling (DC) forced response: solve :math:`A x = B` (Eq. (7)).
-
-    The excitation frequency is real and fixed, so :math:`\omega_j/\omega_l =
-    1/(1 + d_l)` is real and known; :math:`\gamma_j = (\omega_{uj}/\omega_j)^2` is
-    swept and the other rows follow by Eq. (12) (all natural frequencies scale
-    together).
-
-    Parameters
-    ----------
-    frequency_ratio : float or array
-        :math:`\omega_j/\omega_{uj} > 0` of the reference row, [-]. Broadcast against
-        the batch shape of ``coefficients``.
-    coefficients : array of complex, shape (..., n, n)
-        :math:`C_{lk}`, [-].
-    forcing : array of complex, shape (..., n)
-        :math:`B_l`, Eq. (8c) (see :func:`gust_forcing`), [-].
-    reduced_frequency : array (..., n)
-        :math:`\lambda_l` of every row, [-] (reference row > 0).
-    radius_of_gyration, mass_ratio, damping : float or array (..., n)
-        Per-row structure, [-].
-    reference_row : int
-        Row *j* (0-based).
-    frequency_shift : float or array (..., n)
-        :math:`d_l`, [-], ``d[j] = 0``.
-    natural_frequency : float or array (..., n), optional
-        :math:`\omega_{ul}` (only ratios to row *j* matter). Default: all equal.
-
-    Returns
-    -------
-    numpy.ndarray of complex, shape broadcast(frequency_ratio, batch) + (n,)
-        Torsion amplitude :math:`\alpha_l` of every row [rad].
-
-    Examples
-    --------
-    >>> x = dynamic_coupling_response([0.5], np.zeros((2, 2)), [1.0, 0.0], [1.0, 1.0],
-    ...                               0.4, 200.0, 0.0, reference_row=0,
-    ...                               frequency_shift=[0.0, 0.0])
-    >>> x.shape
-    (1, 2)
-    """
-    gam = _gamma_sweep(frequency_ratio)
-    c = _coupling_matrix("coefficients", coefficients)
-    n = c.shape[-1]
-    b = _complex_array("forcing", forcing)
-    if b.ndim == 0 or b.shape[-1] != n:
-        raise ValueError(f"forcing must have shape (..., {n}) (one value per row), got {b.shape}")
-    lam, r, mu, g = _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping, n)
-    _, d, nu = _frame(reference_row, frequency_shift, natural_frequency, lam, n)
-    try:
-        gl = row_gammas(gam, 1.0 / (1.0 + d), nu)                       # Eq. (12), real ratios
-        s = structural_coefficient(gl, lam, r, mu, g)
-        a = c + s[..., :, None] * np.eye(n)
-        b = np.broadcast_to(b, a.shape[:-1])
-    except ValueError:
-        raise ValueError(
-            "shapes do not broadcast: frequency_ratio "
-            f"{np.shape(gam)}, coefficients {c.shape}, forcing {np.shape(forcing)}, "
-            f"reduced_frequency {lam.shape}, radius_of_gyration {r.shape}, "
-            f"mass_ratio {mu.shape}, damping {g.shape}, frequency_shift {d.shape}, "
-            f"natural_frequency {nu.shape}") from None
-    try:
-        return np.linalg.solve(a, b[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        singular = np.abs(np.linalg.det(a)) == 0.0
-        _refuse_unbounded(singular, np.broadcast_to(frequency_ratio, singular.shape))
-        raise

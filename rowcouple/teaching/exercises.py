@@ -130,8 +130,13 @@ def check_exercise(key, *answers):
 
 
 def _ae():
-    from rowcouple.response import structure as aeroelastic
-    return aeroelastic
+    from rowcouple.response import structure
+    return structure
+
+
+def _eig():
+    from rowcouple.response import eigenproblem
+    return eigenproblem
 
 
 @_exercise("01.1", "the root is neutral when the growth rate Im(C)/(2P) is exactly balanced by the "
@@ -146,7 +151,7 @@ def _ex_01_1():
            "Im(C)/(2P) - g.", ["mass_ratio_factor"], rtol=1e-2,
            done="The aerodynamic damping scales with 1/mu: heavy blades feel the air less.")
 def _ex_01_2():
-    re = [complex(_ae().aerodynamic_coupling_roots(0.05j, 1.0, 0.4, m, 0.0).root).real for m in (200.0, 400.0)]
+    re = [complex(_eig().aerodynamic_coupling_roots(0.05j, 1.0, 0.4, m, 0.0).root).real for m in (200.0, 400.0)]
     return re[1] / re[0]
 
 
@@ -169,12 +174,12 @@ _SYN_OFF = np.array([[0.0, 0.04 + 0.02j, 0.01 - 0.01j],
            "of the rotor's root for the two values of epsilon on a log scale.", ["coupling_exponent"],
            rtol=0.0, atol=0.1, done="The shift is of second order in the coupling.")
 def _ex_01_4():
-    ae = _ae()
+    eig = _eig()
     kw = dict(radius_of_gyration=0.4, mass_ratio=200.0, damping=0.005, reference_row=1, frequency_shift=_SYN_D)
-    base = next(rt.root for rt in ae.dynamic_coupling_roots(np.diag(_SYN_C), _SYN_LAM, **kw) if rt.dominant_row == 1)
+    base = next(rt.root for rt in eig.dynamic_coupling_roots(np.diag(_SYN_C), _SYN_LAM, **kw) if rt.dominant_row == 1)
 
     def shift(eps):
-        roots = ae.dynamic_coupling_roots(np.diag(_SYN_C) + eps * _SYN_OFF, _SYN_LAM, **kw)
+        roots = eig.dynamic_coupling_roots(np.diag(_SYN_C) + eps * _SYN_OFF, _SYN_LAM, **kw)
         return abs(next(rt.root for rt in roots if rt.dominant_row == 1) - base)
     return float(np.log(shift(0.5) / shift(0.25)) / np.log(2.0))
 
@@ -504,9 +509,9 @@ def _ex_09_4():
     from rowcouple.coupling.system import couple
     rotor = configuration_I()[I_ROTOR]
     c22 = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0).C[I_ROTOR, I_ROTOR]
-    ae = _ae()
-    root = lambda x: complex(ae.eigen_root(ae.single_row_gamma(c22.real + 1j * x, 1.0, rotor.radius_of_gyration,
-                                                               rotor.mass_ratio, rotor.damping))).real
+    ae, eig = _ae(), _eig()
+    root = lambda x: complex(ae.eigen_root(eig.single_row_gamma(c22.real + 1j * x, 1.0, rotor.radius_of_gyration,
+                                                                rotor.mass_ratio, rotor.damping))).real
     return float(scipy.optimize.brentq(root, -1.0, 1.0, xtol=1e-12))
 
 
