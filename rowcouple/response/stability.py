@@ -389,7 +389,7 @@ def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis=
               \gamma_l = \frac{\omega_{ul}^2}{\omega_{uj}^2}\gamma_j
                          \frac{\omega_j^2}{\omega_l^2}\ \text{(Eq. (12))}
 
-    solved by :func:`rowcouple.response.structure.dynamic_coupling_roots_batch` (all IBPAs
+    solved as :func:`rowcouple.response.eigenproblem.dynamic_coupling_roots_batch` solves it (all IBPAs
     at once; one case at a time if the batch fails to converge, recording the
     failure).
 
