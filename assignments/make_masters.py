@@ -508,12 +508,12 @@ A3 = [config("a3_wave_system"), md(r"""
     stator, and the stator responds in the plane-wave mode $m = 0$. Your relative Mach number and
     axial gap are drawn from your student number.
     """), code(SETUP.format(n=3)), code("""
-    from rowcouple.response import noise
+    from rowcouple.response import noise, noise_waves
     from rowcouple.flow.configurations import kaji_okazaki_pair
 
     M, gap = params["mach"], params["gap"]
     stator = kaji_okazaki_pair(M, gap)[1]
-    omega = noise.wake_harmonic(M).stator_frequency     # [a/c], in the stator's frame
+    omega = noise_waves.wake_harmonic(M).stator_frequency     # [a/c], in the stator's frame
     M_x, M_y = stator.mach_axial, stator.mach_tangential_relative
     """)]
 
@@ -545,7 +545,7 @@ A3 += question("q1", 2, r"""
             res = (omega + M_x * k) ** 2 - k**2
             assert abs(res) < 1e-9 * omega**2, f"{name} does not satisfy the convected wave equation"
         assert abs(omega + M_x * k_vort) < 1e-9 * omega, "the vorticity wave must be frozen in the flow"
-        ref = noise.interaction_wavenumbers(params["mach"])
+        ref = noise_waves.interaction_wavenumbers(params["mach"])
         check("(k_down, k_up, k_vort)", np.array([k_down, k_up, k_vort], float), np.array(ref), rtol=1e-9)
     test_q1_dispersion(k_down, k_up, k_vort, omega, M_x, M_y, params, STUDENT_ID)
     """])
@@ -567,10 +567,10 @@ A3 += question("q2", 2, r"""
     """, """
     # HIDDEN
     def test_q2_round_trip(period, params):
-        kd, ku, _ = noise.interaction_wavenumbers(params["mach"])
+        kd, ku, _ = noise_waves.interaction_wavenumbers(params["mach"])
         # round-trip phase (ku - kd) * period must be one full turn
         assert abs(abs((ku - kd) * period) - 2 * np.pi) < 1e-9, "the round-trip phase over one period must be 2 pi"
-        check("period", period, noise.gap_period(params["mach"])["acoustic"], rtol=1e-9)
+        check("period", period, noise_waves.gap_period(params["mach"])["acoustic"], rtol=1e-9)
     test_q2_round_trip(period, params)
     """])
 
@@ -628,7 +628,7 @@ A3 += question("q4", 2, r"""
         a = np.array([float(attenuation(x)) for x in g])
         # exponential decay: a(g1 + g2) = a(g1) a(g2)
         assert abs(float(attenuation(0.5)) - a[0] * float(attenuation(0.4))) < 1e-9, "the decay must be exponential"
-        ref = [noise.evanescent_attenuation(params["mach"], x, 2 * np.pi / stator.spacing) for x in g]
+        ref = [noise_waves.evanescent_attenuation(params["mach"], x, 2 * np.pi / stator.spacing) for x in g]
         check("attenuation", a, np.array(ref), rtol=1e-9)
     test_q4_exponential(attenuation, params, stator)
     """])

@@ -55,7 +55,7 @@ MOVED: dict[str, tuple[str, ...]] = {
     "aeroelastic": ("response.structure", "response.eigenproblem", "response.amplitudes"),
     "stability": ("response.stability", "response.roots"),
     "forced": ("response.forced",),
-    "noise": ("response.noise",),
+    "noise": ("response.noise", "response.noise_waves"),
     "plotting": ("pictures.plotting",),
     "schematic": ("pictures.schematic",),
     "wavefield": ("pictures.wavefield",),

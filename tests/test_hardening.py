@@ -16,7 +16,7 @@ import pytest
 import rowcouple
 from rowcouple.response import amplitudes
 from rowcouple.base import domain
-from rowcouple.response import noise
+from rowcouple.response import noise, noise_waves
 from rowcouple.isolated.cascade import FlatPlateCascade
 from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair
 from rowcouple.coupling.system import couple
@@ -206,10 +206,10 @@ def test_the_edges_of_the_domain_compute():
 
 def test_resonant_machs_refuses_max_mach_at_or_above_one():
     for bad in (1.0, 2.0):
-        _fast(lambda: noise.resonant_machs(max_mach=bad))
+        _fast(lambda: noise_waves.resonant_machs(max_mach=bad))
     with pytest.raises(DomainError, match="max_mach"):
-        noise.resonant_machs(0.999999)  # would list ~500000 modes
-    assert noise.resonant_machs(0.8) == pytest.approx([1 / math.sqrt(3), noise.mode_cut_on_mach(-2)])
+        noise_waves.resonant_machs(0.999999)  # would list ~500000 modes
+    assert noise_waves.resonant_machs(0.8) == pytest.approx([1 / math.sqrt(3), noise_waves.mode_cut_on_mach(-2)])
 
 
 # ------------------------------------------------------------ one IBPA reducer
@@ -308,7 +308,7 @@ def test_the_cascade_resonance_error_is_a_value_error_with_attributes():
 
 
 def test_noise_resonance_reports_the_resonant_mode_ibpa():
-    M = float(noise.resonant_machs(0.6)[0])
+    M = float(noise_waves.resonant_machs(0.6)[0])
     with pytest.raises(ResonanceError) as info:
         noise.downstream_amplitude(M, 0.5)
     exc = info.value

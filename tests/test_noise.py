@@ -7,7 +7,7 @@ import pytest
 
 from rowcouple.coupling import system as coupling
 from rowcouple.isolated import interface as isolated
-from rowcouple.response import noise
+from rowcouple.response import noise, noise_waves
 from rowcouple.flow.configurations import PAIR_ROTOR, PAIR_STATOR, kaji_okazaki_pair
 from rowcouple.coupling.system import couple
 from rowcouple.flow.kinematics import wave_kinematics
@@ -49,17 +49,17 @@ def test_reduced_frequency_is_2pi_chord_pi_semichord(mach):
     assert int(kin.mode_index[PAIR_STATOR]) == 1
     assert not bool(kin.cut_on[PAIR_STATOR])  # the gust's own acoustic mode is cut off
 
-    h = noise.wake_harmonic(mach)
+    h = noise_waves.wake_harmonic(mach)
     assert (h.stator_frequency, h.reduced_frequency) == pytest.approx((omega, lam))
-    assert h.semichord_reduced_frequency == pytest.approx(noise.SEMICHORD_REDUCED_FREQUENCY)
-    assert h.reduced_frequency == pytest.approx(noise.REDUCED_FREQUENCY)
+    assert h.semichord_reduced_frequency == pytest.approx(noise_waves.SEMICHORD_REDUCED_FREQUENCY)
+    assert h.reduced_frequency == pytest.approx(noise_waves.REDUCED_FREQUENCY)
     assert h.rotor_frequency == 0.0 and h.stator_mode_index == 1 and not h.cut_on
     assert h.coupling_wavenumber == pytest.approx(0.0, abs=1e-12)
 
 
 def test_the_interaction_mode_is_a_plane_wave_seen_alike_by_both_rows():
     pair = kaji_okazaki_pair(0.5, 0.5)
-    kin = wave_kinematics(pair, PAIR_STATOR, noise.REDUCED_FREQUENCY, m=noise.COUPLING_WAVENUMBER)
+    kin = wave_kinematics(pair, PAIR_STATOR, noise_waves.REDUCED_FREQUENCY, m=noise_waves.COUPLING_WAVENUMBER)
     np.testing.assert_allclose(kin.ibpa_reduced_deg, 0.0)
     np.testing.assert_array_equal(kin.mode_index, 0)
     np.testing.assert_allclose(kin.reduced_frequency, TWO_PI, rtol=1e-12)
@@ -67,7 +67,7 @@ def test_the_interaction_mode_is_a_plane_wave_seen_alike_by_both_rows():
 
 
 def test_next_mode_cuts_on_at_one_over_root_3():
-    M_star = noise.next_mode_cut_on_mach()
+    M_star = noise_waves.next_mode_cut_on_mach()
     assert M_star == pytest.approx(1 / SQRT3, rel=1e-12)
 
     def cut_on(mach, m):  # straight from rowcouple.flow.modes, in the stator frame
@@ -77,11 +77,11 @@ def test_next_mode_cuts_on_at_one_over_root_3():
     assert not cut_on(0.999, TWO_PI)  # m = +2 pi never propagates
     assert cut_on(0.01, 0.0)          # m = 0 always does
     # the resonances of the modes r' = -1, -2, ...: M^2 = r^2 / (r^2 + |r| + 1)
-    r = np.arange(1, len(noise.resonant_machs()) + 1)
-    np.testing.assert_allclose(noise.resonant_machs(), r / np.sqrt(r * r + r + 1), rtol=1e-12)
-    assert noise.resonant_machs()[0] == pytest.approx(M_star)
-    assert noise.is_resonant(1 / SQRT3) and noise.is_resonant(2 / math.sqrt(7))
-    assert not noise.is_resonant(0.57)
+    r = np.arange(1, len(noise_waves.resonant_machs()) + 1)
+    np.testing.assert_allclose(noise_waves.resonant_machs(), r / np.sqrt(r * r + r + 1), rtol=1e-12)
+    assert noise_waves.resonant_machs()[0] == pytest.approx(M_star)
+    assert noise_waves.is_resonant(1 / SQRT3) and noise_waves.is_resonant(2 / math.sqrt(7))
+    assert not noise_waves.is_resonant(0.57)
 
 
 def test_resonant_mach_is_skipped():
@@ -93,7 +93,7 @@ def test_resonant_mach_is_skipped():
 
 def test_gap_periods():
     for M in (0.3, 0.5, 0.7):
-        P = noise.gap_period(M)
+        P = noise_waves.gap_period(M)
         assert P["acoustic"] == pytest.approx(TWO_PI / (4 * math.pi * M / (1 - 0.75 * M * M)), rel=1e-12)
         assert P["vortical"] == pytest.approx(
             TWO_PI / (TWO_PI * M / (1 - SQRT3 / 2 * M) + 4 * math.pi / SQRT3), rel=1e-12)
@@ -101,13 +101,13 @@ def test_gap_periods():
         ku, kd, kv = (float(np.real(k)) for k in (kin.k_up, kin.k_down, kin.k_vort))
         assert P["acoustic"] == pytest.approx(TWO_PI / abs(ku - kd), rel=1e-12)
         assert P["vortical"] == pytest.approx(TWO_PI / abs(ku - kv), rel=1e-12)
-    assert noise.gap_period(0.5)["acoustic"] == pytest.approx(13 / 16, rel=1e-12)
+    assert noise_waves.gap_period(0.5)["acoustic"] == pytest.approx(13 / 16, rel=1e-12)
 
 
 def test_evanescent_attenuation_quoted_in_the_docstring():
-    got = [noise.evanescent_attenuation(M, 0.5, m) for M in (0.3, 0.5) for m in (TWO_PI, -TWO_PI)]
+    got = [noise_waves.evanescent_attenuation(M, 0.5, m) for M in (0.3, 0.5) for m in (TWO_PI, -TWO_PI)]
     np.testing.assert_allclose(got, [0.040, 0.056, 0.035, 0.145], atol=6e-4)
-    assert noise.evanescent_attenuation(0.7, 0.5, -TWO_PI) == 1.0  # propagates above 0.577
+    assert noise_waves.evanescent_attenuation(0.7, 0.5, -TWO_PI) == 1.0  # propagates above 0.577
 
 
 # --- the isolated stator -----------------------------------------------------------------
@@ -165,7 +165,7 @@ def test_coupled_amplitude_oscillates_about_the_isolated_one(long_sweep):
     # (no combination vanishes), so the mean over [0, L) tends to the isolated value; what is
     # left is leakage, below ~ 2 max|d| / (Da L) for the slowest line.
     L = gaps[-1] + (gaps[1] - gaps[0])
-    Da = TWO_PI / noise.gap_period(MACH_GAP)["acoustic"]
+    Da = TWO_PI / noise_waves.gap_period(MACH_GAP)["acoustic"]
     assert abs(np.mean(amp) - iso) < 2 * np.abs(d).max() / (Da * L)
     # Magnitude: |iso + d| = |iso| |1 + d/iso| = |iso| (1 + Re(d/iso) + O(|d/iso|^2)); the
     # first-order term averages out as above, so the mean magnitude is within the square
@@ -176,7 +176,7 @@ def test_coupled_amplitude_oscillates_about_the_isolated_one(long_sweep):
 
 def test_gap_spectrum_shows_the_predicted_periods(long_sweep):
     gaps, amp, _ = long_sweep
-    P = noise.gap_period(MACH_GAP)
+    P = noise_waves.gap_period(MACH_GAP)
     found = sorted(spectral_peaks(gaps, amp, 2))
     predicted = sorted([TWO_PI / P["acoustic"], TWO_PI / P["vortical"]])
     np.testing.assert_allclose(found, predicted, rtol=5e-3)
@@ -191,10 +191,10 @@ def test_fig2_data_runs_over_the_whole_mach_sweep(fig2_table):
     machs = noise.fig2_machs()
     # fine enough for a smooth curve: 0.01 apart, 0.002 within 0.012 of the first resonances
     assert np.diff(machs).max() <= 0.01 + 1e-12 and len(machs) > 130
-    for M in noise.resonant_machs()[:4]:
+    for M in noise_waves.resonant_machs()[:4]:
         assert np.sum(np.abs(machs - M) <= 0.012) >= 12
     gaps = np.arange(0.0, 2.0001, 0.01)
-    assert not any(noise.is_resonant(M) for M in machs)
+    assert not any(noise_waves.is_resonant(M) for M in machs)
     # the session's table is paper.fig2(), the rows of noise.fig2_data() as columns
     t = fig2_table
     assert tuple(t) == ("relative_mach", "gap_over_c", "solution", "amplitude")

@@ -539,7 +539,7 @@ def noise_amplitude(data, ax=None, title=None):
     g0, m0 = mode(gap), mode(mach)
     panels = [("relative Mach number", mach, gap == g0, f"gap = {g0:g} c"),
               ("axial gap / c", gap, mach == m0, f"M = {m0:g}")]
-    from rowcouple.response.noise import resonant_machs
+    from rowcouple.response.noise_waves import resonant_machs
 
     sweep = mach[gap == g0]
     if sweep.size > 1:

@@ -63,7 +63,7 @@ def _seed(student_id, assignment):
 
 def _kaji_okazaki_resonant(mach, margin_deg=3.0):
     """True when ``mach`` lies within ``margin_deg`` of an acoustic resonance of Fig. 2's case."""
-    from rowcouple.response.noise import is_resonant
+    from rowcouple.response.noise_waves import is_resonant
     return bool(is_resonant(mach, tol_deg=margin_deg))
 
 

@@ -311,15 +311,15 @@ def _ex_05_1():
            "plane wave; Section 4 gives both in closed form.", ["L_a_03"], rtol=1e-3,
            done="The frequency grows with M while the upstream wave slows, so the wavelengths shrink.")
 def _ex_05_2():
-    from rowcouple.response import noise
-    return noise.gap_period(0.3)["acoustic"]
+    from rowcouple.response import noise_waves
+    return noise_waves.gap_period(0.3)["acoustic"]
 
 
 @_exercise("05.3", "set the discriminant of the mode to zero and solve for the Mach number.", ["M_r2"],
            rtol=1e-4)
 def _ex_05_3():
-    from rowcouple.response import noise
-    return noise.mode_cut_on_mach(-2)
+    from rowcouple.response import noise_waves
+    return noise_waves.mode_cut_on_mach(-2)
 
 
 @_exercise("10.1", "move the Mach slider up one step at a time and watch the rightmost AC root; the answer "
