@@ -287,3 +287,55 @@ def test_tables_are_the_figure_columns(config_I_sweep):
     assert len(dc.table(cut_on_only=False)["re"]) == int(dc.solved.sum()) * dc.n_rows
     both = roots.concat_tables(st.nc_roots(system, ROTOR, LAM, betas, couplings=cs).table(), t)
     assert list(both["solution"]) == ["NC"] * len(betas) + ["AC"] * len(betas)
+
+
+# ------------------------------------------------- inputs checked once, at the door
+def test_the_row_index_is_checked_once_in_the_response_layer(config_I_sweep, monkeypatch):
+    """dc_roots, nc_roots, ac_roots and stability_sweep check j once and hand it inward
+    (before the split of the response layer one dc_roots call checked it four times:
+    twice in stability, once in the DC solver, once more in the coupling's door)."""
+    system, betas, cs, _ = config_I_sweep
+    calls = []
+    real = st.row_index
+
+    def counting(*args, **kwargs):
+        calls.append(args[1])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(st, "row_index", counting)
+    for run in (lambda: st.dc_roots(system, ROTOR, LAM, betas, couplings=cs),
+                lambda: st.nc_roots(system, ROTOR, LAM, betas, couplings=cs),
+                lambda: st.ac_roots(system, ROTOR, LAM, betas, couplings=cs),
+                lambda: st.stability_sweep(system, ROTOR, LAM, betas[:2]),
+                lambda: st.dc_roots_many([system, system], ROTOR, LAM, betas[:2])):
+        calls.clear()
+        run()
+        assert calls == [ROTOR]
+
+
+def test_the_checked_dc_path_equals_the_public_solver(config_I_sweep):
+    """The sweep's DC roots, solved through the private checked path, are bit for bit those
+    of the public dynamic_coupling_roots_batch on the same inputs (no result changed)."""
+    system, betas, cs, dc = config_I_sweep
+    r, mu, g, nu = st.row_structure(system)
+    omega = np.asarray(cs.frame_frequency, float)
+    shift = omega / omega[:, ROTOR:ROTOR + 1] - 1.0
+    shift[:, ROTOR] = 0.0
+    lam = np.array(cs.row_reduced_frequency, float)
+    coeffs = st.signed_hysteresis(np.array(cs.C, complex), lam, r, mu, g)[0]
+    ok = dc.solved
+    public = eig.dynamic_coupling_roots_batch(coeffs[ok], lam[ok], r, mu, g, reference_row=ROTOR,
+                                              frequency_shift=shift[ok], natural_frequency=nu, max_iter=300)
+    np.testing.assert_array_equal(public.gamma, dc.gamma[ok])
+    np.testing.assert_array_equal(public.eigenvector, dc.eigenvector[ok])
+    np.testing.assert_array_equal(public.root, dc.root[ok])
+
+
+def test_the_checked_single_row_path_equals_the_public_formula(config_I_sweep):
+    system, betas, cs, _ = config_I_sweep
+    row = system[ROTOR]
+    for solution, coef in (("NC", cs.C_isolated[:, ROTOR]), ("AC", cs.C[:, ROTOR, ROTOR])):
+        got = (st.nc_roots if solution == "NC" else st.ac_roots)(system, ROTOR, LAM, betas, couplings=cs)
+        want = eig.isolated_roots(coef, LAM, row.radius_of_gyration, row.mass_ratio, row.damping)
+        np.testing.assert_array_equal(got.root, want.root)
+        np.testing.assert_array_equal(got.gamma, want.gamma)

@@ -23,9 +23,9 @@ M = 0.95, λ = 2π). Above 1e4 the cascade uses the reference kernel instead
 
 *IBPA batches.* The tail sums depend on μ (κ0 from the λ, M, ξ series) and on R,
 not on β; the Chebyshev points are shared by all collocation points and all IBPAs,
-so :meth:`FlatPlateCascade.batch` evaluates them once for a batch, and per IBPA only
-the 2R + 1 exact modes, the :math:`C_{pq}` and the prefactors.
-
+so :meth:`~rowcouple.isolated.cascade.FlatPlateCascade.batch` evaluates them once for
+a batch, and per IBPA only the 2R + 1 exact modes, the :math:`C_{pq}` and the
+prefactors.
 """
 
 from __future__ import annotations

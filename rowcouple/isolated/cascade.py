@@ -425,7 +425,7 @@ class FlatPlateCascade:
 
         The kernel on one side is ``sum_r A_r exp(i K_r d)`` over |r| <= R plus, for
         each sign of m, ``exp(i(kappa0 beta/s + kappa1) d) sum_p C_p(d) T_p(z)``
-        with ``T_p(z) = sum_{n>R} z^n n^-p`` (see :func:`_tail_sums`).
+        with ``T_p(z) = sum_{n>R} z^n n^-p`` (see :func:`~rowcouple.isolated.kernel._tail_sums`).
         """
         cache = self.__dict__.setdefault("_tables", {})
         if side in cache:

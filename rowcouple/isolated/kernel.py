@@ -46,10 +46,7 @@ the trailing edge built in). Equations are collocated at the Chebyshev points
 :math:`f\,dz_0 = b_n(t)\,dt`, :math:`b_n = \cos nt\,(1+\cos t)/2`, and
 :math:`\Delta_i(t) = z_i - z_0 = (\cos t - \cos\theta_i)/2`, the influence matrix is
 :math:`\int_0^\pi \mathcal K(\Delta_i(t))\,b_n(t)\,dt`; :math:`t < \theta_i` is the
-downstream side (Δ > 0). Outgoing waves follow from the Fourier transform of the
-loading, exact in Bessel functions. This is a spectral method of equal or better
-accuracy than LINSUB's discrete vortices; see ``tests/test_cascade_convergence.py``
-for the digits gained as N doubles.
+downstream side (Δ > 0).
 
 Its singular parts
 ------------------
@@ -77,7 +74,7 @@ near :math:`\Delta^* = k s\sin\xi \pm i k s\cos\xi\sqrt{1-M^2}`.
 
 The quadrature rules
 --------------------
-*The rule.* :math:`R_\pm` and :math:`g_\pm` are sampled at Q first-kind Chebyshev
+*The product rule* (the default). :math:`R_\pm` and :math:`g_\pm` are sampled at Q first-kind Chebyshev
 points :math:`|\Delta|_q` of (0, 1) on each side and replaced by their interpolants
 :math:`\sum_q \ell_q(|\Delta|)\,(\cdot)_q`. The matrix becomes
 
@@ -99,8 +96,7 @@ log v exactly: −1 for k = 0, :math:`(-1)^{k+1}/(k(k+1))` for k ≥ 1). So the 
 evaluated at 2Q points per table instead of at N × 2Q graded nodes, and the
 singular parts are integrated exactly against the basis.
 
-
-*The reference kernel* (``kernel="reference"``): the Cauchy part is subtracted and
+*The reference rule* (``kernel="reference"``): the Cauchy part is subtracted and
 integrated exactly as above; the rest, which holds the logarithmic singularity and
 the jump at Δ = 0, with Gauss-Legendre rules graded towards the collocation point
 on each side (:math:`\max(40, N/2 + 24)` nodes per side, at N × 2Q distinct points).
