@@ -124,3 +124,28 @@ def test_bad_input():
         forced.wake_excitation(configuration_II(), harmonic=0)
     with pytest.raises(ValueError):
         forced.forced_response(configuration_II(), [np.nan])
+
+
+def test_the_forced_row_is_checked_once_at_the_door(monkeypatch):
+    """forced_response and peak_ratio check the stator index once (before, forced_response
+    checked it three times in this layer) and hand it inward; peak_ratio checks it even
+    when the excitation is given."""
+    import rowcouple.response.forced as forced_module
+
+    system = configuration_II()
+    exc = forced_module.wake_excitation(system)
+    calls = []
+    real = forced_module.row_index
+
+    def counting(system, j, name="j"):
+        calls.append(name)
+        return real(system, j, name)
+
+    monkeypatch.setattr(forced_module, "row_index", counting)
+    forced_module.forced_response(system, [0.99, 1.0, 1.01], excitation=exc)
+    assert calls.count("stator") == 1
+    calls.clear()
+    forced_module.peak_ratio(system, excitation=exc, dc=False)
+    assert calls.count("stator") == 1
+    with pytest.raises(ValueError, match="stator"):
+        forced_module.peak_ratio(system, excitation=exc, stator=7)

@@ -9,7 +9,7 @@ in the location changes the amplitude by ~e^2).
 import numpy as np
 import pytest
 
-from rowcouple.response import forced
+from rowcouple.response import amplitudes, forced
 from rowcouple.flow.configurations import II_STATOR, configuration_II
 
 
@@ -28,8 +28,8 @@ def test_closed_form_dc_peak_matches_the_search(gap):
     # it is a maximum: the response is lower on both sides of it
     xs = x * (1 + np.array([-1e-5, 0.0, 1e-5]))
     c, b, lam, d, r, mu, g, nu = forced._dc_problem(system, exc, 1.0, II_STATOR)
-    a = np.abs(forced.ae.dynamic_coupling_response(xs, c, b, lam, r, mu, g, reference_row=II_STATOR,
-                                                   frequency_shift=d, natural_frequency=nu)[:, II_STATOR])
+    a = np.abs(amplitudes.dynamic_coupling_response(xs, c, b, lam, r, mu, g, reference_row=II_STATOR,
+                                                    frequency_shift=d, natural_frequency=nu)[:, II_STATOR])
     assert a[1] == pytest.approx(amp, rel=1e-12) and a[1] > a[0] and a[1] > a[2]
 
 

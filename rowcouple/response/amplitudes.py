@@ -141,6 +141,11 @@ def _one_row_response(frequency_ratio, name, coefficient, forcing, reduced_frequ
     lam, r, mu, g = _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping)
     _broadcast([("frequency_ratio", gam), (name, c), ("forcing", b), ("reduced_frequency", lam),
                 ("radius_of_gyration", r), ("mass_ratio", mu), ("damping", g)])
+    return _one_row(frequency_ratio, gam, c, b, lam, r, mu, g)
+
+
+def _one_row(frequency_ratio, gam, c, b, lam, r, mu, g):
+    """``(S_j + c) alpha_j = b`` of checked arrays (``gam`` = 1/frequency_ratio^2, no checks)."""
     den = _structural(gam, lam, r, mu, g) + c
     _refuse_unbounded(np.abs(den) == 0.0, frequency_ratio)
     return b / den
@@ -207,6 +212,13 @@ def dynamic_coupling_response(frequency_ratio, coefficients, forcing, reduced_fr
         raise ValueError(f"forcing must have shape (..., {n}) (one value per row), got {b.shape}")
     lam, r, mu, g = _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping, n)
     _, d, nu = _frame(reference_row, frequency_shift, natural_frequency, lam, n)
+    return _dc_response(frequency_ratio, gam, c, b, lam, r, mu, g, d, nu)
+
+
+def _dc_response(frequency_ratio, gam, c, b, lam, r, mu, g, d, nu):
+    """``A x = B`` of checked arrays (``gam`` = 1/frequency_ratio^2; ``d``, ``nu`` the frame of
+    :func:`~rowcouple.response.structure._frame`; no checks)."""
+    n = c.shape[-1]
     try:
         gl = _row_gammas(gam, 1.0 / (1.0 + d), nu)                      # Eq. (12), real ratios
         s = _structural(gl, lam, r, mu, g)
@@ -215,7 +227,7 @@ def dynamic_coupling_response(frequency_ratio, coefficients, forcing, reduced_fr
     except ValueError:
         raise ValueError(
             "shapes do not broadcast: frequency_ratio "
-            f"{np.shape(gam)}, coefficients {c.shape}, forcing {np.shape(forcing)}, "
+            f"{np.shape(gam)}, coefficients {c.shape}, forcing {np.shape(b)}, "
             f"reduced_frequency {lam.shape}, radius_of_gyration {r.shape}, "
             f"mass_ratio {mu.shape}, damping {g.shape}, frequency_shift {d.shape}, "
             f"natural_frequency {nu.shape}") from None

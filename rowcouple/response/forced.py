@@ -74,7 +74,8 @@ import scipy.optimize
 from rowcouple.base.threads import one_blas_thread
 from rowcouple.base import checks as _checks
 from . import amplitudes
-from .structure import inertia_parameter
+from .amplitudes import _dc_response, _gamma_sweep, _one_row
+from .structure import _frame_rules, inertia_parameter
 from rowcouple.flow.configurations import II_ROTOR_1, II_STATOR, configuration_II
 from rowcouple.coupling.system import CoupledSystem, couple
 from rowcouple.flow.kinematics import row_index, wave_kinematics
@@ -154,6 +155,11 @@ def wake_excitation(system: RowSystem, *, harmonic: int = 1, source: int = II_RO
     """
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
+    return _wake_excitation(system, *_wake_door(system, harmonic, source, stator), couple_options)
+
+
+def _wake_excitation(system, harmonic, source, stator, couple_options):
+    """:func:`wake_excitation` of checked inputs (:func:`_wake_door`)."""
     wave = _wake_wave(system, harmonic, source, stator)
     return _excitation(wave, couple(system, wave["stator"], wave["lam"], m=wave["m_c"], **couple_options))
 
@@ -177,6 +183,7 @@ def wake_excitations(systems, *, harmonic: int = 1, source: int = II_ROTOR_1, st
     from rowcouple.coupling.sweep import as_systems, couple_sweeps, signature
 
     systems = as_systems(systems)
+    harmonic, source, stator = _wake_door(systems[0], harmonic, source, stator)   # all have n rows
     by_rows, waves = {}, []          # the wave does not see the positions: once per set of rows
     for s in systems:
         key = signature(s)
@@ -198,11 +205,16 @@ def wake_excitations(systems, *, harmonic: int = 1, source: int = II_ROTOR_1, st
     return tuple(out)
 
 
-def _wake_wave(system, harmonic, source, stator):
-    """The wake harmonic and the wave it couples through, Eqs. (10), (11), (15) (no solve)."""
+def _wake_door(system, harmonic, source, stator):
+    """``(harmonic, source, stator)`` of a public function, checked once."""
     if isinstance(harmonic, bool) or int(harmonic) != harmonic or harmonic < 1:
         raise ValueError(f"harmonic must be a positive integer, got {harmonic!r}")
-    source, stator = row_index(system, source, "source"), row_index(system, stator, "stator")
+    return harmonic, row_index(system, source, "source"), row_index(system, stator, "stator")
+
+
+def _wake_wave(system, harmonic, source, stator):
+    """The wake harmonic and the wave it couples through, Eqs. (10), (11), (15) (no solve;
+    checked inputs, :func:`_wake_door`)."""
     src, st = system[source], system[stator]
     m_g = 2.0 * np.pi * harmonic / src.spacing
     omega = m_g * (st.blade_mach - src.blade_mach)                      # Eq. (10), source frame at 0
@@ -290,6 +302,14 @@ def _dc_problem(system, exc, upwash, stator):
     return c, b * scale, lam, d, r, mu, g, nu
 
 
+def _dc_solve(x, gam, c, b, lam, d, r, mu, g, nu, stator):
+    """DC amplitudes of every row over ``x`` (checked, ``gam = 1/x^2``) for :func:`_dc_problem`'s
+    arrays: the frame's rules are applied to them, nothing else is checked again."""
+    lam, d = np.asarray(lam, float), np.asarray(d, float)
+    nu = _frame_rules(stator, d, lam, np.asarray(nu, float))
+    return _dc_response(x, gam, np.asarray(c, complex), np.asarray(b, complex), lam, r, mu, g, d, nu)
+
+
 @one_blas_thread
 def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitation=None,
                     stator: int = II_STATOR, **couple_options) -> ForcedResponse:
@@ -316,19 +336,22 @@ def forced_response(system: RowSystem, frequency_ratio, *, upwash=1.0, excitatio
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
     x = np.atleast_1d(_checks.finite_array("frequency_ratio", frequency_ratio))
-    stator = row_index(system, stator, "stator")
+    gam = _gamma_sweep(x)
+    harmonic, source, stator = _wake_door(system, 1, II_ROTOR_1, stator)
     if _checks.finite_complex("upwash", upwash) == 0:
         raise ValueError("upwash must be nonzero: the ratios divide by the response it drives, got 0")
-    exc = wake_excitation(system, stator=stator, **couple_options) if excitation is None else excitation
+    exc = _wake_excitation(system, harmonic, source, stator, couple_options) if excitation is None else excitation
     cs = exc.coupled
     row = system[stator]
-    args = (exc.reduced_frequency, row.radius_of_gyration, row.mass_ratio, row.damping)
-    iso = amplitudes.isolated_response(x, cs.C_isolated[stator], cs.CG_isolated[stator], upwash, *args)
-    ac = amplitudes.aerodynamic_coupling_response(x, cs.C[stator, stator], -upwash * cs.CG[stator, stator],
-                                                  *args)
+    args = tuple(np.asarray(v, dtype=float) for v in (exc.reduced_frequency, row.radius_of_gyration,
+                                                       row.mass_ratio, row.damping))
+    w = np.asarray(upwash, dtype=complex)
+    iso = _one_row(x, gam, np.asarray(cs.C_isolated[stator], complex),
+                   -w * np.asarray(cs.CG_isolated[stator], complex), *args)
+    ac = _one_row(x, gam, np.asarray(cs.C[stator, stator], complex),
+                  np.asarray(-upwash * cs.CG[stator, stator], complex), *args)
     c, b, lam, d, r, mu, g, nu = _dc_problem(system, exc, upwash, stator)
-    dc = amplitudes.dynamic_coupling_response(x, c, b, lam, r, mu, g, reference_row=stator,
-                                              frequency_shift=d, natural_frequency=nu)
+    dc = _dc_solve(x, gam, c, b, lam, d, r, mu, g, nu, stator)
     return ForcedResponse(x, iso, ac, dc, np.abs(ac) / np.abs(iso), np.abs(dc[:, stator]) / np.abs(iso),
                           exc)
 
@@ -376,8 +399,7 @@ def _dc_peak(system, exc, stator, guess, upwash=1.0):
     real = roots[np.abs(roots.imag) <= 1e-9 * np.maximum(np.abs(roots), 1.0)].real
     cand_g = np.concatenate([real[(real >= g_lo) & (real <= g_hi)], [g_lo, g_hi]])
     xs = 1.0 / np.sqrt(cand_g)
-    amp = np.abs(amplitudes.dynamic_coupling_response(xs, c, b, lam, r, mu, g, reference_row=stator,
-                                                      frequency_shift=d, natural_frequency=nu)[:, stator])
+    amp = np.abs(_dc_solve(xs, 1.0 / xs**2, c, b, lam, d, r, mu, g, nu, stator)[:, stator])
     k = int(np.argmax(amp))
     return float(amp[k]), float(xs[k])
 
@@ -389,9 +411,7 @@ def _dc_peak_search(system, exc, stator, guess, upwash=1.0):
 
     def amp(x):
         x = np.atleast_1d(x)
-        a = amplitudes.dynamic_coupling_response(x, c, b, lam, r, mu, g, reference_row=stator,
-                                                 frequency_shift=d, natural_frequency=nu)
-        return np.abs(a[:, stator])
+        return np.abs(_dc_solve(x, _gamma_sweep(x), c, b, lam, d, r, mu, g, nu, stator)[:, stator])
 
     width = 20.0 * max(system[stator].damping, 1e-3)
     xs = guess * (1.0 + np.linspace(-width, width, 801))
@@ -420,7 +440,8 @@ def peak_ratio(system: RowSystem, *, stator: int = II_STATOR, excitation=None, d
     """
     if not isinstance(system, RowSystem):
         system = RowSystem(tuple(system))
-    exc = wake_excitation(system, stator=stator, **couple_options) if excitation is None else excitation
+    harmonic, source, stator = _wake_door(system, 1, II_ROTOR_1, stator)
+    exc = _wake_excitation(system, harmonic, source, stator, couple_options) if excitation is None else excitation
     cs = exc.coupled
     row = system[stator]
     args = (exc.reduced_frequency, row.radius_of_gyration, row.mass_ratio, row.damping)

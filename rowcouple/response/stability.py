@@ -96,7 +96,7 @@ from rowcouple.coupling.sweep import CoupledSweep, as_systems, couple_sweeps
 
 from .eigenproblem import ConvergenceError, RowRoots, _max_iter, _single_row_gamma, _solve_tracks
 from .roots import DCRoots, SingleRowRoots, _freeze
-from .structure import _inertia, _root
+from .structure import _frame_rules, _inertia, _root
 
 __all__ = [
     "ZERO_FREQUENCY",
@@ -506,9 +506,10 @@ def _dc_batch(parts, j, tol, max_iter):
     def cat(key):
         return np.concatenate([p[key][ks] for p, ks in parts])
 
-    nu = cat("nu")   # natural frequencies over that of the reference row j (Eq. (12))
-    return _solve_tracks(cat("coeffs"), cat("lam"), cat("r"), cat("mu"), cat("g"), cat("shift"),
-                         nu / nu[..., j:j + 1], tol, max_iter, accelerate=True, single=False)
+    lam, shift = cat("lam"), cat("shift")
+    nu = _frame_rules(j, shift, lam, cat("nu"))   # natural frequencies over row j's (Eq. (12))
+    return _solve_tracks(cat("coeffs"), lam, cat("r"), cat("mu"), cat("g"), shift, nu, tol, max_iter,
+                         accelerate=True, single=False)
 
 
 def _dc_solve(problems, j, tol, max_iter):

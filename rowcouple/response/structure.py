@@ -150,8 +150,6 @@ def _structure(reduced_frequency, radius_of_gyration, mass_ratio, damping, n=Non
     return lam, r, mu, g
 
 
-
-
 def _frame(reference_row, frequency_shift, natural_frequency, lam, n):
     """Validate the reference row, the real shifts d_l and the natural frequencies.
 
@@ -159,6 +157,15 @@ def _frame(reference_row, frequency_shift, natural_frequency, lam, n):
     """
     j = _checks.index("reference_row", reference_row, n)
     d = _per_row("frequency_shift", frequency_shift, n)
+    wu = _per_row("natural_frequency", 1.0 if natural_frequency is None else natural_frequency,
+                  n, rule="positive")
+    return j, d, _frame_rules(j, d, lam, wu)
+
+
+def _frame_rules(j, d, lam, wu):
+    """The frame of checked arrays (j an index, d, lam, wu float (..., n)) obeys Eqs. (10)-(12):
+    ``d_j = 0``, no row at zero frequency, ``lam_l`` with the sign of ``1 + d_l``;
+    returns ``nu = omega_ul/omega_uj``."""
     if np.any(d[..., j] != 0.0):
         raise ValueError(
             "frequency_shift must be 0 for the reference row (d_j = 0 by definition), "
@@ -174,9 +181,7 @@ def _frame(reference_row, frequency_shift, natural_frequency, lam, n):
         raise ValueError(
             "reduced_frequency and frequency_shift disagree in sign: Re(omega_l) has "
             "the sign of 1 + d_l, so lam_l must too")
-    wu = _per_row("natural_frequency", 1.0 if natural_frequency is None else natural_frequency,
-                  n, rule="positive")
-    return j, d, wu / wu[..., j:j + 1]
+    return wu / wu[..., j:j + 1]
 
 
 # ------------------------------------------------------------------ structural terms
