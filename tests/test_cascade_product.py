@@ -127,3 +127,15 @@ def test_cascade_batch_gives_working_cascades():
     one = FlatPlateCascade(*GEOM, 90.0)
     assert cascades[1].response("pitch").lift == pytest.approx(one.response("pitch").lift, rel=1e-13)
     assert _err(tables_from_cascades(cascades)[1], table_from_cascade(one)) < 1e-13
+
+
+def test_the_old_flat_path_finds_the_kernel_and_the_batched_build():
+    # rowcouple.cascade was one module: its old names now live in three (cascade, kernel, batched)
+    from rowcouple import _moved
+    from rowcouple.isolated import batched, cascade
+
+    homes = _moved.MOVED["cascade"]
+    assert _moved._lookup("cascade", homes, "FlatPlateCascade") is cascade.FlatPlateCascade
+    assert _moved._lookup("cascade", homes, "TENSOR_CACHE_BYTES") == kernel_module.TENSOR_CACHE_BYTES
+    assert _moved._lookup("cascade", homes, "_product_tensor") is kernel_module._product_tensor
+    assert _moved._lookup("cascade", homes, "_build_product") is batched._build_product
