@@ -35,7 +35,8 @@ import numpy as np
 
 from rowcouple.base import checks as _checks
 
-from .structure import _broadcast, _complex_array, _coupling_matrix, _frame, _inertia, _root, _row_gammas, _structure
+from .structure import (_broadcast, _complex_array, _coupling_matrix, _frame, _inertia, _root, _row_gammas,
+                        _structure)
 
 __all__ = [
     "ConvergenceError",
