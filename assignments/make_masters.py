@@ -51,7 +51,7 @@ def config(name):
 
 # A test file does not see the notebook's imports, only the names passed as arguments.
 TEST_IMPORTS = ("import numpy as np",
-                "from rowcouple.response import noise, stability",
+                "from rowcouple.response import noise, noise_waves, stability",
                 "from rowcouple.teaching.draws import draw_parameters",
                 "from rowcouple.teaching.feedback import check")
 

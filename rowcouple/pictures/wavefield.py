@@ -351,7 +351,7 @@ def _frame_name(field, frame):
 
 
 def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", grid=None, vmax=None,
-               colorbar=True, blades=True, title=None, fontsize=9):
+               colorbar=True, blades=True, title=None, fontsize=9, row_labels=True):
     r"""Draw one quantity of the field at time t in ``frame`` (rows blank, blades on top).
 
     Parameters
@@ -369,6 +369,8 @@ def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", gri
         animation share it).
     colorbar, blades : bool
     title : str, optional
+    row_labels : bool
+        Name each row at the top of the axes (:func:`rowcouple.pictures.schematic.label_rows`).
 
     Returns
     -------
@@ -394,6 +396,8 @@ def draw_field(field, quantity="pressure", ax=None, t=0.0, frame="absolute", gri
         schematic.draw_blades(ax, field.system, (y[0] - 3.0, y[-1]), t, frame, lw=1.8)
     ax.set_xlim(x[0], x[-1])
     ax.set_ylim(y[0], y[-1])
+    if row_labels:
+        schematic.label_rows(ax, field.system, fontsize)
     ax.set_xlabel("axial x / c", fontsize=fontsize)
     ax.set_ylabel("y / c" if frame == "absolute" else "y' / c", fontsize=fontsize)
     ax.tick_params(labelsize=fontsize)
