@@ -81,7 +81,7 @@ MIN_SPACE_CHORD = 0.01
 MAX_SPACE_CHORD = 1000.0
 #: Largest number of collocation points N.
 MAX_POINTS = 640
-#: Largest number of exactly summed modes R (|r| <= R).
+#: Largest number of exactly summed modes R (``|r| <= R``).
 MAX_MODES = 2000
 #: Largest kernel array N * 2Q * (2R + 1) (complex entries; 6e7 is ~1 GB).
 MAX_KERNEL_ELEMENTS = 6.0e7

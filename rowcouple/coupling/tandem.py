@@ -80,7 +80,7 @@ further p (the bound of each term over both chords; :func:`acoustic_modes`).
 
 The convected terms do not decay with distance (:math:`k_v` is real) and
 :math:`V_p \sim 1/p^2`: the mode sum converges only algebraically (its tail
-beyond |p| > P is bounded by :math:`\lambda^2\cos\xi\,s/(2\pi^2 (P - P_0))`,
+beyond ``|p| > P`` is bounded by :math:`\lambda^2\cos\xi\,s/(2\pi^2 (P - P_0))`,
 :func:`vortical_tail_bound`). It does not need truncating: along the blade,
 :math:`k_v\Delta x + m_p\Delta y = -\lambda\Delta x/\cos\xi + m_p\eta`,
 :math:`\eta = \Delta y - \Delta x\tan\xi` (the same for every pair of chord
@@ -251,7 +251,7 @@ def vortical_sum(eta, space, phase, lam, stagger_deg):
 
 
 def vortical_mode_sum(eta, space, phase, lam, stagger_deg, P):
-    """The same sum truncated to |p| <= P (for the convergence test)."""
+    """The same sum truncated to ``|p| <= P`` (for the convergence test)."""
     xi = math.radians(stagger_deg)
     p = np.arange(-P, P + 1)
     m = (phase + 2 * np.pi * p) / space
@@ -260,7 +260,7 @@ def vortical_mode_sum(eta, space, phase, lam, stagger_deg, P):
 
 
 def vortical_tail_bound(space, phase, lam, stagger_deg, P):
-    r"""Bound on the part of :func:`vortical_mode_sum` beyond |p| > P.
+    r"""Bound on the part of :func:`vortical_mode_sum` beyond ``|p| > P``.
 
     For :math:`|m_p + \lambda\sin\xi| \ge 2\pi(|p| - P_0)/s`, with
     :math:`P_0 = 1 + (|\mathrm{phase}| + \lambda s)/2\pi`, the terms are below
@@ -446,7 +446,7 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     modes : None, int or array of float
         Tangential modes kept in the cross-kernels (acoustic and convected), the
         self-kernels staying complete: ``None`` keeps all (the reference);
-        an int K keeps :math:`m + 2\pi p/S` for |p| <= K; an array keeps exactly
+        an int K keeps :math:`m + 2\pi p/S` for ``|p| <= K``; an array keeps exactly
         those tangential wavenumbers [1/c] (each must lie on that lattice). The
         truncated solution is what a wave model that carries exactly those
         modes (with their decaying waves) must reproduce to rounding.

@@ -260,7 +260,7 @@ class WaveKinematics:
     frame_mismatch : ndarray
         Largest :math:`|k|` difference between any row's frame and the reference
         frame, over the three waves, [1/c_ref]: rounding level for an exactly
-        uniform flow, of order ``FLOW_TOLERANCE`` times |m| for a system whose
+        uniform flow, of order ``FLOW_TOLERANCE`` times ``|m|`` for a system whose
         rows agree only to that tolerance.
     """
 
@@ -406,7 +406,7 @@ def check_wave(system: RowSystem, kin: WaveKinematics, ibpa_deg_j=None, *, allow
     :func:`rowcouple.coupling.sweep.couple_sweep` (an array of waves, checked in order; the
     first wave that fails raises) before any cascade is built:
 
-    * a row whose own reduced frequency (Eq. (11), which grows with |m|) exceeds
+    * a row whose own reduced frequency (Eq. (11), which grows with ``|m|``) exceeds
       :data:`rowcouple.base.domain.MAX_REDUCED_FREQUENCY` raises
       :class:`~rowcouple.base.errors.DomainError`, unless ``allow_large`` (a work
       limit, lifted as in :mod:`rowcouple.base.domain`);

@@ -59,7 +59,7 @@ downstream (+) or upstream (−) acoustic root, :math:`\Omega = \lambda + K`,
 :math:`\nu = \frac{\lambda}{2}\sinh(\lambda s\cos\xi)/
 [\cosh(\lambda s\cos\xi) - \cos(\lambda s\sin\xi + \beta)]` the exactly summed
 vortical (wake) residues. Each mode's term is exact; the modes with
-:math:`|r| > R` are replaced by their large-|m| expansion to
+:math:`|r| > R` are replaced by their large-``|m|`` expansion to
 :math:`O(m^{-6})` (computed as a power series), summed in closed form with
 :math:`\sum z^n = z/(1-z)`, :math:`-\log(1-z)` and the polylogarithms
 :math:`\mathrm{Li}_p(z)`, :math:`p \le 6`, so the truncation error falls like
@@ -542,7 +542,7 @@ class FlatPlateCascade:
     n_points : int, optional
         Number of collocation points N (default from :func:`default_points`).
     n_modes : int, optional
-        Modes |r| <= R summed exactly before the asymptotic tail (default
+        Modes ``|r| <= R`` summed exactly before the asymptotic tail (default
         grows with λ M s).
     kernel : {"product", "reference"}, optional
         How the influence matrix is integrated: product integration with cached

@@ -6,14 +6,14 @@ are the columns of that figure's CSV file (:mod:`rowcouple.paper.figures` writes
 ========  ======================================================  ==============
 function  what                                                    columns
 ========  ======================================================  ==============
-fig2      rotor-stator noise (from :mod:`rowcouple.response.noise`)         relative_mach, gap_over_c, solution, amplitude
+fig2      rotor-stator noise, :mod:`~rowcouple.response.noise`    relative_mach, gap_over_c, solution, amplitude
 fig3      config. I rotor, NC and AC, beta every 15 deg           beta_deg, solution, re, im
 fig4      config. I, all DC roots, cut-on beta of fig3            beta_deg, root, re, im, row
 fig5      config. I, AC and the rotor-dominated DC roots          beta_deg, solution, re, im
 fig6      least-stable root over beta vs delta/c                  delta_over_c, solution, re, im, beta_deg
 fig7      config. II stator, NC and AC, beta every 5 deg          beta_deg, solution, re, im
 fig8      config. II, all DC roots, cut-on beta of fig7           beta_deg, root, re, im, row
-fig9      stator forced response over its isolated response      frequency_ratio, solution, response_ratio
+fig9      stator forced response over its isolated response       frequency_ratio, solution, response_ratio
 fig10     peak stator response ratio vs gap, three solidities     rotor_solidity, gap_over_c, solution, peak_response_ratio
 ========  ======================================================  ==============
 

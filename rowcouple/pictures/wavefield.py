@@ -7,7 +7,7 @@ absolute frame or from any row's frame, and draws it (static figure and an
 animation over one period embedded as HTML/JavaScript).
 
 Derivation from the global amplitudes of :mod:`rowcouple.coupling.system`
---------------------------------------------------------------------
+--------------------------------------------------------------------------
 With a = ρ = 1 and the global origin x = y = t = 0 of the absolute frame, the
 three waves of one m are
 
