@@ -10,11 +10,12 @@ site works from disk with no network: MathJax is a local copy (the
 ``sphinx-mathjax-offline`` package) and nothing is loaded from a CDN. The local
 extensions in ``docs/_ext`` map the repository's relative links onto the site,
 write the API pages from ``rowcouple.__all__`` and the layer packages, and give
-the widget notebooks their static views (``docs/_ext/README.md``).
+the widget notebooks their static views (``docs/_ext/rowcouple_site.py``).
 """
 
 from __future__ import annotations
 
+import importlib.metadata
 import sys
 from pathlib import Path
 
@@ -37,7 +38,7 @@ warnings.filterwarnings("ignore", category=RemovedInSphinx11Warning)
 project = "rowcouple"
 author = "the rowcouple developers"
 copyright = "the rowcouple developers"
-release = version = rowcouple.__version__ if hasattr(rowcouple, "__version__") else "0.1.0"
+release = version = importlib.metadata.version("rowcouple")
 
 extensions = [
     "myst_nb",
