@@ -78,6 +78,9 @@ def test_widget_notebooks_show_static_views(site):
         if views:
             page = _page(site, f"notebooks/{notebook.stem}")
             assert page.count("Static view of an interactive explorer") == views, notebook.name
+            # each view shows the figure its explorer's output area stored
+            pngs = sum("image/png" in out.get("data", {}) for cell in nb["cells"] for out in cell.get("outputs", []))
+            assert len(re.findall(r"<img\b", page)) >= pngs + views, notebook.name
 
 
 def test_every_name_of_all_has_its_own_api_entry(site):
