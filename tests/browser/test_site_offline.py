@@ -154,7 +154,11 @@ def test_the_search_box_finds_the_notebooks(offline, site):
     blocked.clear()
     try:
         page.goto(root + "index.html", wait_until="load")
-        page.goto(root + "search.html?q=flutter", wait_until="load")
+        page.locator("button.search-button-field").first.click()  # the sidebar's box opens the search field
+        box = page.locator("input[name='q']:visible").first
+        box.fill("flutter")
+        box.press("Enter")
+        page.wait_for_url("**/search.html?q=flutter*")
         results = page.locator("#search-results ul.search li")
         results.first.wait_for(state="attached", timeout=30_000)
         found = page.evaluate("() => [...document.querySelectorAll('#search-results ul.search li a')].map(a => a.href)")
