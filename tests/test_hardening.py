@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 
 import rowcouple
-from rowcouple.response import structure as ae
+from rowcouple.response import amplitudes
 from rowcouple.base import domain
-from rowcouple.response import noise
+from rowcouple.response import noise, noise_waves
 from rowcouple.isolated.cascade import FlatPlateCascade
 from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair
 from rowcouple.coupling.system import couple
@@ -206,10 +206,10 @@ def test_the_edges_of_the_domain_compute():
 
 def test_resonant_machs_refuses_max_mach_at_or_above_one():
     for bad in (1.0, 2.0):
-        _fast(lambda: noise.resonant_machs(max_mach=bad))
+        _fast(lambda: noise_waves.resonant_machs(max_mach=bad))
     with pytest.raises(DomainError, match="max_mach"):
-        noise.resonant_machs(0.999999)  # would list ~500000 modes
-    assert noise.resonant_machs(0.8) == pytest.approx([1 / math.sqrt(3), noise.mode_cut_on_mach(-2)])
+        noise_waves.resonant_machs(0.999999)  # would list ~500000 modes
+    assert noise_waves.resonant_machs(0.8) == pytest.approx([1 / math.sqrt(3), noise_waves.mode_cut_on_mach(-2)])
 
 
 # ------------------------------------------------------------ one IBPA reducer
@@ -308,7 +308,7 @@ def test_the_cascade_resonance_error_is_a_value_error_with_attributes():
 
 
 def test_noise_resonance_reports_the_resonant_mode_ibpa():
-    M = float(noise.resonant_machs(0.6)[0])
+    M = float(noise_waves.resonant_machs(0.6)[0])
     with pytest.raises(ResonanceError) as info:
         noise.downstream_amplitude(M, 0.5)
     exc = info.value
@@ -337,14 +337,14 @@ def test_forced_response_zero_upwash_is_refused():
 def test_undamped_exact_resonance_is_refused_not_inf():
     # S + C = 0 at gamma = 1 when C = 0 and g = 0
     with pytest.raises(ValueError, match="unbounded"):
-        ae.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.0)
+        amplitudes.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.0)
     with pytest.raises(ValueError, match="unbounded"):
-        ae.aerodynamic_coupling_response([0.9, 1.0], 0.0, 1.0, 1.0, 0.4, 200.0, 0.0)
+        amplitudes.aerodynamic_coupling_response([0.9, 1.0], 0.0, 1.0, 1.0, 0.4, 200.0, 0.0)
     with pytest.raises(ValueError, match="unbounded"):
-        ae.dynamic_coupling_response([1.0], np.zeros((2, 2)), [1.0, 0.0], [1.0, 1.0], 0.4, 200.0, 0.0,
-                                     reference_row=0, frequency_shift=[0.0, 0.0])
+        amplitudes.dynamic_coupling_response([1.0], np.zeros((2, 2)), [1.0, 0.0], [1.0, 1.0], 0.4, 200.0, 0.0,
+                                             reference_row=0, frequency_shift=[0.0, 0.0])
     # off resonance, or damped, the answer is finite
-    assert np.isfinite(ae.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.005)).all()
+    assert np.isfinite(amplitudes.isolated_response(1.0, 0.0, 1.0, 1.0, 1.0, 0.4, 200.0, 0.005)).all()
 
 
 # ---------------------------------------------------------------------- types
