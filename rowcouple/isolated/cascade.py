@@ -245,7 +245,7 @@ class FlatPlateCascade:
     n_points : int, optional
         Number of collocation points N (default from :func:`default_points`).
     n_modes : int, optional
-        Modes |r| <= R summed exactly before the asymptotic tail (default
+        Modes ``|r| <= R`` summed exactly before the asymptotic tail (default
         grows with λ M s).
     kernel : {"product", "reference"}, optional
         How the influence matrix is integrated: product integration with cached

@@ -3,7 +3,7 @@ r"""The kernel of the flat-plate cascade's integral equation, and its quadrature
 One cascade (:class:`~rowcouple.isolated.cascade.FlatPlateCascade`, whose module
 docstring states the conventions) is one integral equation for its blade loading.
 This module holds what that equation is made of and how it is integrated: the
-large-|m| tail of the modal sum in closed form (:func:`_tail_sums`,
+large-``|m|`` tail of the modal sum in closed form (:func:`_tail_sums`,
 :func:`_tail_products`), and the quadrature rules that integrate the kernel against
 the loading basis (the graded reference rule :func:`_quadrature`, and the per-(N, Q)
 tensors :func:`_product_tensor` of the product rule). The influence matrices of one
@@ -27,7 +27,7 @@ downstream (+) or upstream (−) acoustic root, :math:`\Omega = \lambda + K`,
 :math:`\nu = \frac{\lambda}{2}\sinh(\lambda s\cos\xi)/
 [\cosh(\lambda s\cos\xi) - \cos(\lambda s\sin\xi + \beta)]` the exactly summed
 vortical (wake) residues. Each mode's term is exact; the modes with
-:math:`|r| > R` are replaced by their large-|m| expansion to
+:math:`|r| > R` are replaced by their large-``|m|`` expansion to
 :math:`O(m^{-6})` (computed as a power series), summed in closed form with
 :math:`\sum z^n = z/(1-z)`, :math:`-\log(1-z)` and the polylogarithms
 :math:`\mathrm{Li}_p(z)`, :math:`p \le 6`, so the truncation error falls like

@@ -270,7 +270,7 @@ def resonant_machs(max_mach: float = 0.951) -> np.ndarray:
     For these data the stator's modes r' = -1, -2, ... resonate at
     :math:`M^2 = r'^2/(r'^2 + |r'| + 1)` (the rotor's at the same Mach numbers, modes
     +1, +2, ...); each is found here with :func:`mode_cut_on_mach`. They crowd
-    towards M = 1 (about one per 1/(2|r'|) in 1 - M), so ``max_mach`` must lie in
+    towards M = 1 (about one per ``1/(2|r'|)`` in 1 - M), so ``max_mach`` must lie in
     (0, :data:`rowcouple.base.domain.MAX_MACH`].
 
     Examples
