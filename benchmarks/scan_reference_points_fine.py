@@ -64,8 +64,8 @@ def main(out):
 
     # Fig. 9 and Fig. 10
     for v in ("faithful", "paper"):
-        fr = forced.forced_response(configuration_II(), [0.95, 1.05], variant=v)
-        pk = forced.peak_ratio(configuration_II(), variant=v)
+        fr = forced.forced_response(configuration_II(), [0.95, 1.05], reference_points=v)
+        pk = forced.peak_ratio(configuration_II(), reference_points=v)
         say(f"\nFig. 9 {v}: peak ratio AC {pk['AC']:.4f} DC {pk['DC']:.4f}; off-resonance AC "
             f"{fr.ratio_ac[0]:.4f} (0.95) {fr.ratio_ac[1]:.4f} (1.05)")
         cs = fr.excitation.coupled
@@ -76,7 +76,7 @@ def main(out):
         for norm in ("own", "baseline"):
             t = time.perf_counter()
             for sol in (1.45, 1.5, 1.55):
-                r = forced.peak_ratio_vs_gap(gaps, sol, normalisation=norm, variant=v)
+                r = forced.peak_ratio_vs_gap(gaps, sol, normalisation=norm, reference_points=v)
                 say(f"Fig. 10 {v} {norm} c/s={sol}: AC {100 * (r['AC'].min() - 1):+.1f}%..{100 * (r['AC'].max() - 1):+.1f}%"
                     f" (mean {100 * (r['AC'].mean() - 1):+.1f}%), DC {100 * (r['DC'].min() - 1):+.1f}%.."
                     f"{100 * (r['DC'].max() - 1):+.1f}%")

@@ -48,8 +48,8 @@ MOVED: dict[str, tuple[str, ...]] = {
     "lattice": ("flow.lattice",),
     "cascade": ("isolated.cascade",),
     "linsub": ("isolated.linsub",),
-    "sweep": ("coupling.sweep",),
-    "tandem": ("coupling.tandem",),
+    "sweep": ("coupling.sweep", "coupling.scattering"),
+    "tandem": ("coupling.tandem", "coupling.tandem_kernels"),
     "variants": ("coupling.reference_points",),
     "aeroelastic": ("response.structure",),
     "stability": ("response.stability",),
@@ -67,7 +67,7 @@ MOVED: dict[str, tuple[str, ...]] = {
 
 #: old modules whose name is now a layer package: old module -> its new home(s).
 BECAME_PACKAGES: dict[str, tuple[str, ...]] = {
-    "coupling": ("coupling.system",),
+    "coupling": ("coupling.system", "coupling.scattering"),
     "isolated": ("isolated.interface",),
     "paper": ("paper.data",),
 }

@@ -42,7 +42,7 @@ import pytest
 
 from rowcouple.isolated import interface as isolated
 from rowcouple.flow.configurations import configuration_I, configuration_II, kaji_okazaki_pair
-from rowcouple.coupling.system import _row_scattering, couple
+from rowcouple.coupling.system import couple
 from rowcouple.flow.lattice import build_lattice
 from rowcouple.flow.rows import BladeRow, RowSystem
 

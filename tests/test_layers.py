@@ -72,8 +72,11 @@ def test_an_old_module_path_warns_and_gives_the_same_objects(old):
     assert all(w.filename == __file__ for w in caught), [w.filename for w in caught]
     new = [importlib.import_module(home) for home in homes]
     for name in OLD_NAMES[old]:
-        value = getattr(module, name)
-        assert any(getattr(home, name, object()) is value for home in new), (old, name)
+        with warnings.catch_warnings():
+            # a name renamed since (rowcouple.variants.Variant) warns once more, naming its new name
+            warnings.simplefilter("ignore", DeprecationWarning)
+            value = getattr(module, name)
+            assert any(getattr(home, name, object()) is value for home in new), (old, name)
     # `from rowcouple.<old> import name` works as well
     name = OLD_NAMES[old][0]
     namespace = {}

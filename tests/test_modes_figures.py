@@ -53,4 +53,4 @@ def test_the_wave_field_picture_refuses_several_kept_waves():
     with pytest.raises(ValueError, match="one kept wave"):
         wavefield.gallery_data(modes=1, include_decaying=True)
     assert paper._reference_point_options("modes2") == {}
-    assert paper._reference_point_options("paper") == {"variant": "paper"}
+    assert paper._reference_point_options("paper") == {"reference_points": "paper"}

@@ -24,7 +24,7 @@ def _rel(a, b):
 
 CASES = [
     ("I, rotor", configuration_I(), 1, 1.0, {}),
-    ("I, paper variant", configuration_I(0.3), 1, 1.0, {"variant": "paper"}),
+    ("I, paper reference points", configuration_I(0.3), 1, 1.0, {"reference_points": "paper"}),
     ("I, decaying waves", configuration_I(), 1, 1.0, {"include_decaying": True}),
     ("I, upstream stator as reference", configuration_I(), 0, 1.0, {}),
     ("II, stator", configuration_II(), 1, 1.0, {}),
@@ -122,7 +122,7 @@ def test_a_resonant_ibpa_in_the_sweep_is_named():
     ({"ibpa_deg": [np.nan]}, "ibpa_deg"),
     ({"reduced_frequency": 0.0}, "reduced_frequency"),
     ({"j": 3}, "j must satisfy"),
-    ({"variant": "nonsense"}, "variant"),
+    ({"reference_points": "nonsense"}, "reference_points"),
     ({"tangential_offsets": [0.0]}, "tangential_offsets"),
 ])
 def test_bad_input_is_refused_naming_the_parameter(bad, match):

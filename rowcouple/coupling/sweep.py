@@ -15,24 +15,25 @@ depend on where the rows stand:
   amplitudes (:mod:`rowcouple.coupling.system`) depend on the positions.
 
 :func:`couple_sweep` therefore builds the row scattering matrices of
-Eqs. (16)–(21) as ``(G, K, n, 3, 3)`` arrays, with the same formulas and in the
-same order of operations as the one-IBPA path, and solves the :math:`G K`
-systems :math:`(I - T)\,x = \mathrm{src}` of Eq. (22) in one batched call
-(batched LAPACK gives each system exactly the factorisation it gets alone;
-the systems with no acoustic wave kept are unit lower triangular and go through
-forward substitution, as in :func:`rowcouple.coupling.system.couple`). Input is
-validated once, at the entry point.
+Eqs. (16)–(21) as ``(G, K, n, 3, 3)`` arrays with the one kernel of the
+package (:func:`rowcouple.coupling.scattering.one_wave_scattering`, of which
+:func:`~rowcouple.coupling.system.couple` is the batch of one) and solves the
+:math:`G K` systems :math:`(I - T)\,x = \mathrm{src}` of Eq. (22) in one batched
+call (:func:`rowcouple.coupling.scattering.solve_wave_systems`: batched LAPACK
+gives each system exactly the factorisation it gets alone; the systems with no
+acoustic wave kept are unit lower triangular and go through forward
+substitution). Input is validated once, at the entry point. With ``modes=``
+(the coupled-mode model) every IBPA is one :func:`~rowcouple.coupling.system.couple`,
+stacked into the same :class:`CoupledSweep`.
 
 The result, :class:`CoupledSweep`, is a sequence of
 :class:`~rowcouple.coupling.system.CoupledSystem` (one per IBPA, built on access) that
 also holds the stacked arrays the stability drivers read (``C`` of shape
 (K, n, n), ``C_isolated``, ``frame_frequency`` ...).
 
-Agreement with the one-IBPA path: the same numbers up to the last-place
-rounding of vectorised complex products, below 1e-14 relative to the largest
-entry (1e-12 with ``include_decaying``, whose cut-off waves have large global
-amplitudes; ``tests/test_sweep.py``). Which other IBPAs or gaps share the batch
-does not change a bit of any one of them.
+Agreement with the one-IBPA path: the same kernel and the same numbers; which
+other IBPAs or gaps share the batch does not change a bit of any one of them
+(``tests/test_sweep.py``).
 
 Examples
 --------
@@ -53,20 +54,14 @@ import numpy as np
 from rowcouple.base import checks as _checks
 from rowcouple.isolated import interface as _isolated
 from rowcouple.base.threads import one_blas_thread
-from .system import CoupledSystem, RowScattering
+from .system import CoupledSystem, couple, one_wave_system
 from rowcouple.flow.kinematics import WaveKinematics, check_wave, row_index, wave_kinematics
 from rowcouple.flow.lattice import build_lattice
 from rowcouple.flow.rows import RowSystem
-from .reference_points import resolve_variant
+from .reference_points import reference_points_keyword
+from .scattering import one_wave_scattering, solve_wave_systems
 
 __all__ = ["CoupledSweep", "couple_sweep", "couple_sweeps"]
-
-# rows of the local coefficient table feeding the outgoing (A+, A-, G) slots:
-# scattered downstream wave, scattered upstream wave, shed wake
-_OUT_ROWS = (2, 1, 3)
-# columns of the local table driven by the incoming (A+, A-, G) slots
-_IN_COLS = (2, 3, 1)
-
 
 class CoupledSweep(Sequence):
     r"""One-wave couplings of a row system over row j's IBPAs, stacked.
@@ -167,10 +162,10 @@ def signature(system):
 
 
 @one_blas_thread
-def couple_sweep(system, j, reduced_frequency, ibpa_deg=None, *, m=None, include_decaying=False,
-                 tangential_offsets=None, n_points=None, variant="faithful", model=None,
-                 allow_large=False) -> CoupledSweep:
-    r"""The one-wave system of :func:`~rowcouple.coupling.system.couple` for an array of row j's IBPAs.
+def couple_sweep(system, j, reduced_frequency, ibpa_deg=None, *, m=None, modes=None, include_decaying=False,
+                 tangential_offsets=None, n_points=None, reference_points=None, model=None,
+                 allow_large=False, variant=None) -> CoupledSweep:
+    r"""The system of :func:`~rowcouple.coupling.system.couple` for an array of row j's IBPAs.
 
     Parameters
     ----------
@@ -183,8 +178,12 @@ def couple_sweep(system, j, reduced_frequency, ibpa_deg=None, *, m=None, include
         IBPAs of row j, [deg]. Or give ``m``.
     m : array_like, (K,), optional
         Tangential wavenumbers of the excitation, [1/c_ref] (:func:`couple_sweeps`).
-    include_decaying, tangential_offsets, n_points, variant, model, allow_large
-        As in :func:`rowcouple.coupling.system.couple`.
+    modes, include_decaying, tangential_offsets, n_points, reference_points, model, allow_large
+        As in :func:`rowcouple.coupling.system.couple`. ``modes=None`` (the paper's
+        one-wave model) is solved in one batch; with ``modes`` each IBPA is one
+        coupled-mode solve.
+    variant : str or ReferencePoints, optional
+        The old name of ``reference_points`` (deprecated).
 
     Returns
     -------
@@ -195,15 +194,16 @@ def couple_sweep(system, j, reduced_frequency, ibpa_deg=None, *, m=None, include
     ValueError
         As :func:`~rowcouple.coupling.system.couple` for the first IBPA that it would refuse.
     """
-    return couple_sweeps([system], j, reduced_frequency, ibpa_deg, m=m, include_decaying=include_decaying,
-                         tangential_offsets=tangential_offsets, n_points=n_points, variant=variant,
-                         model=model, allow_large=allow_large)[0]
+    refs = reference_points_keyword(reference_points, variant, "couple_sweep")
+    return couple_sweeps([system], j, reduced_frequency, ibpa_deg, m=m, modes=modes,
+                         include_decaying=include_decaying, tangential_offsets=tangential_offsets,
+                         n_points=n_points, reference_points=refs, model=model, allow_large=allow_large)[0]
 
 
 @one_blas_thread
-def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, include_decaying=False,
-                  tangential_offsets=None, n_points=None, variant="faithful", model=None,
-                  allow_large=False):
+def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, modes=None, include_decaying=False,
+                  tangential_offsets=None, n_points=None, reference_points=None, model=None,
+                  allow_large=False, variant=None):
     r""":func:`couple_sweep` for several row systems, solved together.
 
     Systems whose rows differ only in their axial positions (a gap study) share
@@ -237,7 +237,7 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, inclu
         raise ValueError(f"{name} must be a non-empty 1-d array, got shape {waves.shape}")
     include_decaying = _checks.flag("include_decaying", include_decaying)
     allow_large = _checks.flag("allow_large", allow_large)
-    variant = resolve_variant(variant)
+    refs = reference_points_keyword(reference_points, variant, "couple_sweeps")
     model = _isolated.FLAT_PLATE if model is None else model
     if not isinstance(model, _isolated.IsolatedRowModel):
         raise ValueError(f"model must implement rowcouple.isolated.interface.IsolatedRowModel, got {model!r}")
@@ -245,6 +245,14 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, inclu
         "tangential_offsets", tangential_offsets)
     if y0.shape != (n,):
         raise ValueError(f"tangential_offsets must have one entry per row ({n}), got shape {y0.shape}")
+    if modes is not None:
+        # the coupled-mode model: one couple() per IBPA, stacked
+        options = dict(modes=modes, include_decaying=include_decaying, tangential_offsets=y0, n_points=n_points,
+                       reference_points=refs, model=model, allow_large=allow_large)
+        given = (lambda x: {"ibpa_deg": float(x)}) if m is None else (lambda x: {"m": float(x)})
+        betas = waves if m is None else np.degrees(waves * systems[0][j].spacing)
+        return tuple(CoupledSweep.from_couplings(s, j, lam, betas, (couple(s, j, lam, **given(x), **options)
+                                                                    for x in waves)) for s in systems)
 
     groups = {}
     for i, s in enumerate(systems):
@@ -253,7 +261,7 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, inclu
     for members in groups.values():
         group = [systems[i] for i in members]
         for i, sw in zip(members, _solve_group(group, j, lam, name, waves, include_decaying, y0, n_points,
-                                               variant, model, allow_large)):
+                                               refs, model, allow_large)):
             out[i] = sw
     return tuple(out)
 
@@ -269,26 +277,7 @@ def as_systems(systems):
     return systems
 
 
-def _isolated_table(model, row, lam, phase, n_points, allow_large=False):
-    """(K, 4, 4) local coefficient tables of one row (rows: moment, up, down, wake; columns:
-    pitch, gust, incident downstream-running, incident upstream-running), cached per wave."""
-    loc = np.empty((len(lam), 4, 4), complex)
-    for k, (lk, pk) in enumerate(zip(lam, phase)):
-        res = _isolated.respond(model, row, float(lk), (float(pk),), (float(pk),), n_points,
-                                allow_large=allow_large)
-        loc[k, 0] = res.moment
-        loc[k, 1], loc[k, 2], loc[k, 3] = res.up[0], res.down[0], res.wake
-    return loc
-
-
-def _phase(row, x_le, y0, k, m, point):
-    """exp(i(k x_r + m y_r)) at the leading or trailing edge for leading edges ``x_le`` (G, 1)."""
-    if point == "LE":
-        return np.exp(1j * (k * x_le + m * y0))
-    return np.exp(1j * (k * (x_le + row.chord * np.cos(row.stagger)) + m * (y0 + row.chord * np.sin(row.stagger))))
-
-
-def _solve_group(systems, j, lam_j, given, waves, include_decaying, y0, n_points, variant, model,
+def _solve_group(systems, j, lam_j, given, waves, include_decaying, y0, n_points, refs, model,
                  allow_large=False):
     """Every system of one signature (rows equal but for their axial positions), all waves
     (``given`` says whether ``waves`` are row j's IBPAs or the wavenumbers m)."""
@@ -304,53 +293,19 @@ def _solve_group(systems, j, lam_j, given, waves, include_decaying, y0, n_points
         check_wave(base, kin, allow_large=allow_large)
     m = np.asarray(kin.m, float)
     kd, ku, kv = (np.asarray(x, complex) for x in (kin.k_down, kin.k_up, kin.k_vort))
-    cut = np.all(np.asarray(kin.cut_on), axis=0)
-    acoustic = cut | include_decaying
-    a = np.where(acoustic, 1.0, 0.0)
+    acoustic = np.all(np.asarray(kin.cut_on), axis=0) | include_decaying
     lam_rows = np.real(kin.reduced_frequency)                         # (n, K)
     le = np.array([[row.le_x for row in s] for s in systems])         # (G, n)
-
-    # every row's scattering in global amplitudes, Eqs. (16)-(21): the formulas of
-    # coupling._one_wave_scattering, over (G, K)
-    scatter = np.empty((G, K, n, 3, 3), complex)
-    motion = np.empty((G, K, n, 3), complex)
-    gust = np.empty((G, K, n, 3), complex)
-    moment_in = np.empty((G, K, n, 3), complex)
-    iso_C = np.empty((K, n), complex)
-    iso_CG = np.empty((K, n), complex)
-    kappa = np.hypot(kv.real, m)                                       # |(k_v, m)|, every row alike
-    for l, row in enumerate(base):
-        loc = _isolated_table(model, row, lam_rows[l], m * row.spacing, n_points, allow_large)    # (K, 4, 4)
-        M, xi = row.mach, row.stagger
-        e_n = (m * np.sin(xi) + kv * np.cos(xi)) / kappa
-        x_le = le[:, l:l + 1]
-        ph_d, ph_u, ph_v = (_phase(row, x_le, y0[l], k, m, p)
-                            for k, p in ((kd, variant.in_down), (ku, variant.in_up), (kv, variant.in_gust)))
-        ph_d_out, ph_u_out, ph_v_out = (_phase(row, x_le, y0[l], k, m, p)
-                                        for k, p in ((kd, variant.out_down), (ku, variant.out_up),
-                                                     (kv, variant.out_wake)))
-        to_local = np.stack([a * ph_d / M**2, a * ph_u / M**2, e_n * ph_v / M], axis=-1)          # (G, K, 3)
-        out = np.stack([a * M**2 / ph_d_out, a * M**2 / ph_u_out,
-                        M / (1j * kappa * row.spacing * np.cos(xi) * ph_v_out)], axis=-1)        # (G, K, 3)
-        glob = out[..., :, None] * loc[:, _OUT_ROWS, :]                                          # (G, K, 3, 4)
-        scatter[:, :, l] = glob[..., list(_IN_COLS)] * to_local[..., None, :]
-        scatter[:, :, l, 0, 0] += a
-        scatter[:, :, l, 1, 1] += a
-        scatter[:, :, l, 2, 2] += 1.0
-        motion[:, :, l] = glob[..., 0]
-        gust[:, :, l] = glob[..., 1]
-        moment_in[:, :, l] = loc[:, 0, list(_IN_COLS)] * to_local
-        iso_C[:, l] = loc[:, 0, 0]
-        iso_CG[:, l] = loc[:, 0, 1]
-
-    C, CG, inc, up, down = _solve_batch(scatter.reshape(G * K, n, 3, 3), motion.reshape(G * K, n, 3),
-                                        gust.reshape(G * K, n, 3), moment_in.reshape(G * K, n, 3),
-                                        np.broadcast_to(iso_C, (G, K, n)).reshape(G * K, n),
-                                        np.broadcast_to(iso_CG, (G, K, n)).reshape(G * K, n))
-    shape = (G, K)
-    C, CG = C.reshape(shape + (n, n)), CG.reshape(shape + (n, n))
-    inc = inc.reshape(shape + inc.shape[1:])
-    up, down = up.reshape(shape + up.shape[1:]), down.reshape(shape + down.shape[1:])
+    # every row's scattering in global amplitudes, Eqs. (16)-(21), over (G, K)
+    tables = one_wave_scattering(tuple(base), le, y0, lam_rows, m, kd, ku, kv, acoustic, refs, model, n_points,
+                                 allow_large)
+    scatter, motion, gust, moment_in, iso_C, iso_CG = tables
+    solved = solve_wave_systems(scatter.reshape(G * K, n, 3, 3), motion.reshape(G * K, n, 3),
+                                gust.reshape(G * K, n, 3), moment_in.reshape(G * K, n, 3),
+                                np.broadcast_to(iso_C, (G, K, n)).reshape(G * K, n),
+                                np.broadcast_to(iso_CG, (G, K, n)).reshape(G * K, n))
+    solved = tuple(x.reshape((G, K) + x.shape[1:]) for x in solved)
+    C, CG = solved[:2]
     omega = np.asarray(kin.omega).T
     lam_t = lam_rows.T
     cut_t = np.asarray(kin.cut_on).T
@@ -359,12 +314,8 @@ def _solve_group(systems, j, lam_j, given, waves, include_decaying, y0, n_points
     for g, system in enumerate(systems):
         def item(k, g=g, system=system):
             one = _one_kinematics(kin, k)
-            rows = tuple(RowScattering(scatter[g, k, l], motion[g, k, l], gust[g, k, l], moment_in[g, k, l],
-                                       complex(iso_C[k, l]), complex(iso_CG[k, l])) for l in range(n))
             lattice = build_lattice(system, float(m[k]), float(np.ravel(one.omega_abs)[0]), None)
-            return CoupledSystem(C[g, k], CG[g, k], iso_C[k], iso_CG[k], inc[g, k], up[g, k, 0], down[g, k, :, 0],
-                                 one, rows, lattice, one, inc[g, k][:, :, None, :], up[g, k], down[g, k],
-                                 np.array([acoustic[k]]), None)
+            return one_wave_system(tables, g, k, one, lattice, acoustic[k], solved)
 
         sweeps.append(CoupledSweep(system, j, lam_j, betas, C[g], CG[g], iso_C, iso_CG, omega, lam_t, cut_t, item))
     return sweeps
@@ -377,56 +328,3 @@ def _one_kinematics(kin: WaveKinematics, k):
         v = getattr(kin, f.name)
         fields[f.name] = np.asarray(v[..., k]) if isinstance(v, np.ndarray) and v.ndim else v
     return WaveKinematics(**fields)
-
-
-def _solve_batch(scatter, motion, gust, moment_in, iso_C, iso_CG):
-    r"""Eq. (22) for B one-wave systems at once: :func:`rowcouple.coupling.system._solve` batched.
-
-    ``scatter`` (B, n, 3, 3), ``motion``/``gust``/``moment_in`` (B, n, 3), ``iso_*`` (B, n).
-    Returns ``C``, ``CG`` (B, n, n), incoming waves (B, n, 3, 2n) and the waves leaving
-    upstream (B, 1, 2n) and downstream (B, 2, 1, 2n).
-    """
-    B, n = scatter.shape[:2]
-    N = 3 * n
-    T = np.zeros((B, N, N), complex)
-    src = np.zeros((B, N, 2 * n), complex)
-    down_slots = np.array([0, 2])
-    for l in range(n):
-        if l + 1 < n:  # A+ and G leaving row l enter row l+1
-            T[:, 3 * (l + 1) + down_slots, 3 * l:3 * l + 3] = scatter[:, l][:, down_slots]
-            src[:, 3 * (l + 1) + down_slots, l] = motion[:, l][:, down_slots]
-            src[:, 3 * (l + 1) + down_slots, n + l] = gust[:, l][:, down_slots]
-        if l > 0:  # A- leaving row l enters row l-1
-            T[:, 3 * (l - 1) + 1, 3 * l:3 * l + 3] = scatter[:, l, 1]
-            src[:, 3 * (l - 1) + 1, l] = motion[:, l, 1]
-            src[:, 3 * (l - 1) + 1, n + l] = gust[:, l, 1]
-    up_rows = 3 * np.arange(n) + 1
-    lower = ~np.any(T[:, up_rows] != 0, axis=(1, 2))
-    A = np.eye(N) - T
-    x = np.empty_like(src)
-    if lower.any():
-        # no acoustic wave kept: unit lower triangular, forward substitution (rows upstream
-        # of a source stay exactly unaffected)
-        x[lower] = _forward_substitution(A[lower], src[lower])
-    if (~lower).any():
-        x[~lower] = np.linalg.solve(A[~lower], src[~lower])
-    inc = x.reshape(B, n, 3, 2 * n)
-    moments = np.einsum("bls,blsc->blc", moment_in, inc)
-    eye = np.eye(n, dtype=bool)
-    C = moments[:, :, :n] + np.where(eye, iso_C[:, :, None], 0.0)
-    CG = moments[:, :, n:] + np.where(eye, iso_CG[:, :, None], 0.0)
-    up = np.einsum("bs,bsc->bc", scatter[:, 0, 1], inc[:, 0])
-    up[:, 0] += motion[:, 0, 1]
-    up[:, n] += gust[:, 0, 1]
-    down = np.einsum("bos,bsc->boc", scatter[:, -1][:, down_slots], inc[:, -1])
-    down[:, :, n - 1] += motion[:, -1][:, down_slots]
-    down[:, :, 2 * n - 1] += gust[:, -1][:, down_slots]
-    return C, CG, inc, up[:, None, :], down[:, :, None, :]
-
-
-def _forward_substitution(A, b):
-    """Solve unit lower triangular systems ``A x = b``, stacked (B, N, N) and (B, N, c)."""
-    x = np.array(b)
-    for i in range(1, A.shape[1]):
-        x[:, i] -= np.einsum("bj,bjc->bc", A[:, i, :i], x[:, :i])
-    return x

@@ -38,8 +38,8 @@ leading edge at :math:`(x_l, y_l)` (``y_l`` the tangential clocking). With
   (phase nβ) form the vorticity wave :math:`\omega_z = i\kappa G e^{i(k_v x+my)}`,
   :math:`\kappa = |(k_v, m)|`, so :math:`G = W M_l e^{-i\varphi_v}/(i\kappa s_l\cos\xi_l)`.
 
-Referring a row's waves to another point (variants)
-----------------------------------------------------
+Referring a row's waves to another point (reference points)
+------------------------------------------------------------
 The local amplitude of a wave :math:`e^{i(kx + my)}` at a point
 :math:`(x_r, y_r)` is its global amplitude times :math:`e^{i(kx_r + my_r)}`, so
 the local amplitudes of one wave at two points differ by
@@ -53,7 +53,7 @@ edge therefore multiplies the conversion above by
 (``+`` for an incident wave, ``-`` for an outgoing one, with that wave's own k):
 :math:`\varphi` is evaluated at the trailing edge. Only these per-row phase
 factors change; the isolated coefficients (cached) are the same.
-``variant`` (:mod:`rowcouple.coupling.reference_points`) chooses the point for each of the six
+``reference_points`` (:mod:`rowcouple.coupling.reference_points`) chooses the point for each of the six
 slots. The default ``"faithful"`` refers every slot to the leading edge, where
 the cascade solver computes them; any other choice is *inconsistent* with the
 solver and is offered only to reconstruct what a program with that slip
@@ -82,8 +82,12 @@ reduced IBPA (a class), through one isolated-row response per class
 (:mod:`rowcouple.isolated.interface`, any incident mode r to any outgoing mode r′), and
 the 3nW system is solved once for all 2n sources. ``C`` and ``CG`` stay the
 moments in the excitation wave's class; the other waves' amplitudes are in
-``incoming_modes`` and ``leaving_*_modes``. ``modes=None`` goes through the
-scalar one-wave branch and reproduces the paper's model bit for bit.
+``incoming_modes`` and ``leaving_*_modes``. ``modes=None`` is the paper's model: the batch of one of the sweeps'
+kernel (:func:`rowcouple.coupling.scattering.one_wave_scattering`), so a
+single solve and a sweep give the same numbers bit for bit.
+
+The formulas live once, in :mod:`rowcouple.coupling.scattering`; this module
+checks the input, builds the kept waves and hands them to it.
 """
 
 from __future__ import annotations
@@ -100,9 +104,10 @@ from rowcouple.base.threads import one_blas_thread
 from rowcouple.flow.kinematics import check_wave, wave_kinematics
 from rowcouple.flow.lattice import Lattice, build_lattice
 from rowcouple.flow.rows import RowSystem
-from .reference_points import resolve_variant
+from .reference_points import reference_points_keyword
+from .scattering import RowScattering, mode_scattering, one_wave_scattering, solve_wave_systems
 
-__all__ = ["isolated_row_coefficients", "CoupledSystem", "couple"]
+__all__ = ["isolated_row_coefficients", "CoupledSystem", "RowScattering", "couple"]
 
 #: Relative size below which a kept wave's frame reduced frequency counts as exactly zero, [-].
 ZERO_FRAME_FREQUENCY = 1e-12
@@ -113,12 +118,6 @@ NEGLIGIBLE_DECAY = 40.0
 #: Largest decay rate |Im k| of a kept cut-off wave, [1/c_ref]: beyond it the isolated
 #: row's outgoing amplitudes, referred to the leading edge, overflow (rows that touch).
 MAX_DECAY_RATE = 200.0
-
-# Local coefficient table: rows (moment about EA, up wave, down wave, wake),
-# columns (torsion about EA, gust, incident downstream-running wave,
-# incident upstream-running wave).
-_EXC = ("pitch", "gust", "acoustic_down", "acoustic_up")
-
 
 def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency, m_times_s,
                               elastic_axis, n_points=None, *, allow_large=False):
@@ -152,210 +151,6 @@ def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency,
 # one cache only: the isolated-row interface's
 isolated_row_coefficients.cache_info = _isolated.cache_info
 isolated_row_coefficients.cache_clear = _isolated.cache_clear
-
-
-@dataclass(frozen=True)
-class RowScattering:
-    r"""One row's behaviour in global wave amplitudes.
-
-    Slots are ordered (A+, A-, G) and, within a slot, by kept wave: entry
-    ``w * W + i`` is slot w of wave i (W kept waves; with one wave the slots are
-    just (A+, A-, G)).
-
-    ``scatter[o, i]``: outgoing slot o per unit incoming slot i, the incident
-    wave itself included in the transmitted entries (so T and G_G are
-    ``1 + scattered``); ``motion``/``gust``: outgoing waves per unit torsion /
-    unit local gust upwash of the row in the excitation's class (scattered
-    only); ``moment_in``: moment on the row's reference blade in the
-    excitation's class per unit incoming slot (zero for waves the row sees at
-    another frame frequency or IBPA); ``moment_motion``/``moment_gust``: the
-    isolated row's own moment coefficients.
-    """
-
-    scatter: np.ndarray
-    motion: np.ndarray
-    gust: np.ndarray
-    moment_in: np.ndarray
-    moment_motion: complex
-    moment_gust: complex
-
-
-def _reference_phase(row, k, m, y0, point, log_scale=None):
-    """exp(i(k x_r + m y_r)) at the reference blade's leading ("LE") or trailing ("TE") edge,
-    times exp(log_scale) when given (combined in the exponent)."""
-    if point == "LE":
-        arg = 1j * (k * row.le_x + m * y0)
-    else:
-        arg = 1j * (k * (row.le_x + row.chord * np.cos(row.stagger))
-                    + m * (y0 + row.chord * np.sin(row.stagger)))
-    return np.exp(arg if log_scale is None else arg + log_scale)
-
-
-def _row_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant=None,
-                    classes=None, model=None, log_scale_in=None, log_scale_out=None, allow_large=False):
-    r"""Row l's scattering matrix, sources and moments in global amplitudes, Eqs. (16)–(21).
-
-    For one wave (the paper's model) the row's isolated coefficients, in its own
-    normalisation and referred to its reference point, become (module
-    docstring): with :math:`\ell` the local/global conversions
-
-    .. math::
-        \begin{pmatrix}A^+\\A^-\\G\end{pmatrix}_\mathrm{out} =
-        \underbrace{\Big[\mathrm{diag}(1,1,1) + \ell_\mathrm{out}\,
-        \mathsf L\,\ell_\mathrm{in}\Big]}_{\texttt{scatter}}
-        \begin{pmatrix}A^+\\A^-\\G\end{pmatrix}_\mathrm{in}
-        + \ell_\mathrm{out}\mathsf L_\alpha\,\alpha + \ell_\mathrm{out}\mathsf L_w\,\frac{w}{V},
-        \qquad M = \hat C\alpha + (CG)\frac{w}{V} + \mathsf m\,\ell_\mathrm{in}
-        \begin{pmatrix}A^+\\A^-\\G\end{pmatrix}_\mathrm{in},
-
-    i.e. the transmission coefficients :math:`T^{\pm} = 1 + \ldots` and
-    :math:`G_G = 1 + \ldots`, the reflection :math:`R^\pm`, the acoustic/vortical
-    conversions and the motion-generated waves of Eqs. (16)–(21) (with the
-    paper's three-row Eq. (22) assembled in :func:`_solve`).
-
-    Generalisation (coupled modes). ``m``, ``k_*`` and ``acoustic`` are arrays
-    over the W kept waves; ``classes`` groups the waves this row turns into
-    each other (same frame frequency λ, wavenumbers a multiple of
-    :math:`2\pi/s_l` apart; excitation's class first). For each class one
-    isolated response (:mod:`rowcouple.isolated.interface`) gives
-    :math:`\mathsf L_{r'r}` for every incoming mode r and outgoing mode r′ in
-    the class, and the scattering matrix is block diagonal over classes (in
-    slot-major order, entry ``w W + i``). Waves of other classes do not mix:
-    the row is steady and periodic in its own frame. The sources and the
-    moment are those of the excitation's class (the row's own frame frequency
-    and IBPA of the excitation wave).
-
-    ``lam`` is the row's reduced frequency of each class (a float for one wave).
-    Cut-off acoustic waves enter only where ``acoustic`` is true (the vorticity
-    wave always does).
-
-    ``log_scale_in`` and ``log_scale_out`` (shape (3, W), default zero) state
-    the amplitudes the matrices act on: incoming slot i is taken as
-    :math:`d_i A_i` and outgoing slot o as :math:`d'_o A_o`, :math:`\log d` given
-    (see :func:`_solve`); the factors are combined in the exponent, so a
-    decaying wave's :math:`e^{|\mathrm{Im}\,k|\,x}` never appears on its own.
-
-    ``allow_large`` goes to the isolated rows (:func:`rowcouple.isolated.interface.respond`).
-    """
-    model = _isolated.FLAT_PLATE if model is None else model
-    m = np.atleast_1d(np.asarray(m, float))
-    W = m.size
-    if W == 1:
-        return _one_wave_scattering(row, float(np.ravel(lam)[0]), float(m[0]),
-                                    *(complex(np.ravel(k)[0]) for k in (k_down, k_up, k_vort)), y0,
-                                    bool(np.ravel(acoustic)[0]), n_points, variant, model, allow_large)
-    k_down, k_up, k_vort = (np.atleast_1d(np.asarray(k, complex)) for k in (k_down, k_up, k_vort))
-    a = np.where(np.atleast_1d(acoustic), 1.0, 0.0) * np.ones(W)
-    if classes is None:
-        classes = [tuple(range(W))]
-    lam = np.atleast_1d(np.asarray(lam, float)) * np.ones(len(classes))
-    M = row.mach
-    xi = row.stagger
-    kappa = np.hypot(k_vort.real, m)
-    e_n = (m * np.sin(xi) + k_vort * np.cos(xi)) / kappa
-    v = resolve_variant(variant)
-    ls_in = np.zeros((3, W)) if log_scale_in is None else np.asarray(log_scale_in, float)
-    ls_out = np.zeros((3, W)) if log_scale_out is None else np.asarray(log_scale_out, float)
-    # phase / d_in and d_out / phase, with d in the exponent; a dropped acoustic slot
-    # (a = 0) is given phase 1 (its decaying factor may not even be representable)
-    with np.errstate(over="ignore", invalid="ignore"):
-        ph_d, ph_u, ph_v = (_reference_phase(row, k, m, y0, p, -ls)
-                            for k, p, ls in ((k_down, v.in_down, ls_in[0]), (k_up, v.in_up, ls_in[1]),
-                                             (k_vort, v.in_gust, ls_in[2])))
-        ph_d_out, ph_u_out, ph_v_out = (_reference_phase(row, k, m, y0, p, -ls)
-                                        for k, p, ls in ((k_down, v.out_down, ls_out[0]),
-                                                         (k_up, v.out_up, ls_out[1]),
-                                                         (k_vort, v.out_wake, ls_out[2])))
-    ph_d, ph_u, ph_d_out, ph_u_out = (np.where(a > 0, ph, 1.0) for ph in (ph_d, ph_u, ph_d_out, ph_u_out))
-    # (scaled) global incoming (A+, A-, G) -> local excitation amplitudes
-    to_local = np.array([a * ph_d / M**2, a * ph_u / M**2, e_n * ph_v / M])          # (3, W)
-    # local outgoing (down, up, wake) -> (scaled) global (A+, A-, G)
-    out = np.array([a * M**2 / ph_d_out, a * M**2 / ph_u_out,
-                    M / (1j * kappa * row.spacing * np.cos(xi) * ph_v_out)])            # (3, W)
-
-    scatter = np.zeros((3, W, 3, W), complex)
-    motion = np.zeros((3, W), complex)
-    gust = np.zeros((3, W), complex)
-    moment_in = np.zeros((3, W), complex)
-    for c, idx in enumerate(classes):
-        idx = np.asarray(idx)
-        p = len(idx)
-        # the isolated row is asked only for the modes whose acoustic slots are kept (the
-        # gust and the wake are the same for every mode); if none, for the least-decaying one
-        ac = np.nonzero(a[idx])[0]
-        ask = ac if ac.size else np.array([int(np.argmin(np.abs(m[idx])))])
-        phases = tuple(float(x) for x in m[idx[ask]] * row.spacing)
-        res = _isolated.respond(model, row, float(lam[c]), phases, phases, n_points, allow_large=allow_large)
-        n_col = 2 + 2 * p
-        take = np.concatenate([[0, 1], np.ravel(np.column_stack([2 + 2 * ask, 3 + 2 * ask]))])
-        full = [np.zeros((p, n_col), complex), np.zeros((p, n_col), complex), np.zeros(n_col, complex)]
-        if ac.size:
-            full[0][np.ix_(ac, take)] = res.down
-            full[1][np.ix_(ac, take)] = res.up
-        full[2][take] = res.wake
-        moment = np.zeros(n_col, complex)
-        moment[take] = res.moment
-        cols_down = 2 + 2 * np.arange(p)
-        # local outgoing per excitation column: (3, p_out, n_col)
-        loc = np.stack([full[0], full[1], np.broadcast_to(full[2], (p, n_col))])
-        glob = out[:, idx, None] * loc                                                  # (3, p, n_col)
-        block = np.stack([glob[:, :, cols_down] * to_local[0, idx],
-                          glob[:, :, cols_down + 1] * to_local[1, idx],
-                          glob[:, :, 1:2] * to_local[2, idx]], axis=2)                  # (3, p, 3, p)
-        scatter[:, idx[:, None], :, idx[None, :]] = np.moveaxis(block, (0, 2), (2, 3))
-        if c == 0:
-            motion[:, idx] = glob[:, :, 0]
-            gust[:, idx] = glob[:, :, 1]
-            moment_in[:, idx] = np.stack([moment[cols_down] * to_local[0, idx],
-                                          moment[cols_down + 1] * to_local[1, idx],
-                                          moment[1] * to_local[2, idx]])
-            moment_motion, moment_gust = complex(moment[0]), complex(moment[1])
-    # the incident wave itself is transmitted: d_out/d_in in the scaled amplitudes
-    through = np.concatenate([a, a, np.ones(W)]) * np.exp(np.where(np.concatenate([a, a, np.ones(W)]) > 0,
-                                                                   (ls_out - ls_in).reshape(-1), 0.0))
-    scatter = scatter.reshape(3 * W, 3 * W) + np.diag(through)
-    return RowScattering(scatter, motion.reshape(-1), gust.reshape(-1), moment_in.reshape(-1),
-                         moment_motion, moment_gust)
-
-
-def _one_wave_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, n_points, variant, model,
-                         allow_large=False):
-    """:func:`_row_scattering` for one wave, in scalar arithmetic.
-
-    The same formulas as the general branch with W = 1; written with scalars so
-    that the paper's model keeps its numbers bit for bit (array and scalar
-    complex products may round differently in the last place).
-    """
-    phase = float(m * row.spacing)
-    res = _isolated.respond(model, row, float(lam), (phase,), (phase,), n_points, allow_large=allow_large)
-    loc = np.empty((4, 4), complex)
-    loc[0] = res.moment
-    loc[1], loc[2], loc[3] = res.up[0], res.down[0], res.wake
-    M = row.mach
-    xi = row.stagger
-    kappa = np.hypot(k_vort.real, m)
-    e_n = (m * np.sin(xi) + k_vort * np.cos(xi)) / kappa
-    v = resolve_variant(variant)
-    ph_d, ph_u, ph_v = (_reference_phase(row, k, m, y0, p)
-                        for k, p in ((k_down, v.in_down), (k_up, v.in_up), (k_vort, v.in_gust)))
-    ph_d_out, ph_u_out, ph_v_out = (_reference_phase(row, k, m, y0, p)
-                                    for k, p in ((k_down, v.out_down), (k_up, v.out_up), (k_vort, v.out_wake)))
-    a = 1.0 if acoustic else 0.0
-    to_local = np.array([a * ph_d / M**2, a * ph_u / M**2, e_n * ph_v / M])
-    out_down = a * M**2 / ph_d_out
-    out_up = a * M**2 / ph_u_out
-    out_wake = M / (1j * kappa * row.spacing * np.cos(xi) * ph_v_out)
-
-    def to_global(col):
-        return np.array([out_down * col[2], out_up * col[1], out_wake * col[3]])
-
-    scatter = np.column_stack([to_global(loc[:, 2]) * to_local[0],
-                               to_global(loc[:, 3]) * to_local[1],
-                               to_global(loc[:, 1]) * to_local[2]])
-    scatter = scatter + np.diag([a, a, 1.0])
-    moment_in = np.array([loc[0, 2] * to_local[0], loc[0, 3] * to_local[1], loc[0, 1] * to_local[2]])
-    return RowScattering(scatter, to_global(loc[:, 0]), to_global(loc[:, 1]), moment_in,
-                         complex(loc[0, 0]), complex(loc[0, 1]))
 
 
 @dataclass(frozen=True)
@@ -443,7 +238,7 @@ class CoupledSystem:
 @one_blas_thread
 def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, *,
            modes=None, include_decaying=False, tangential_offsets=None, n_points=None,
-           variant="faithful", model=None, allow_large=False) -> CoupledSystem:
+           reference_points=None, model=None, allow_large=False, variant=None) -> CoupledSystem:
     r"""Influence coefficients of a row system, Eqs. (16)–(22), for one or many coupled waves.
 
     Parameters
@@ -471,12 +266,12 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         Tangential position of each row's reference blade at t = 0 [c_ref].
     n_points : int, optional
         Collocation points for the isolated rows.
-    variant : str or Variant, optional
+    reference_points : str or ReferencePoints, optional
         Reference point of each wave slot (:mod:`rowcouple.coupling.reference_points`):
         ``"faithful"`` (default, every wave at the leading edge, as the cascade
         solver refers them) or ``"paper"`` (the labelled reconstruction of the
         paper's program: A+ at the trailing edge), or any
-        :class:`~rowcouple.coupling.reference_points.Variant`.
+        :class:`~rowcouple.coupling.reference_points.ReferencePoints`.
     model : IsolatedRowModel, optional
         The isolated-row model (:mod:`rowcouple.isolated.interface`; default the flat-plate
         cascade).
@@ -485,6 +280,8 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         beyond :data:`~rowcouple.base.domain.MAX_REDUCED_FREQUENCY`, the collocation
         points, modes and kernel budget of its cascade); passed to a custom
         ``model`` only when True. Acoustic resonances are refused all the same.
+    variant : str or ReferencePoints, optional
+        The old name of ``reference_points`` (deprecated: a :class:`DeprecationWarning`).
 
     Returns
     -------
@@ -511,7 +308,7 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     n = len(system)
     if (ibpa_deg is None) == (m is None):
         raise ValueError("give exactly one of ibpa_deg and m")
-    variant = resolve_variant(variant)
+    refs = reference_points_keyword(reference_points, variant, "couple")
     if model is not None and not isinstance(model, _isolated.IsolatedRowModel):
         raise ValueError(f"model must implement rowcouple.isolated.interface.IsolatedRowModel, got {model!r}")
     allow_large = _checks.flag("allow_large", allow_large)
@@ -567,99 +364,68 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         ls_out[-1, 0] = -kd.imag * te[-1]
         ls_out[1:, 1] = ls_in[:-1, 1]
         ls_out[0, 1] = -ku.imag * le[0]
+    if W == 1:
+        # the paper's model: the sweeps' kernel, a batch of one
+        le = np.array([[row.le_x for row in system]])
+        tables = one_wave_scattering(tuple(system), le, y0, lam, lattice.m, kd, ku, kv, acoustic, refs,
+                                     _isolated.FLAT_PLATE if model is None else model, n_points, allow_large)
+        return one_wave_system(tables, 0, 0, kin, lattice, acoustic[0])
     rows = []
     for l, row in enumerate(system):
         classes = lattice.row_classes(row)
-        scales = (ls_in[l], ls_out[l]) if W > 1 else (None, None)
-        rows.append(_row_scattering(row, [lam[l, c[0]] for c in classes], lattice.m, kd, ku, kv, y0[l],
-                                    acoustic, n_points, variant, classes, model, *scales, allow_large))
-    scale = (ls_in, ls_out) if W > 1 else None
-    return _solve(tuple(rows), kin, lattice, kins, acoustic, scale)
+        rows.append(mode_scattering(row, np.array([lam[l, c[0]] for c in classes]), lattice.m, kd, ku, kv, y0[l],
+                                    acoustic, classes, refs, _isolated.FLAT_PLATE if model is None else model,
+                                    n_points, ls_in[l], ls_out[l], allow_large))
+    return _solve(tuple(rows), kin, lattice, kins, acoustic, (ls_in, ls_out))
 
 
-def _solve(rows, kin, lattice=None, kins=None, acoustic=None, scale=None) -> CoupledSystem:
-    r"""Assemble and solve the n-row wave system, Eq. (22) and its generalisation.
+def one_wave_system(tables, g, k, kin, lattice, acoustic, solved=None) -> CoupledSystem:
+    """The :class:`CoupledSystem` of layout g and wave k of ``tables`` (the output of
+    :func:`~rowcouple.coupling.scattering.one_wave_scattering`), ``kin`` that wave's kinematics.
 
-    Unknowns are the waves *incoming* to every row: slot w (A+, A-, G) of wave i
-    at row l is ``x[(3 l + w) W + i]``. Row l's outgoing waves (its
-    :class:`RowScattering`, Eqs. (16)–(21)) are
+    ``solved`` is the tables' solution by :func:`~rowcouple.coupling.scattering.solve_wave_systems`
+    (reshaped to (G, K, ...)); if None, that one system is solved here.
+    """
+    scatter, motion, gust, moment_in, iso_C, iso_CG = tables
+    n = scatter.shape[2]
+    if solved is None:
+        C, CG, inc, up, down = solve_wave_systems(scatter[g, k][None], motion[g, k][None], gust[g, k][None],
+                                                  moment_in[g, k][None], iso_C[k][None], iso_CG[k][None])
+        C, CG, inc, up, down = C[0], CG[0], inc[0], up[0], down[0]
+    else:
+        C, CG, inc, up, down = (x[g, k] for x in solved)
+    rows = tuple(RowScattering(scatter[g, k, l], motion[g, k, l], gust[g, k, l], moment_in[g, k, l],
+                               complex(iso_C[k, l]), complex(iso_CG[k, l])) for l in range(n))
+    return CoupledSystem(C, CG, iso_C[k], iso_CG[k], inc, up[0], down[:, 0], kin, rows, lattice, kin,
+                         inc[:, :, None, :], up, down, np.array([acoustic]), None)
 
-    .. math:: o_l = S_l\,x_l + s_l,
 
-    and the gaps connect them (nothing enters from outside, the outermost sides
-    do not reflect; a wave needs no transfer factor because its amplitude is
-    global, the gaps entering through each row's reference phase):
+def _solve(rows, kin, lattice, kins, acoustic, scale) -> CoupledSystem:
+    r"""Solve the coupled-mode system (:func:`~rowcouple.coupling.scattering.solve_wave_systems`,
+    a batch of one) and refer the waves back to global amplitudes.
 
-    .. math::
-        x_{l+1}^{A^+} = o_l^{A^+},\quad x_{l+1}^{G} = o_l^{G},\quad
-        x_{l-1}^{A^-} = o_l^{A^-},
-
-    so :math:`(I - T)\,x = \mathrm{src}`, a :math:`3nW` system with one column per
-    source (unit torsion of each row, then unit gust on each row). For n = 3,
-    W = 1 and the motion of row j as the only source this is the paper's
-    Eq. (22). The moment on row k is then its isolated moment (for its own
-    source) plus ``moment_in`` applied to its incoming waves, which gives
-    :math:`C_{kj}` and :math:`(CG)_{kj}`. When no acoustic slot is kept every wave
-    runs downstream and :math:`I - T` is unit lower triangular: forward
-    substitution keeps the rows upstream of a source exactly unaffected.
-
-    With several waves (``scale`` = (log d_in, log d_out) given) the rows'
-    matrices act on :math:`d\,A`, d the magnitude of each incoming wave's
+    The rows' matrices act on :math:`d\,A`, d the magnitude of each incoming wave's
     phase factor :math:`|e^{ikx}|` at the point where it first reaches its row
     (A+ at the leading edge, A- at the trailing edge; outgoing slots scaled as
-    the slot they feed): a cut-off wave's global amplitude grows like
-    :math:`e^{|\mathrm{Im}\,k|\,|x|}` away from the origin, and without this
-    diagonal scaling the system loses every digit for gaps of a chord (the
+    the slot they feed; ``scale`` = (log d_in, log d_out)): a cut-off wave's global
+    amplitude grows like :math:`e^{|\mathrm{Im}\,k|\,|x|}` away from the origin, and
+    without this diagonal scaling the system loses every digit for gaps of a chord (the
     answer would depend on the axial origin) and overflows at high orders.
     ``rows[l].scatter`` etc. are then in these scaled amplitudes; the reported
     ``incoming_modes`` and ``leaving_*_modes`` are global again.
     """
     n = len(rows)
-    W = 1 if lattice is None else len(lattice)
-    N = 3 * W
-    T = np.zeros((n * N, n * N), complex)
-    src = np.zeros((n * N, 2 * n), complex)
-    down_slots = np.r_[0:W, 2 * W:3 * W]
-    up_slots = np.arange(W, 2 * W)
-    for l, rs in enumerate(rows):
-        if l + 1 < n:  # A+ and G leaving row l enter row l+1
-            T[N * (l + 1) + down_slots, N * l:N * l + N] = rs.scatter[down_slots]
-            src[N * (l + 1) + down_slots, l] = rs.motion[down_slots]
-            src[N * (l + 1) + down_slots, n + l] = rs.gust[down_slots]
-        if l > 0:  # A- leaving row l enters row l-1
-            T[N * (l - 1) + up_slots, N * l:N * l + N] = rs.scatter[up_slots]
-            src[N * (l - 1) + up_slots, l] = rs.motion[up_slots]
-            src[N * (l - 1) + up_slots, n + l] = rs.gust[up_slots]
-    up_rows = (N * np.arange(n)[:, None] + up_slots[None, :]).ravel()
-    if not np.any(T[up_rows]):
-        # no acoustic waves kept: waves only run downstream and I - T is unit lower
-        # triangular; forward substitution keeps the upstream rows exactly unaffected
-        x = scipy.linalg.solve_triangular(np.eye(n * N) - T, src, lower=True, unit_diagonal=True)
-    else:
-        x = np.linalg.solve(np.eye(n * N) - T, src)
-    inc = x.reshape(n, N, 2 * n)
-    moments = np.array([rs.moment_in @ inc[l] for l, rs in enumerate(rows)])
-    iso_C = np.array([rs.moment_motion for rs in rows])
-    iso_CG = np.array([rs.moment_gust for rs in rows])
-    C = moments[:, :n] + np.diag(iso_C)
-    CG = moments[:, n:] + np.diag(iso_CG)
-    first, last = rows[0], rows[-1]
-    e0 = np.eye(1, n, 0)[0]
-    src_first = np.concatenate([e0[None, :] * first.motion[up_slots, None],
-                                e0[None, :] * first.gust[up_slots, None]], axis=1)
-    up = first.scatter[up_slots] @ inc[0] + src_first                         # (W, 2n)
-    src_last = np.zeros((2 * W, 2 * n), complex)
-    src_last[:, n - 1] = last.motion[down_slots]
-    src_last[:, 2 * n - 1] = last.gust[down_slots]
-    down = (last.scatter[down_slots] @ inc[-1] + src_last).reshape(2, W, 2 * n)
+    W = len(lattice)
+    stack = [np.stack([getattr(rs, f) for rs in rows])[None] for f in ("scatter", "motion", "gust", "moment_in")]
+    iso_C = np.array([[rs.moment_motion for rs in rows]])
+    iso_CG = np.array([[rs.moment_gust for rs in rows]])
+    C, CG, inc, up, down = (x[0] for x in solve_wave_systems(*stack, iso_C, iso_CG))
     inc_modes = inc.reshape(n, 3, W, 2 * n)
-    if scale is not None:
-        # back to global amplitudes (a decaying wave's may overflow to inf: it is then nil in the rows)
-        ls_in, ls_out = scale
-        with np.errstate(over="ignore", invalid="ignore"):
-            inc_modes = inc_modes * np.exp(-ls_in)[:, :, :, None]
-            up = up * np.exp(-ls_out[0, 1])[:, None]
-            down = down * np.exp(-ls_out[-1][[0, 2]])[:, :, None]
-    return CoupledSystem(C, CG, iso_C, iso_CG, np.ascontiguousarray(inc_modes[:, :, 0, :]), up[0],
-                         down[:, 0, :], kin, rows, lattice, kin if kins is None else kins, inc_modes, up, down,
-                         np.ones(W, bool) if acoustic is None else np.asarray(acoustic), scale)
+    # back to global amplitudes (a decaying wave's may overflow to inf: it is then nil in the rows)
+    ls_in, ls_out = scale
+    with np.errstate(over="ignore", invalid="ignore"):
+        inc_modes = inc_modes * np.exp(-ls_in)[:, :, :, None]
+        up = up * np.exp(-ls_out[0, 1])[:, None]
+        down = down * np.exp(-ls_out[-1][[0, 2]])[:, :, None]
+    return CoupledSystem(C, CG, iso_C[0], iso_CG[0], np.ascontiguousarray(inc_modes[:, :, 0, :]), up[0],
+                         down[:, 0, :], kin, rows, lattice, kins, inc_modes, up, down, np.asarray(acoustic), scale)

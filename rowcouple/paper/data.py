@@ -108,7 +108,7 @@ FIG2_OPTIONS = {}
 #:   that program, not a correction of the physics.
 VARIANTS = {
     "faithful": {"couple": {}, "normalisation": "own"},
-    "paper": {"couple": {"variant": "paper"}, "normalisation": "baseline"},
+    "paper": {"couple": {"reference_points": "paper"}, "normalisation": "baseline"},
 }
 DEFAULT_VARIANT = "faithful"
 #: Largest scattering order of :func:`modes_variant` offered for the figures.
@@ -156,7 +156,7 @@ def _reference_point_options(variant):
     """Only the reference-point part of a variant's couple options: the wave-field
     picture draws the paper's single wave in every variant (a coupled-mode variant
     keeps more waves than the picture shows)."""
-    return {k: v for k, v in _couple_options(variant).items() if k == "variant"}
+    return {k: v for k, v in _couple_options(variant).items() if k == "reference_points"}
 
 
 def _table(columns, rows):

@@ -1,9 +1,9 @@
-r"""Which reference-point slip reproduces the published figures? A scan over variants.
+r"""Which reference-point slip reproduces the published figures? A scan over the choices.
 
 The faithful model (every wave of every row referred to its reference blade's
 leading edge, :mod:`rowcouple.coupling.reference_points`) disagrees with several of the paper's
 published claims. This module measures the paper's flutter claims for any
-:class:`~rowcouple.coupling.reference_points.Variant` of the bookkeeping, so that all 64
+:class:`~rowcouple.coupling.reference_points.ReferencePoints` of the bookkeeping, so that all 64
 leading-/trailing-edge assignments of the six wave slots can be compared
 (:func:`scan_reference_points`).
 
@@ -28,8 +28,8 @@ studied at :math:`\lambda = 1`; ``Re > 0`` is flutter.
   cut-on :math:`\beta` of the 5° grid): unstable exactly at 10° and 15°.
 
 Tolerances are stated with each verdict (:func:`evaluate_claims`); nothing is
-tuned per variant. Below resonance the decaying acoustic waves are dropped, so
-AC equals NC exactly (nothing returns to the row) for every variant: the sweeps
+tuned per choice. Below resonance the decaying acoustic waves are dropped, so
+AC equals NC exactly (nothing returns to the row) for every choice: the sweeps
 couple the rows at the cut-on :math:`\beta` only and take the isolated
 coefficient elsewhere.
 
@@ -56,7 +56,8 @@ from rowcouple.response import structure as ae
 from rowcouple.flow.configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 from rowcouple.flow.kinematics import wave_kinematics
 from rowcouple.response.stability import ROOT_COLUMNS, coupled_sweep, coupled_sweeps, dc_roots, dc_roots_many
-from rowcouple.coupling.reference_points import SLOT_LABELS, SLOTS, all_assignments, resolve_variant
+from rowcouple.coupling.reference_points import (SLOT_LABELS, SLOTS, all_assignments, reference_points_keyword,
+                                                 resolve_reference_points)
 
 __all__ = ["ScanGrid", "COARSE", "FINE", "PAPER_CLAIMS", "FIG3_NEAR", "fig3_roots", "fig6_least_stable", "fig7_roots",
            "fig8_unstable", "evaluate_claims", "scan_reference_points", "format_scan", "DELTA_TRANSFORMS"]
@@ -124,7 +125,7 @@ def _transform(dc, how):
     raise ValueError(f"delta_transform must be None or one of {DELTA_TRANSFORMS}, got {how!r}")
 
 
-def _nc_ac(system, j, betas, variant, delta_transform=None, sweep=None):
+def _nc_ac(system, j, betas, refs, delta_transform=None, sweep=None):
     r"""NC and AC roots of row ``j`` (arrays over ``betas``) and the cut-on mask.
 
     ``j``: the row studied, :data:`~rowcouple.flow.configurations.I_ROTOR` or
@@ -136,7 +137,7 @@ def _nc_ac(system, j, betas, variant, delta_transform=None, sweep=None):
     """
     betas = np.asarray(betas, float)
     if sweep is None:
-        sweep = coupled_sweep(system, j, LAMBDA, betas, variant=variant)
+        sweep = coupled_sweep(system, j, LAMBDA, betas, reference_points=refs)
     c_iso = np.array(sweep.C_isolated[:, j])
     c_jj = np.array(sweep.C[:, j, j])
     cut = np.array(sweep.excitation_cut_on[:, j], bool)
@@ -156,34 +157,40 @@ def _root_table(betas, nc, ac):
                                    r.real.copy(), r.imag.copy())))
 
 
-def fig3_roots(variant="faithful", betas=COARSE.fig3_betas, delta_transform=None):
-    """Configuration I rotor, NC and AC roots (columns beta_deg, solution, re, im, as Fig. 3)."""
+def fig3_roots(reference_points=None, betas=COARSE.fig3_betas, delta_transform=None, *, variant=None):
+    """Configuration I rotor, NC and AC roots (columns beta_deg, solution, re, im, as Fig. 3).
+
+    ``reference_points``: :mod:`rowcouple.coupling.reference_points` (``variant``: its old
+    name, deprecated; likewise below)."""
+    refs = reference_points_keyword(reference_points, variant, "fig3_roots")
     betas = np.asarray(betas, float)
-    nc, ac, _ = _nc_ac(configuration_I(), I_ROTOR, betas, variant, delta_transform)
+    nc, ac, _ = _nc_ac(configuration_I(), I_ROTOR, betas, refs, delta_transform)
     return _root_table(betas, nc, ac)
 
 
-def fig7_roots(variant="faithful", betas=COARSE.fig7_betas, delta_transform=None):
+def fig7_roots(reference_points=None, betas=COARSE.fig7_betas, delta_transform=None, *, variant=None):
     """Configuration II stator, NC and AC roots (columns as Fig. 7)."""
+    refs = reference_points_keyword(reference_points, variant, "fig7_roots")
     betas = np.asarray(betas, float)
-    nc, ac, _ = _nc_ac(configuration_II(), II_STATOR, betas, variant, delta_transform)
+    nc, ac, _ = _nc_ac(configuration_II(), II_STATOR, betas, refs, delta_transform)
     return _root_table(betas, nc, ac)
 
 
-def fig6_least_stable(variant="faithful", deltas=COARSE.fig6_deltas, betas=COARSE.fig6_betas,
-                      delta_transform=None, dc=False):
+def fig6_least_stable(reference_points=None, deltas=COARSE.fig6_deltas, betas=COARSE.fig6_betas,
+                      delta_transform=None, dc=False, *, variant=None):
     """Least stable root over ``betas`` against delta/c (columns as Fig. 6).
 
     ``dc=True`` adds the least stable DC root dominated by the rotor ("DC") and of
     all rows ("DC_all").
     """
+    refs = reference_points_keyword(reference_points, variant, "fig6_least_stable")
     betas = np.asarray(betas, float)
     rows = []
     systems = [configuration_I(float(d)) for d in deltas]
-    sweeps = coupled_sweeps(systems, I_ROTOR, LAMBDA, betas, variant=variant)
+    sweeps = coupled_sweeps(systems, I_ROTOR, LAMBDA, betas, reference_points=refs)
     dcs = dc_roots_many(systems, I_ROTOR, LAMBDA, betas, couplings=sweeps) if dc else [None] * len(systems)
     for d, system, sweep, res in zip(deltas, systems, sweeps, dcs):
-        nc, ac, _ = _nc_ac(system, I_ROTOR, betas, variant, delta_transform, sweep)
+        nc, ac, _ = _nc_ac(system, I_ROTOR, betas, refs, delta_transform, sweep)
         for name, r in (("NC", nc), ("AC", ac)):
             k = int(np.argmax(r.real))
             rows.append((float(d), name, complex(r[k]), float(betas[k])))
@@ -197,13 +204,14 @@ def fig6_least_stable(variant="faithful", deltas=COARSE.fig6_deltas, betas=COARS
             "beta_deg": np.array([r[3] for r in rows])}
 
 
-def fig8_unstable(variant="faithful", betas=COARSE.fig7_betas):
+def fig8_unstable(reference_points=None, betas=COARSE.fig7_betas, *, variant=None):
     """Configuration II DC: (cut-on betas, least stable Re of the three roots at each)."""
+    refs = reference_points_keyword(reference_points, variant, "fig8_unstable")
     system = configuration_II()
     betas = np.asarray(betas, float)
     kin = wave_kinematics(system, II_STATOR, LAMBDA, ibpa_deg_j=betas)
     cut = np.asarray(kin.cut_on[II_STATOR], bool).reshape(-1)
-    res = dc_roots(system, II_STATOR, LAMBDA, betas[cut], variant=variant)
+    res = dc_roots(system, II_STATOR, LAMBDA, betas[cut], reference_points=refs)
     root, _ = res.least_stable_per_ibpa()
     return betas[cut], root.real
 
@@ -224,12 +232,13 @@ def _runs(mask):
     return out
 
 
-def evaluate_claims(variant="faithful", grid=COARSE, *, delta_transform=None, dc=True):
-    r"""The paper's Fig. 3, 6, 7 and 8 claims for one variant, measured on ``grid``.
+def evaluate_claims(reference_points=None, grid=COARSE, *, delta_transform=None, dc=True, variant=None):
+    r"""The paper's Fig. 3, 6, 7 and 8 claims for one reference-point choice, measured on ``grid``.
 
     Parameters
     ----------
-    variant : str or Variant
+    reference_points : str or ReferencePoints
+        (:mod:`rowcouple.coupling.reference_points`; ``variant``: its old name, deprecated)
     grid : ScanGrid
     delta_transform : {None, "conjugate", "negate"}
         Apply this to :math:`\Delta C` of the faithful bookkeeping instead (AC
@@ -257,7 +266,8 @@ def evaluate_claims(variant="faithful", grid=COARSE, *, delta_transform=None, dc
           :math:`|\beta| \le 15°`;
         * ``pass_fig8``: DC unstable exactly at 10 and 15 deg (None if not evaluated).
     """
-    v = None if delta_transform is not None else resolve_variant(variant)
+    refs = reference_points_keyword(reference_points, variant, "evaluate_claims")
+    v = None if delta_transform is not None else refs
     use = v if v is not None else "faithful"
     out = {"variant": (v.name or v.label) if v is not None else f"faithful, {delta_transform} dC",
            "te_slots": ", ".join(SLOT_LABELS[s] for s in v.trailing_edge_slots) if v is not None else "-"}
@@ -333,11 +343,11 @@ def evaluate_claims(variant="faithful", grid=COARSE, *, delta_transform=None, dc
 
 
 def scan_reference_points(variants=None, grid=COARSE, *, delta_transforms=DELTA_TRANSFORMS, dc=True):
-    """The claims of Figs. 3, 6, 7, 8 for every variant: a table (dict of columns).
+    """The claims of Figs. 3, 6, 7, 8 for every reference-point choice: a table (dict of columns).
 
     Parameters
     ----------
-    variants : sequence of Variant or names, optional
+    variants : sequence of ReferencePoints or names, optional
         Default: all 64 assignments (:func:`rowcouple.coupling.reference_points.all_assignments`).
     grid : ScanGrid
         :data:`COARSE` (seconds) or :data:`FINE` (the published beta steps,
@@ -353,7 +363,7 @@ def scan_reference_points(variants=None, grid=COARSE, *, delta_transforms=DELTA_
         One row per variant (then per transform); the keys of
         :func:`evaluate_claims` plus ``seconds``.
     """
-    variants = all_assignments() if variants is None else tuple(resolve_variant(v) for v in variants)
+    variants = all_assignments() if variants is None else tuple(resolve_reference_points(v) for v in variants)
     cases = [(v, None) for v in variants] + [(None, t) for t in delta_transforms]
     rows = []
     for v, t in cases:

@@ -567,7 +567,7 @@ GALLERY_CASE = dict(j=1, reduced_frequency=1.0, ibpa_deg=90.0)
 def gallery_data(**couple_options) -> dict:
     """Table (:data:`FIELD_COLUMNS`) of the gallery's wave field: :data:`GALLERY_CASE`.
 
-    ``couple_options`` go to :func:`rowcouple.coupling.system.couple` (e.g. ``variant``)."""
+    ``couple_options`` go to :func:`rowcouple.coupling.system.couple` (e.g. ``reference_points``)."""
     from rowcouple.flow.configurations import configuration_I
 
     return field_table(wave_field(configuration_I(), **GALLERY_CASE, **couple_options))

@@ -96,7 +96,7 @@ from rowcouple.flow.kinematics import cut_on_window_deg
 from rowcouple.flow.rows import RowSystem
 from rowcouple.response.stability import DC_COLUMNS, ROOT_COLUMNS, ac_roots, coupled_sweep, dc_roots, nc_roots
 from rowcouple.coupling.sweep import CoupledSweep
-from rowcouple.coupling.reference_points import resolve_variant
+from rowcouple.coupling.reference_points import reference_points_keyword
 from rowcouple.base.threads import single_threaded_blas
 
 __all__ = [
@@ -397,7 +397,7 @@ def _case_title(configuration, coupling, gap, rotor_solidity, mach):
 
 
 def plot_root_locus(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, coupling="AC",
-                    beta_step=15.0, ax=None, variant="faithful"):
+                    beta_step=15.0, ax=None, reference_points=None, variant=None):
     r"""Root locus of the middle row, :math:`i\omega/\omega_u` (Eq. (13)), over :math:`\beta`.
 
     Draws the roots of the chosen solution with :math:`\beta` beside each point
@@ -424,10 +424,12 @@ def plot_root_locus(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
         IBPA step, [deg] (15 as in Fig. 3).
     ax : matplotlib.axes.Axes, optional
         Drawn on a new figure if None.
-    variant : str or rowcouple.coupling.reference_points.Variant
+    reference_points : str or rowcouple.coupling.reference_points.ReferencePoints
         Coupling bookkeeping passed to :func:`rowcouple.coupling.system.couple`
         (``"faithful"`` default; ``"paper"`` the labelled reconstruction); a
-        variant other than the faithful one is named in the title.
+        choice other than the faithful one is named in the title.
+    variant : str or ReferencePoints
+        The old name of ``reference_points`` (deprecated).
 
     Returns
     -------
@@ -439,23 +441,23 @@ def plot_root_locus(configuration="I", gap=0.1, rotor_solidity=1.4, mach=0.8, co
     Raises
     ------
     ValueError
-        Only for a ``configuration``, ``coupling`` or ``variant`` that is not one of the
+        Only for a ``configuration``, ``coupling`` or ``reference_points`` that is not one of the
         choices, or a bad ``beta_step``.
     """
     _choice("configuration", configuration, CONFIGURATIONS)
     _choice("coupling", coupling, COUPLINGS)
     _beta_grid(beta_step)
-    chosen = resolve_variant(variant)
+    chosen = reference_points_keyword(reference_points, variant, "plot_root_locus")
     ax = _axes(ax)
     try:
         title = _case_title(configuration, coupling, float(gap), float(rotor_solidity), float(mach))
     except (TypeError, ValueError):
         title = f"Configuration {configuration}, {coupling}"
     if not chosen.is_faithful:
-        title += f" [variant {chosen.name or chosen.label}]"
+        title += f" [reference points {chosen.name or chosen.label}]"
     try:
         data = root_locus_data(configuration, gap, rotor_solidity, mach, coupling, beta_step,
-                               variant=chosen)
+                               reference_points=chosen)
     except _MODEL_ERRORS as exc:
         return _message(ax, f"Cannot compute this case: {_short(exc)}.", title)
     if not len(data.nc["re"]):
@@ -611,7 +613,7 @@ class ForcedData:
 
 
 def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", frequency_ratio=None,
-                         variant="faithful"):
+                         reference_points=None, variant=None):
     r"""Configuration-II stator response ratio over :math:`\omega_2/\omega_{u2}` (Fig. 9).
 
     Parameters
@@ -623,8 +625,10 @@ def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", fr
     coupling : {"AC", "DC", "AC+DC"}
     frequency_ratio : array_like, optional
         :math:`\omega_2/\omega_{u2}` (default 0.95..1.05, 401 values, as Fig. 9).
-    variant : str or rowcouple.coupling.reference_points.Variant
+    reference_points : str or rowcouple.coupling.reference_points.ReferencePoints
         Coupling bookkeeping passed to :func:`rowcouple.coupling.system.couple`.
+    variant : str or ReferencePoints
+        The old name of ``reference_points`` (deprecated).
 
     Returns
     -------
@@ -632,19 +636,21 @@ def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", fr
     """
     coupling = _choice("coupling", coupling, FORCED_COUPLINGS)
     x = FORCED_RATIOS if frequency_ratio is None else np.asarray(frequency_ratio, float)
+    refs = reference_points_keyword(reference_points, variant, "forced_response_data")
     system = configuration_II(_slider(upstream_gap), _slider(rotor_solidity))
-    fr = _forced.forced_response(system, x, variant=variant)
+    fr = _forced.forced_response(system, x, reference_points=refs)
     names = ("AC", "DC") if coupling == "AC+DC" else (coupling,)
     series = {"AC": fr.ratio_ac, "DC": fr.ratio_dc}
     table = {"frequency_ratio": np.concatenate([x] * len(names)),
              "solution": np.array([n for n in names for _ in x], dtype=object),
              "response_ratio": np.concatenate([series[n] for n in names])}
-    pk = _forced.peak_ratio(system, excitation=fr.excitation, dc="DC" in names, variant=variant)
+    pk = _forced.peak_ratio(system, excitation=fr.excitation, dc="DC" in names, reference_points=refs)
     peak = {n: float(pk[n]) for n in names}
     return ForcedData(system, table, peak, fr.excitation)
 
 
-def plot_forced_response(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", ax=None, variant="faithful"):
+def plot_forced_response(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", ax=None, reference_points=None,
+                         variant=None):
     r"""Configuration-II stator response over its isolated response, Fig. 9 style.
 
     Draws :math:`|\alpha_2|/|\alpha_{2,\mathrm{isolated}}|` against
@@ -661,8 +667,10 @@ def plot_forced_response(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", ax
         [-] (paper: 1.5; Fig. 10 also 1.45 and 1.55).
     coupling : {"AC", "DC", "AC+DC"}
     ax : matplotlib.axes.Axes, optional
-    variant : str or rowcouple.coupling.reference_points.Variant
+    reference_points : str or rowcouple.coupling.reference_points.ReferencePoints
         As in :func:`forced_response_data`.
+    variant : str or ReferencePoints
+        The old name of ``reference_points`` (deprecated).
 
     Returns
     -------
@@ -671,6 +679,7 @@ def plot_forced_response(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", ax
         cannot be computed.
     """
     _choice("coupling", coupling, FORCED_COUPLINGS)
+    refs = reference_points_keyword(reference_points, variant, "plot_forced_response")
     ax = _axes(ax)
     try:
         title = (f"Configuration II stator, {coupling}: upstream gap = {float(upstream_gap):.2f} c, "
@@ -678,7 +687,7 @@ def plot_forced_response(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", ax
     except (TypeError, ValueError):
         title = f"Configuration II stator, {coupling}"
     try:
-        data = forced_response_data(upstream_gap, rotor_solidity, coupling, variant=variant)
+        data = forced_response_data(upstream_gap, rotor_solidity, coupling, reference_points=refs)
     except _MODEL_ERRORS as exc:
         return _message(ax, f"Cannot compute this case: {_short(exc)}.", title)
     plotting.response_ratio(data.table, ax)

@@ -185,7 +185,7 @@ def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_
         IBPAs :math:`\beta_j` of row j, [deg].
     **couple_options
         Passed to :func:`rowcouple.coupling.system.couple` (``include_decaying``,
-        ``n_points``, ``variant``, ``modes``, ...).
+        ``n_points``, ``reference_points``, ``modes``, ...).
 
     Returns
     -------

@@ -516,16 +516,16 @@ def _ex_09_4():
 from rowcouple.paper import reconstruction as _rc  # noqa: E402  (after the light helpers above)
 from rowcouple.flow.configurations import I_ROTOR, configuration_I  # noqa: E402
 from rowcouple.flow.kinematics import wave_kinematics  # noqa: E402
-from rowcouple.coupling.reference_points import resolve_variant  # noqa: E402
+from rowcouple.coupling.reference_points import resolve_reference_points  # noqa: E402
 
 
-def check_scan_row(variant, fig3_unstable, fig6_unstable_to, grid=_rc.COARSE, slots=None):
+def check_scan_row(reference_points, fig3_unstable, fig6_unstable_to, grid=_rc.COARSE, slots=None):
     """Exercise 1 of notebook 11: one row of the reference-point scan, repeated by hand.
 
     Parameters
     ----------
-    variant : Variant
-        The assignment the student built.
+    reference_points : ReferencePoints
+        The assignment the student built (:mod:`rowcouple.coupling.reference_points`).
     fig3_unstable : sequence of float or None
         The unstable AC IBPAs of the configuration-I rotor on the 15° grid, [deg]
         (an empty list if there are none).
@@ -541,17 +541,17 @@ def check_scan_row(variant, fig3_unstable, fig6_unstable_to, grid=_rc.COARSE, sl
     -------
     str
     """
-    if variant is None or fig3_unstable is None or fig6_unstable_to is None:
-        return ("Not answered yet. Build the Variant, pass it as variant= to the AC roots over the "
+    if reference_points is None or fig3_unstable is None or fig6_unstable_to is None:
+        return ("Not answered yet. Build the ReferencePoints, pass it as reference_points= to the AC roots over the "
                 "15° grid, then take the least stable root over beta at each delta.")
     try:
-        v = resolve_variant(variant)
+        v = resolve_reference_points(reference_points)
     except ValueError as exc:
-        return f"The variant is not valid: {exc}"
+        return f"The reference points are not valid: {exc}"
     if v.is_faithful:
         return "That is the faithful assignment (all leading edge); choose one with a trailing-edge slot."
     if slots is not None and set(v.trailing_edge_slots) != set(slots):
-        return (f"That variant puts {v.label}; the exercise asks for exactly the slots {tuple(slots)} at the "
+        return (f"That choice puts {v.label}; the exercise asks for exactly the slots {tuple(slots)} at the "
                 "trailing edge.")
     expected = _rc.evaluate_claims(v, grid, dc=False)
     text3 = expected["fig3_unstable_15"]

@@ -19,7 +19,7 @@ def cases():
         system = configuration_I() if cfg == "I" else configuration_II()
         for b, dec, var in itertools.product(betas, (False, True), ("faithful", "paper")):
             yield f"{cfg}|ibpa={b}|dec={dec}|{var}", system, dict(j=1, reduced_frequency=1.0, ibpa_deg=b,
-                                                                  include_decaying=dec, variant=var)
+                                                                  include_decaying=dec, reference_points=var)
     for sol in (1.45, 1.5, 1.55):
         system = configuration_II(0.3, sol)
         for dec in (False, True):

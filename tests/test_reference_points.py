@@ -1,4 +1,4 @@
-"""Variants of the coupling bookkeeping (rowcouple.coupling.reference_points) and their use by the drivers."""
+"""Reference points of the coupling bookkeeping (rowcouple.coupling.reference_points) and their use by the drivers."""
 
 import dataclasses
 
@@ -10,7 +10,8 @@ from rowcouple.response import stability
 from rowcouple.flow.configurations import I_ROTOR, configuration_I, configuration_II
 from rowcouple.isolated import interface as isolated
 from rowcouple.coupling.system import couple, isolated_row_coefficients
-from rowcouple.coupling.reference_points import SLOTS, VARIANTS, Variant, all_assignments, resolve_variant
+from rowcouple.coupling.reference_points import (REFERENCE_POINTS, SLOTS, ReferencePoints, all_assignments,
+                                                 resolve_reference_points)
 
 _FIELDS = ("C", "CG", "C_isolated", "CG_isolated", "incoming", "leaving_upstream", "leaving_downstream")
 
@@ -19,41 +20,41 @@ def _same(a, b):
     return all(np.array_equal(getattr(a, f), getattr(b, f)) for f in _FIELDS)
 
 
-# ------------------------------------------------------------------ the Variant object
+# ---------------------------------------------------------- the ReferencePoints object
 def test_fields_are_the_six_slots_in_order():
-    assert tuple(f.name for f in dataclasses.fields(Variant))[:6] == SLOTS
+    assert tuple(f.name for f in dataclasses.fields(ReferencePoints))[:6] == SLOTS
 
 
-def test_registered_variants():
-    assert VARIANTS["faithful"].is_faithful
-    assert VARIANTS["faithful"].assignment == ("LE",) * 6
-    assert VARIANTS["paper"].trailing_edge_slots == ("in_down", "out_down")
-    assert VARIANTS["paper"].label == "TE: in A+, out A+"
+def test_registered_choices():
+    assert REFERENCE_POINTS["faithful"].is_faithful
+    assert REFERENCE_POINTS["faithful"].assignment == ("LE",) * 6
+    assert REFERENCE_POINTS["paper"].trailing_edge_slots == ("in_down", "out_down")
+    assert REFERENCE_POINTS["paper"].label == "TE: in A+, out A+"
 
 
-def test_resolve_variant():
-    assert resolve_variant(None) is VARIANTS["faithful"]
-    assert resolve_variant("paper") is VARIANTS["paper"]
-    v = Variant(out_up="TE")
-    assert resolve_variant(v) is v
+def test_resolve_reference_points():
+    assert resolve_reference_points(None) is REFERENCE_POINTS["faithful"]
+    assert resolve_reference_points("paper") is REFERENCE_POINTS["paper"]
+    v = ReferencePoints(out_up="TE")
+    assert resolve_reference_points(v) is v
     for bad in ("Paper", "", 3, ("LE",) * 6):
-        with pytest.raises(ValueError, match=r"variant must be .*'faithful', 'paper'"):
-            resolve_variant(bad)
+        with pytest.raises(ValueError, match=r"reference_points must be .*'faithful', 'paper'"):
+            resolve_reference_points(bad)
 
 
-def test_variant_rejects_other_points():
-    with pytest.raises(ValueError, match=r"Variant.in_gust must be one of \('LE', 'TE'\)"):
-        Variant(in_gust="mid")
+def test_reference_points_reject_other_points():
+    with pytest.raises(ValueError, match=r"ReferencePoints.in_gust must be one of \('LE', 'TE'\)"):
+        ReferencePoints(in_gust="mid")
     with pytest.raises(ValueError, match="slots must be among"):
-        Variant.from_trailing_edge(["in_A+"])
+        ReferencePoints.from_trailing_edge(["in_A+"])
 
 
 def test_all_assignments():
     a = all_assignments()
     assert len(a) == 64 == len(set(a))
     assert a[0].is_faithful
-    assert VARIANTS["paper"] in a
-    assert Variant(in_down="TE", out_down="TE", name="x") == VARIANTS["paper"]   # the name is a label
+    assert REFERENCE_POINTS["paper"] in a
+    assert ReferencePoints(in_down="TE", out_down="TE", name="x") == REFERENCE_POINTS["paper"]   # the name is a label
 
 
 # --------------------------------------------------------- the default is today's result
@@ -62,14 +63,14 @@ def test_all_assignments():
 def test_faithful_is_the_default_exactly(system, betas):
     for b in betas:
         ref = couple(system, 1, 1.0, ibpa_deg=b)
-        assert _same(couple(system, 1, 1.0, ibpa_deg=b, variant="faithful"), ref)
-        assert _same(couple(system, 1, 1.0, ibpa_deg=b, variant=Variant()), ref)
-        assert _same(couple(system, 1, 1.0, ibpa_deg=b, variant=None), ref)
+        assert _same(couple(system, 1, 1.0, ibpa_deg=b, reference_points="faithful"), ref)
+        assert _same(couple(system, 1, 1.0, ibpa_deg=b, reference_points=ReferencePoints()), ref)
+        assert _same(couple(system, 1, 1.0, ibpa_deg=b, reference_points=None), ref)
 
 
 def test_faithful_default_in_forced_excitation():
     ref = forced.wake_excitation(configuration_II()).coupled
-    assert _same(forced.wake_excitation(configuration_II(), variant="faithful").coupled, ref)
+    assert _same(forced.wake_excitation(configuration_II(), reference_points="faithful").coupled, ref)
 
 
 # ------------------------------------------------------------- the phase factor by hand
@@ -77,7 +78,7 @@ def test_trailing_edge_phase_factor_by_hand():
     """Moving A+ to the trailing edge multiplies each row's A+ conversions by exp(+-i(k dx + m dy))."""
     system = configuration_I()
     f = couple(system, 1, 1.0, ibpa_deg=90.0)
-    p = couple(system, 1, 1.0, ibpa_deg=90.0, variant="paper")
+    p = couple(system, 1, 1.0, ibpa_deg=90.0, reference_points="paper")
     kin = f.kinematics
     k = complex(np.ravel(kin.k_down)[0])
     m = float(np.ravel(kin.m)[0])
@@ -94,16 +95,16 @@ def test_trailing_edge_phase_factor_by_hand():
         expect = (rf.scatter - np.diag([1, 1, 1])) * np.outer([1 / d, 1, 1], [d, 1, 1]) + np.diag([1, 1, 1])
         np.testing.assert_allclose(rp.scatter, expect, rtol=1e-12, atol=1e-15)
         np.testing.assert_equal(rp.moment_motion, rf.moment_motion)
-    # the isolated coefficients are the same for both variants
+    # the isolated coefficients are the same for both choices
     np.testing.assert_array_equal(p.C_isolated, f.C_isolated)
 
 
-def test_isolated_coefficients_are_shared_between_variants():
+def test_isolated_coefficients_are_shared_between_choices():
     system = configuration_I(0.37)
     couple(system, 1, 1.0, ibpa_deg=75.0)
     before = isolated.cache_info()  # the isolated-row interface's cache (couple() goes through it)
-    for v in all_assignments()[:8] + (VARIANTS["paper"],):
-        couple(system, 1, 1.0, ibpa_deg=75.0, variant=v)
+    for v in all_assignments()[:8] + (REFERENCE_POINTS["paper"],):
+        couple(system, 1, 1.0, ibpa_deg=75.0, reference_points=v)
     after = isolated.cache_info()
     assert after.misses == before.misses
     assert after.hits > before.hits
@@ -112,49 +113,49 @@ def test_isolated_coefficients_are_shared_between_variants():
 def test_sub_resonant_beta_is_unaffected():
     """Below resonance only the vorticity wave couples; the A+ slots then do nothing."""
     system = configuration_I()
-    assert _same(couple(system, 1, 1.0, ibpa_deg=-60.0, variant="paper"),
+    assert _same(couple(system, 1, 1.0, ibpa_deg=-60.0, reference_points="paper"),
                  couple(system, 1, 1.0, ibpa_deg=-60.0))
 
 
-# ----------------------------------------------------------- variant= through the drivers
-def test_variant_passes_through_stability_drivers():
+# ----------------------------------------------------------- reference_points= through the drivers
+def test_reference_points_pass_through_stability_drivers():
     system, betas = configuration_I(), np.array([0.0, 90.0, 105.0])
-    direct = [couple(system, 1, 1.0, ibpa_deg=b, variant="paper") for b in betas]
-    sw = stability.coupled_sweep(system, 1, 1.0, betas, variant="paper")
+    direct = [couple(system, 1, 1.0, ibpa_deg=b, reference_points="paper") for b in betas]
+    sw = stability.coupled_sweep(system, 1, 1.0, betas, reference_points="paper")
     # the batched sweep equals couple() up to the rounding of vectorised products
     for a, b in zip(sw, direct):
         for f in _FIELDS:
             np.testing.assert_allclose(getattr(a, f), getattr(b, f), rtol=1e-13, atol=1e-15)
-    ac = stability.ac_roots(system, 1, 1.0, betas, variant="paper")
+    ac = stability.ac_roots(system, 1, 1.0, betas, reference_points="paper")
     ac_f = stability.ac_roots(system, 1, 1.0, betas)
     np.testing.assert_allclose(ac.coefficient, [cs.C[1, 1] for cs in direct], rtol=1e-14)
     assert np.all(np.abs(ac.coefficient[1:] - ac_f.coefficient[1:]) > 1e-4)
-    nc = stability.nc_roots(system, 1, 1.0, betas, variant="paper")
+    nc = stability.nc_roots(system, 1, 1.0, betas, reference_points="paper")
     np.testing.assert_array_equal(nc.root, stability.nc_roots(system, 1, 1.0, betas).root)
-    dc = stability.dc_roots(system, 1, 1.0, betas, variant="paper")
+    dc = stability.dc_roots(system, 1, 1.0, betas, reference_points="paper")
     dc_ref = stability.dc_roots(system, 1, 1.0, betas, couplings=direct)
     np.testing.assert_allclose(dc.root, dc_ref.root, rtol=1e-12)
     np.testing.assert_array_equal(dc.root, stability.dc_roots(system, 1, 1.0, betas, couplings=sw).root)
-    full = stability.stability_sweep(system, 1, 1.0, betas, variant="paper")
+    full = stability.stability_sweep(system, 1, 1.0, betas, reference_points="paper")
     np.testing.assert_array_equal(full["AC"].root, ac.root)
     np.testing.assert_array_equal(full["DC"].root, dc.root)
 
 
-def test_variant_passes_through_forced_drivers():
+def test_reference_points_pass_through_forced_drivers():
     system = configuration_II()
-    exc = forced.wake_excitation(system, variant="paper")
-    direct = couple(system, 1, exc.reduced_frequency, m=exc.coupling_wavenumber, variant="paper")
+    exc = forced.wake_excitation(system, reference_points="paper")
+    direct = couple(system, 1, exc.reduced_frequency, m=exc.coupling_wavenumber, reference_points="paper")
     assert _same(exc.coupled, direct)
     assert not np.allclose(exc.coupled.C, forced.wake_excitation(system).coupled.C)
-    fr = forced.forced_response(system, [0.99, 1.0, 1.01], variant="paper")
+    fr = forced.forced_response(system, [0.99, 1.0, 1.01], reference_points="paper")
     fr_ref = forced.forced_response(system, [0.99, 1.0, 1.01], excitation=exc)
     np.testing.assert_array_equal(fr.ratio_ac, fr_ref.ratio_ac)
-    pk = forced.peak_ratio(system, variant="paper")
+    pk = forced.peak_ratio(system, reference_points="paper")
     assert pk["AC"] == forced.peak_ratio(system, excitation=exc)["AC"]
     # the gap study couples its gaps in one batched solve (last-place rounding of C), and the
     # DC peak amplifies a change of C: 1e-15 relative moves it by up to 9e-12 (measured over
     # random perturbations at Fig. 10's gaps), so the two agree to that, not bit for bit
-    vs = forced.peak_ratio_vs_gap([0.5], 1.5, variant="paper")
+    vs = forced.peak_ratio_vs_gap([0.5], 1.5, reference_points="paper")
     assert vs["AC"][0] == pytest.approx(pk["AC"], rel=1e-13)
     assert vs["DC"][0] == pytest.approx(pk["DC"], rel=1e-10)
 
@@ -175,7 +176,7 @@ def test_fig10_baseline_normalisation():
         res = forced.peak_ratio_vs_gap(gaps, sol, normalisation="baseline")
         for k, gap in enumerate(gaps):
             pk = forced.peak_ratio(configuration_II(gap, sol))
-            # batched couplings against one couple(): see test_variant_passes_through_forced_drivers
+            # batched couplings against one couple(): see test_reference_points_pass_through_forced_drivers
             assert res["AC"][k] == pytest.approx(pk["AC_peak"][0] / base_peak, rel=1e-13)
             assert res["DC"][k] == pytest.approx(pk["DC_peak"][0] / base_peak, rel=1e-10)
     # at the baseline solidity the two readings agree
@@ -186,17 +187,17 @@ def test_fig10_baseline_normalisation():
 
 
 # ------------------------------------------------------------------------------ widgets
-def test_widgets_accept_the_variant():
+def test_widgets_accept_the_reference_points():
     from rowcouple.pictures import widgets
 
     f = widgets.root_locus_data("I", coupling="AC")
-    p = widgets.root_locus_data("I", coupling="AC", variant="paper")
+    p = widgets.root_locus_data("I", coupling="AC", reference_points="paper")
     np.testing.assert_array_equal(p.nc["re"], f.nc["re"])
     assert p.least_stable()[0].real > 0 > f.least_stable()[0].real
-    with pytest.raises(ValueError, match="variant must be"):
-        widgets.plot_root_locus("I", variant="LINSUB")
-    fd = widgets.forced_response_data(coupling="AC", frequency_ratio=[1.0], variant="paper")
-    assert fd.peak["AC"] == forced.peak_ratio(configuration_II(), variant="paper")["AC"]
+    with pytest.raises(ValueError, match="reference_points must be"):
+        widgets.plot_root_locus("I", reference_points="LINSUB")
+    fd = widgets.forced_response_data(coupling="AC", frequency_ratio=[1.0], reference_points="paper")
+    assert fd.peak["AC"] == forced.peak_ratio(configuration_II(), reference_points="paper")["AC"]
 
 
 # --------------------------------------------------------------- the reconstruction (coarse)
@@ -212,7 +213,7 @@ def test_faithful_claims_on_the_coarse_grid():
     assert out["fig8_unstable"] == "15"
 
 
-def test_paper_variant_reconstructs_figs_3_and_6_on_the_coarse_grid():
+def test_paper_reference_points_reconstruct_figs_3_and_6_on_the_coarse_grid():
     out = rc.evaluate_claims("paper", rc.COARSE)
     assert out["fig3_unstable_15"] == "90, 105, 120"
     assert -0.002 < out["fig3_re_75"] < 0.0 and out["pass_fig3_near"] and not out["pass_fig3"]
@@ -246,18 +247,18 @@ def test_sub_resonant_shortcut_matches_couple():
     nc, ac, cut = rc._nc_ac(system, I_ROTOR, betas, "paper")
     assert not cut.any()
     for b, r in zip(betas, ac):
-        cs = couple(system, 1, 1.0, ibpa_deg=b, variant="paper")
+        cs = couple(system, 1, 1.0, ibpa_deg=b, reference_points="paper")
         assert cs.C[1, 1] == cs.C_isolated[1]
-        assert r == stability.ac_roots(system, 1, 1.0, [b], variant="paper").root[0]
+        assert r == stability.ac_roots(system, 1, 1.0, [b], reference_points="paper").root[0]
 
 
 # ------------------------------------------------------------------ exercise checkers
 def test_exercise_checkers_say_what_is_wrong_without_the_answer():
     from rowcouple.teaching.exercises import check_scan_row, check_trailing_edge_phases
 
-    v = Variant(out_up="TE")
+    v = ReferencePoints(out_up="TE")
     assert check_scan_row(None, None, None).startswith("Not answered yet")
-    assert "exactly the slots" in check_scan_row(Variant(in_up="TE"), [], 0.1, slots=["out_up"])
+    assert "exactly the slots" in check_scan_row(ReferencePoints(in_up="TE"), [], 0.1, slots=["out_up"])
     wrong = check_scan_row(v, [120.0], 0.1, slots=["out_up"])
     assert wrong.startswith("Not yet") and "135" not in wrong and "0.4" not in wrong
     assert check_scan_row(v, [120.0, 135.0], 0.4, slots=["out_up"]).startswith("Correct")
@@ -265,3 +266,42 @@ def test_exercise_checkers_say_what_is_wrong_without_the_answer():
     bad = check_trailing_edge_phases(1.9, -7.7)
     assert bad.startswith("Not yet") and "109" not in bad
     assert check_trailing_edge_phases(109.12, -7.73).startswith("Correct")
+
+
+# ------------------------------------------------------------- the names before 0.2
+def test_the_old_names_still_work_with_a_warning_naming_the_new_one():
+    import rowcouple.coupling.reference_points as rp
+
+    for old, new in (("Variant", "ReferencePoints"), ("VARIANTS", "REFERENCE_POINTS"),
+                     ("resolve_variant", "resolve_reference_points")):
+        with pytest.warns(DeprecationWarning, match=f"reference_points.{old} is now {new}"):
+            assert getattr(rp, old) is getattr(rp, new)
+    with pytest.raises(AttributeError):
+        rp.NoSuchName  # noqa: B018
+
+
+@pytest.mark.parametrize("call", [
+    lambda **kw: couple(configuration_I(), 1, 1.0, ibpa_deg=90.0, **kw),
+    lambda **kw: stability.coupled_sweep(configuration_I(), 1, 1.0, [75.0, 90.0], **kw)[1],
+    lambda **kw: forced.wake_excitation(configuration_II(), **kw).coupled,
+], ids=["couple", "coupled_sweep", "wake_excitation"])
+def test_the_old_keyword_variant_is_accepted_with_a_warning(call):
+    new = call(reference_points="paper")
+    with pytest.warns(DeprecationWarning, match=r"\(variant=\.\.\.\) is deprecated.*reference_points="):
+        old = call(variant="paper")
+    assert _same(old, new)
+    assert not _same(new, call())
+    with pytest.warns(DeprecationWarning), pytest.raises(ValueError, match="not both"):
+        call(variant="paper", reference_points="paper")
+
+
+def test_the_old_keyword_reaches_the_widgets_and_the_reconstruction():
+    from rowcouple.pictures import widgets
+
+    with pytest.warns(DeprecationWarning, match="forced_response_data"):
+        old = widgets.forced_response_data(coupling="AC", frequency_ratio=[1.0], variant="paper")
+    assert old.peak == widgets.forced_response_data(coupling="AC", frequency_ratio=[1.0],
+                                                    reference_points="paper").peak
+    with pytest.warns(DeprecationWarning, match="fig3_roots"):
+        old = rc.fig3_roots(variant="paper", betas=[90.0])
+    np.testing.assert_array_equal(old["re"], rc.fig3_roots("paper", betas=[90.0])["re"])

@@ -1,0 +1,369 @@
+r"""The scattering kernel of the coupling: Eqs. (16)–(22), written once.
+
+Every coupled solve of the package goes through this module: the single
+solve :func:`rowcouple.coupling.system.couple` (the paper's one-wave model and
+the coupled-mode model, ``modes=K``) and the batched sweeps of
+:mod:`rowcouple.coupling.sweep`. It holds
+
+* :func:`wave_conversions`: the local ↔ global amplitude conversions of one row
+  for any array of waves and reference positions (derived in
+  :mod:`rowcouple.coupling.system`);
+* :func:`one_wave_scattering`: every row's scattering of the paper's one-wave
+  model (Eqs. (16)–(21)) for G row positions and K waves, as ``(G, K, n, 3, 3)``
+  arrays; the single one-wave solve is its batch of one;
+* :func:`mode_scattering`: one row's scattering of W coupled waves, block
+  diagonal over the classes of waves it turns into each other;
+* :func:`solve_wave_systems`: Eq. (22) and its generalisation for B systems of
+  W waves at once.
+
+The slots of a row are ordered (A+, A-, G) and, within a slot, by kept wave.
+
+Examples
+--------
+>>> from rowcouple.flow.configurations import configuration_I
+>>> from rowcouple.coupling.system import couple
+>>> cs = couple(configuration_I(), 1, 1.0, ibpa_deg=90.0)
+>>> cs.rows[1].scatter.shape, cs.incoming.shape
+((3, 3), (3, 3, 6))
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rowcouple.isolated import interface as _isolated
+
+__all__ = ["RowScattering", "reference_phase", "wave_conversions", "isolated_tables", "one_wave_scattering",
+           "mode_scattering", "solve_wave_systems"]
+
+# rows of the local coefficient table (moment, up wave, down wave, wake) feeding the
+# outgoing (A+, A-, G) slots: scattered downstream wave, scattered upstream wave, shed wake
+_OUT_ROWS = (2, 1, 3)
+# columns of the local table (pitch, gust, incident down-running, incident up-running)
+# driven by the incoming (A+, A-, G) slots
+_IN_COLS = (2, 3, 1)
+
+
+@dataclass(frozen=True)
+class RowScattering:
+    r"""One row's behaviour in global wave amplitudes.
+
+    Slots are ordered (A+, A-, G) and, within a slot, by kept wave: entry
+    ``w * W + i`` is slot w of wave i (W kept waves; with one wave the slots are
+    just (A+, A-, G)).
+
+    ``scatter[o, i]``: outgoing slot o per unit incoming slot i, the incident
+    wave itself included in the transmitted entries (so T and G_G are
+    ``1 + scattered``); ``motion``/``gust``: outgoing waves per unit torsion /
+    unit local gust upwash of the row in the excitation's class (scattered
+    only); ``moment_in``: moment on the row's reference blade in the
+    excitation's class per unit incoming slot (zero for waves the row sees at
+    another frame frequency or IBPA); ``moment_motion``/``moment_gust``: the
+    isolated row's own moment coefficients.
+    """
+
+    scatter: np.ndarray
+    motion: np.ndarray
+    gust: np.ndarray
+    moment_in: np.ndarray
+    moment_motion: complex
+    moment_gust: complex
+
+
+def reference_phase(row, x_le, y0, k, m, point, log_scale=None):
+    r""":math:`e^{i(k x_r + m y_r)}` at the reference blade's leading (``"LE"``) or trailing
+    (``"TE"``) edge, for leading edges at axial position(s) ``x_le`` and tangential ``y0``;
+    times ``exp(log_scale)`` when given (combined in the exponent). Broadcasts."""
+    if point == "LE":
+        arg = 1j * (k * x_le + m * y0)
+    else:
+        arg = 1j * (k * (x_le + row.chord * np.cos(row.stagger)) + m * (y0 + row.chord * np.sin(row.stagger)))
+    return np.exp(arg if log_scale is None else arg + log_scale)
+
+
+def wave_conversions(row, x_le, y0, m, k_down, k_up, k_vort, refs, a, log_scale_in=None, log_scale_out=None):
+    r"""Row l's conversions between global amplitudes and its own (LINSUB) normalisation.
+
+    With :math:`\varphi = k x_r + m y_r` at the slot's reference point (``refs``,
+    a :class:`~rowcouple.coupling.reference_points.ReferencePoints`) and
+    :math:`\kappa = |(k_v, m)|` (module docstring of :mod:`rowcouple.coupling.system`):
+
+    * incoming (A+, A-, G) → local excitation amplitudes
+      :math:`(a e^{i\varphi^+}/M^2,\; a e^{i\varphi^-}/M^2,\;
+      (\hat e_\perp\cdot\mathbf n)e^{i\varphi_v}/M)`;
+    * local outgoing (down wave, up wave, wake) → global (A+, A-, G)
+      :math:`(a M^2 e^{-i\varphi^+},\; a M^2 e^{-i\varphi^-},\;
+      M e^{-i\varphi_v}/(i\kappa s\cos\xi))`;
+
+    ``a`` is 1 where a wave's acoustic slots are kept, 0 where not (a dropped
+    slot is given phase 1: its decaying factor may not even be representable).
+    ``log_scale_in``/``log_scale_out`` (last axis the three slots) state scaled
+    amplitudes: incoming slot i taken as :math:`d_i A_i`, outgoing as :math:`d'_o
+    A_o`, log d given and combined in the exponent (:func:`solve_wave_systems`).
+
+    Every argument broadcasts (``x_le`` over row positions, the wave arrays over
+    waves). Returns ``(to_local, out)``, each with a last axis of the three slots.
+    """
+    M, xi = row.mach, row.stagger
+    kappa = np.hypot(k_vort.real, m)
+    e_n = (m * np.sin(xi) + k_vort * np.cos(xi)) / kappa
+    ls_in = (None,) * 3 if log_scale_in is None else tuple(-np.asarray(log_scale_in)[..., i] for i in range(3))
+    ls_out = (None,) * 3 if log_scale_out is None else tuple(-np.asarray(log_scale_out)[..., i] for i in range(3))
+    with np.errstate(over="ignore", invalid="ignore"):
+        ph_d, ph_u, ph_v = (reference_phase(row, x_le, y0, k, m, p, ls)
+                            for k, p, ls in ((k_down, refs.in_down, ls_in[0]), (k_up, refs.in_up, ls_in[1]),
+                                             (k_vort, refs.in_gust, ls_in[2])))
+        ph_d_out, ph_u_out, ph_v_out = (reference_phase(row, x_le, y0, k, m, p, ls)
+                                        for k, p, ls in ((k_down, refs.out_down, ls_out[0]),
+                                                         (k_up, refs.out_up, ls_out[1]),
+                                                         (k_vort, refs.out_wake, ls_out[2])))
+    kept = a > 0
+    ph_d, ph_u, ph_d_out, ph_u_out = (np.where(kept, ph, 1.0) for ph in (ph_d, ph_u, ph_d_out, ph_u_out))
+    to_local = np.stack(np.broadcast_arrays(a * ph_d / M**2, a * ph_u / M**2, e_n * ph_v / M), axis=-1)
+    out = np.stack(np.broadcast_arrays(a * M**2 / ph_d_out, a * M**2 / ph_u_out,
+                                       M / (1j * kappa * row.spacing * np.cos(xi) * ph_v_out)), axis=-1)
+    return to_local, out
+
+
+def isolated_tables(model, row, lam, phase, n_points, allow_large=False):
+    """(K, 4, 4) local coefficient tables of one row for K one-mode waves (rows: moment, up,
+    down, wake; columns: pitch, gust, incident downstream-running, incident upstream-running),
+    each from the isolated-row interface's cache (:func:`rowcouple.isolated.interface.respond`)."""
+    loc = np.empty((len(lam), 4, 4), complex)
+    for k, (lk, pk) in enumerate(zip(lam, phase)):
+        res = _isolated.respond(model, row, float(lk), (float(pk),), (float(pk),), n_points,
+                                allow_large=allow_large)
+        loc[k, 0] = res.moment
+        loc[k, 1], loc[k, 2], loc[k, 3] = res.up[0], res.down[0], res.wake
+    return loc
+
+
+def one_wave_scattering(rows, le, y0, lam_rows, m, k_down, k_up, k_vort, acoustic, refs, model, n_points,
+                        allow_large=False):
+    r"""Every row's one-wave scattering, Eqs. (16)–(21), for G row positions and K waves.
+
+    For one wave (the paper's model) row l's isolated coefficients
+    :math:`\mathsf L` (its own normalisation, referred to its reference point)
+    become, with :math:`\ell` the conversions of :func:`wave_conversions`,
+
+    .. math::
+        \begin{pmatrix}A^+\\A^-\\G\end{pmatrix}_\mathrm{out} =
+        \underbrace{\Big[\mathrm{diag}(a,a,1) + \ell_\mathrm{out}\,
+        \mathsf L\,\ell_\mathrm{in}\Big]}_{\texttt{scatter}}
+        \begin{pmatrix}A^+\\A^-\\G\end{pmatrix}_\mathrm{in}
+        + \ell_\mathrm{out}\mathsf L_\alpha\,\alpha + \ell_\mathrm{out}\mathsf L_w\,\frac{w}{V},
+        \qquad M = \hat C\alpha + (CG)\frac{w}{V} + \mathsf m\,\ell_\mathrm{in}
+        \begin{pmatrix}A^+\\A^-\\G\end{pmatrix}_\mathrm{in},
+
+    i.e. the transmission coefficients :math:`T^{\pm} = 1 + \ldots` and
+    :math:`G_G = 1 + \ldots`, the reflection :math:`R^\pm`, the acoustic/vortical
+    conversions and the motion-generated waves of Eqs. (16)–(21).
+
+    Parameters
+    ----------
+    rows : sequence of BladeRow
+        The n rows (their axial positions are given by ``le``).
+    le : (G, n) array
+        Leading-edge axial position of every row's reference blade in each of G layouts.
+    y0 : (n,) array
+        Tangential offsets of the reference blades.
+    lam_rows : (n, K) array
+        Each row's reduced frequency of each wave, Eq. (11).
+    m, k_down, k_up, k_vort : (K,) arrays
+        Tangential and axial wavenumbers of the waves (the same in every row).
+    acoustic : (K,) bool
+        Whether each wave's acoustic slots are kept.
+    refs : ReferencePoints
+    model, n_points, allow_large
+        The isolated-row model and its options.
+
+    Returns
+    -------
+    scatter : (G, K, n, 3, 3); motion, gust, moment_in : (G, K, n, 3); iso_C, iso_CG : (K, n)
+    """
+    G, n = le.shape
+    K = len(m)
+    a = np.where(acoustic, 1.0, 0.0)
+    scatter = np.empty((G, K, n, 3, 3), complex)
+    motion = np.empty((G, K, n, 3), complex)
+    gust = np.empty((G, K, n, 3), complex)
+    moment_in = np.empty((G, K, n, 3), complex)
+    iso_C = np.empty((K, n), complex)
+    iso_CG = np.empty((K, n), complex)
+    for l, row in enumerate(rows):
+        loc = isolated_tables(model, row, lam_rows[l], m * row.spacing, n_points, allow_large)   # (K, 4, 4)
+        to_local, out = wave_conversions(row, le[:, l:l + 1], y0[l], m, k_down, k_up, k_vort, refs, a)
+        glob = out[..., :, None] * loc[:, _OUT_ROWS, :]                                         # (G, K, 3, 4)
+        scatter[:, :, l] = glob[..., list(_IN_COLS)] * to_local[..., None, :]
+        scatter[:, :, l, 0, 0] += a
+        scatter[:, :, l, 1, 1] += a
+        scatter[:, :, l, 2, 2] += 1.0
+        motion[:, :, l] = glob[..., 0]
+        gust[:, :, l] = glob[..., 1]
+        moment_in[:, :, l] = loc[:, 0, list(_IN_COLS)] * to_local
+        iso_C[:, l] = loc[:, 0, 0]
+        iso_CG[:, l] = loc[:, 0, 1]
+    return scatter, motion, gust, moment_in, iso_C, iso_CG
+
+
+def mode_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, classes, refs, model, n_points,
+                    log_scale_in=None, log_scale_out=None, allow_large=False) -> RowScattering:
+    r"""One row's scattering of W coupled waves (the generalisation of :func:`one_wave_scattering`).
+
+    ``m``, ``k_*`` and ``acoustic`` are arrays over the W kept waves; ``classes``
+    groups the waves this row turns into each other (same frame frequency λ,
+    wavenumbers a multiple of :math:`2\pi/s_l` apart; excitation's class first)
+    and ``lam`` is the row's reduced frequency of each class. For each class one
+    isolated response (:mod:`rowcouple.isolated.interface`) gives
+    :math:`\mathsf L_{r'r}` for every incoming mode r and outgoing mode r′ in the
+    class, and the scattering matrix (the formula of :func:`one_wave_scattering`
+    with :math:`\mathsf L` a block) is block diagonal over classes, in slot-major
+    order (entry ``w W + i``). Waves of other classes do not mix: the row is
+    steady and periodic in its own frame. The sources and the moment are those
+    of the excitation's class (the row's own frame frequency and IBPA of the
+    excitation wave). Cut-off acoustic waves enter only where ``acoustic`` is
+    true (the vorticity wave always does).
+
+    ``log_scale_in`` and ``log_scale_out`` (shape (3, W), default zero) state
+    the scaled amplitudes the matrices act on (:func:`wave_conversions`,
+    :func:`solve_wave_systems`); a decaying wave's :math:`e^{|\mathrm{Im}\,k|\,x}`
+    never appears on its own.
+    """
+    W = m.size
+    a = np.where(np.atleast_1d(acoustic), 1.0, 0.0) * np.ones(W)
+    ls_in = np.zeros((3, W)) if log_scale_in is None else np.asarray(log_scale_in, float)
+    ls_out = np.zeros((3, W)) if log_scale_out is None else np.asarray(log_scale_out, float)
+    to_local, out = wave_conversions(row, row.le_x, y0, m, k_down, k_up, k_vort, refs, a, ls_in.T, ls_out.T)
+    to_local, out = to_local.T, out.T                                                   # (3, W)
+    scatter = np.zeros((3, W, 3, W), complex)
+    motion = np.zeros((3, W), complex)
+    gust = np.zeros((3, W), complex)
+    moment_in = np.zeros((3, W), complex)
+    for c, idx in enumerate(classes):
+        idx = np.asarray(idx)
+        p = len(idx)
+        # the isolated row is asked only for the modes whose acoustic slots are kept (the
+        # gust and the wake are the same for every mode); if none, for the least-decaying one
+        ac = np.nonzero(a[idx])[0]
+        ask = ac if ac.size else np.array([int(np.argmin(np.abs(m[idx])))])
+        phases = tuple(float(x) for x in m[idx[ask]] * row.spacing)
+        res = _isolated.respond(model, row, float(lam[c]), phases, phases, n_points, allow_large=allow_large)
+        n_col = 2 + 2 * p
+        take = np.concatenate([[0, 1], np.ravel(np.column_stack([2 + 2 * ask, 3 + 2 * ask]))])
+        full = [np.zeros((p, n_col), complex), np.zeros((p, n_col), complex), np.zeros(n_col, complex)]
+        if ac.size:
+            full[0][np.ix_(ac, take)] = res.down
+            full[1][np.ix_(ac, take)] = res.up
+        full[2][take] = res.wake
+        moment = np.zeros(n_col, complex)
+        moment[take] = res.moment
+        cols_down = 2 + 2 * np.arange(p)
+        # local outgoing per excitation column: (3, p_out, n_col)
+        loc = np.stack([full[0], full[1], np.broadcast_to(full[2], (p, n_col))])
+        glob = out[:, idx, None] * loc                                                  # (3, p, n_col)
+        block = np.stack([glob[:, :, cols_down] * to_local[0, idx],
+                          glob[:, :, cols_down + 1] * to_local[1, idx],
+                          glob[:, :, 1:2] * to_local[2, idx]], axis=2)                  # (3, p, 3, p)
+        scatter[:, idx[:, None], :, idx[None, :]] = np.moveaxis(block, (0, 2), (2, 3))
+        if c == 0:
+            motion[:, idx] = glob[:, :, 0]
+            gust[:, idx] = glob[:, :, 1]
+            moment_in[:, idx] = np.stack([moment[cols_down] * to_local[0, idx],
+                                          moment[cols_down + 1] * to_local[1, idx],
+                                          moment[1] * to_local[2, idx]])
+            moment_motion, moment_gust = complex(moment[0]), complex(moment[1])
+    # the incident wave itself is transmitted: d_out/d_in in the scaled amplitudes
+    kept = np.concatenate([a, a, np.ones(W)])
+    through = kept * np.exp(np.where(kept > 0, (ls_out - ls_in).reshape(-1), 0.0))
+    scatter = scatter.reshape(3 * W, 3 * W) + np.diag(through)
+    return RowScattering(scatter, motion.reshape(-1), gust.reshape(-1), moment_in.reshape(-1),
+                         moment_motion, moment_gust)
+
+
+def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG):
+    r"""Assemble and solve B n-row wave systems of W waves each, Eq. (22) and its generalisation.
+
+    Unknowns are the waves *incoming* to every row: slot w (A+, A-, G) of wave i
+    at row l is ``x[(3 l + w) W + i]``. Row l's outgoing waves (its
+    :class:`RowScattering`, Eqs. (16)–(21)) are
+
+    .. math:: o_l = S_l\,x_l + s_l,
+
+    and the gaps connect them (nothing enters from outside, the outermost sides
+    do not reflect; a wave needs no transfer factor because its amplitude is
+    global, the gaps entering through each row's reference phase):
+
+    .. math::
+        x_{l+1}^{A^+} = o_l^{A^+},\quad x_{l+1}^{G} = o_l^{G},\quad
+        x_{l-1}^{A^-} = o_l^{A^-},
+
+    so :math:`(I - T)\,x = \mathrm{src}`, a :math:`3nW` system with one column per
+    source (unit torsion of each row, then unit gust on each row). For n = 3,
+    W = 1 and the motion of row j as the only source this is the paper's
+    Eq. (22). The moment on row k is then its isolated moment (for its own
+    source) plus ``moment_in`` applied to its incoming waves, which gives
+    :math:`C_{kj}` and :math:`(CG)_{kj}`. When no acoustic slot is kept every wave
+    runs downstream and :math:`I - T` is unit lower triangular: forward
+    substitution keeps the rows upstream of a source exactly unaffected. The
+    other systems go to one batched LAPACK call, which gives each system exactly
+    the factorisation it gets alone.
+
+    Parameters
+    ----------
+    scatter : (B, n, 3W, 3W); motion, gust, moment_in : (B, n, 3W); iso_C, iso_CG : (B, n)
+        Every row's :class:`RowScattering`, stacked.
+
+    Returns
+    -------
+    C, CG : (B, n, n)
+    incoming : (B, n, 3W, 2n)
+    upstream : (B, W, 2n)
+        A- leaving row 0 upstream.
+    downstream : (B, 2, W, 2n)
+        A+ and G leaving the last row downstream.
+    """
+    B, n, N = motion.shape
+    W = N // 3
+    T = np.zeros((B, n * N, n * N), complex)
+    src = np.zeros((B, n * N, 2 * n), complex)
+    down_slots = np.r_[0:W, 2 * W:3 * W]
+    up_slots = np.arange(W, 2 * W)
+    for l in range(n):
+        if l + 1 < n:  # A+ and G leaving row l enter row l+1
+            T[:, N * (l + 1) + down_slots, N * l:N * l + N] = scatter[:, l][:, down_slots]
+            src[:, N * (l + 1) + down_slots, l] = motion[:, l][:, down_slots]
+            src[:, N * (l + 1) + down_slots, n + l] = gust[:, l][:, down_slots]
+        if l > 0:  # A- leaving row l enters row l-1
+            T[:, N * (l - 1) + up_slots, N * l:N * l + N] = scatter[:, l][:, up_slots]
+            src[:, N * (l - 1) + up_slots, l] = motion[:, l][:, up_slots]
+            src[:, N * (l - 1) + up_slots, n + l] = gust[:, l][:, up_slots]
+    up_rows = (N * np.arange(n)[:, None] + up_slots[None, :]).ravel()
+    lower = ~np.any(T[:, up_rows] != 0, axis=(1, 2))
+    A = np.eye(n * N) - T
+    x = np.empty_like(src)
+    if lower.any():
+        x[lower] = _forward_substitution(A[lower], src[lower])
+    if (~lower).any():
+        x[~lower] = np.linalg.solve(A[~lower], src[~lower])
+    inc = x.reshape(B, n, N, 2 * n)
+    moments = np.einsum("bls,blsc->blc", moment_in, inc)
+    eye = np.eye(n, dtype=bool)
+    C = moments[:, :, :n] + np.where(eye, iso_C[:, :, None], 0.0)
+    CG = moments[:, :, n:] + np.where(eye, iso_CG[:, :, None], 0.0)
+    up = np.einsum("bos,bsc->boc", scatter[:, 0][:, up_slots], inc[:, 0])
+    up[:, :, 0] += motion[:, 0][:, up_slots]
+    up[:, :, n] += gust[:, 0][:, up_slots]
+    down = np.einsum("bos,bsc->boc", scatter[:, -1][:, down_slots], inc[:, -1])
+    down[:, :, n - 1] += motion[:, -1][:, down_slots]
+    down[:, :, 2 * n - 1] += gust[:, -1][:, down_slots]
+    return C, CG, inc, up, down.reshape(B, 2, W, 2 * n)
+
+
+def _forward_substitution(A, b):
+    """Solve unit lower triangular systems ``A x = b``, stacked (B, N, N) and (B, N, c)."""
+    x = np.array(b)
+    for i in range(1, A.shape[1]):
+        x[:, i] -= np.einsum("bj,bjc->bc", A[:, i, :i], x[:, :i])
+    return x
