@@ -329,3 +329,54 @@ def test_two_stationary_rows_converge_at_high_order_without_overflow(solidity_b)
         assert np.all(np.isfinite(cs.C))
         d.append(cs.C[0, 0] - cs.C_isolated[0])
     assert abs(d[1] - d[0]) < 1e-6
+
+
+# ------------------------------------------------- rows of unequal pitch in one frame (issue 22, item 6)
+def _stator_2_at_solidity_3():
+    import dataclasses
+
+    from rowcouple.flow.configurations import configuration_I
+    from rowcouple.flow.rows import RowSystem
+
+    rows = list(configuration_I())
+    rows[2] = dataclasses.replace(rows[2], solidity=3.0)       # half stator 1's pitch, same frame
+    return configuration_I(), RowSystem(tuple(rows))
+
+
+def test_a_row_of_unequal_pitch_in_one_frame_is_driven_in_two_classes():
+    equal, unequal = _stator_2_at_solidity_3()
+    for system, want in ((equal, [1, 1, 1]), (unequal, [1, 1, 2])):
+        cs = couple(system, 1, 1.0, ibpa_deg=90.0, modes=1)
+        assert [len(cs.lattice.motion_classes(row)) for row in system] == want
+    # the second class of stator 2 is the excitation's IBPA plus 180 deg, at the same frequency
+    cs = couple(unequal, 1, 1.0, ibpa_deg=90.0, modes=1)
+    first, second = cs.lattice.motion_classes(unequal[2])
+    s2 = unequal[2].spacing
+    dq = (cs.lattice.m[second[0]] - cs.lattice.m[first[0]]) * s2 / np.pi
+    assert abs(dq - round(dq)) < 1e-9 and round(dq) % 2 == 1
+
+
+def test_dc_roots_with_modes_refuse_to_drop_the_classes_before_the_work():
+    import time
+
+    from rowcouple.base.errors import DomainError
+    from rowcouple.response import stability
+
+    equal, unequal = _stator_2_at_solidity_3()
+    match = r"modes=1: row 2 \('stator 2'\) is driven in 2 IBPA classes .*s = 0\.6667.*s = 0\.3333"
+    t0 = time.perf_counter()
+    for call in (lambda: stability.dc_roots(unequal, 1, 1.0, [90.0, 120.0], modes=1),
+                 lambda: stability.dc_roots_many([unequal], 1, 1.0, [90.0], modes=1, include_decaying=True),
+                 lambda: stability.stability_sweep(unequal, 1, 1.0, [90.0], modes=1)):
+        with pytest.raises(DomainError, match=match) as caught:
+            call()
+        assert isinstance(caught.value, ValueError)
+        assert (caught.value.parameter, caught.value.value, caught.value.limit) == ("modes", 2, 1)
+    assert time.perf_counter() - t0 < 2.0      # refused before any coupling is solved
+    # precomputed couplings are checked as well
+    sweep = stability.coupled_sweep(unequal, 1, 1.0, [90.0], modes=1)
+    with pytest.raises(DomainError, match=r"coupled modes \(21 waves\): row 2 \('stator 2'\) is driven in 2"):
+        stability.dc_roots(unequal, 1, 1.0, [90.0], couplings=sweep)
+    # the one-mode model and equal pitches are untouched
+    assert stability.dc_roots(unequal, 1, 1.0, [90.0]).root.shape == (1, 3)
+    stability.check_motion_classes(equal, 1, 1.0, [90.0], 1)

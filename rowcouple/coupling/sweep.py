@@ -52,6 +52,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from rowcouple.base import checks as _checks
+from rowcouple.base.errors import DomainError
 from rowcouple.isolated import interface as _isolated
 from rowcouple.base.threads import one_blas_thread
 from .system import CoupledSystem, couple, one_wave_system
@@ -61,7 +62,7 @@ from rowcouple.flow.rows import RowSystem
 from .reference_points import reference_points_keyword
 from .scattering import one_wave_scattering, solve_wave_systems
 
-__all__ = ["CoupledSweep", "couple_sweep", "couple_sweeps"]
+__all__ = ["CoupledSweep", "couple_sweep", "couple_sweeps", "check_motion_classes"]
 
 class CoupledSweep(Sequence):
     r"""One-wave couplings of a row system over row j's IBPAs, stacked.
@@ -328,3 +329,49 @@ def _one_kinematics(kin: WaveKinematics, k):
         v = getattr(kin, f.name)
         fields[f.name] = np.asarray(v[..., k]) if isinstance(v, np.ndarray) and v.ndim else v
     return WaveKinematics(**fields)
+
+
+def check_motion_classes(system, j, reduced_frequency, ibpa_deg, modes=None, *, lattice=None):
+    r"""Refuse a coupled-mode eigenproblem that would drop IBPA classes of a row's own motion.
+
+    The flutter eigenproblems (AC, Eq. (23); DC, Eq. (9)) give each row one degree
+    of freedom: its motion in the excitation's class (frame frequency and reduced
+    IBPA). With coupled modes a row l is also driven, at the frequency of its own
+    motion, in every other class of :meth:`~rowcouple.flow.lattice.Lattice.motion_classes`;
+    there its blades would move too, and those motions are not unknowns of the
+    eigenproblem. That happens exactly when two rows of one frame have unequal
+    pitches (a neighbour's scattering order 1 reaches the row at the same frequency
+    with another reduced IBPA: stator 2 of configuration I at solidity 3.0, half
+    stator 1's pitch, is driven at :math:`\hateta` and :math:`\hateta + 180°`).
+    Rather than return roots with those classes dropped, this raises.
+
+    The class structure does not depend on the IBPA (it is set by the pitches and
+    frame speeds), so one wave, the first of ``ibpa_deg``, is enough: the check runs
+    before any coupling is solved. Give ``lattice`` (of a solved coupling) instead
+    of ``modes`` to check that.
+
+    Raises
+    ------
+    DomainError
+        (a ValueError) with ``parameter="modes"``, ``value`` the number of classes of the
+        first such row and ``limit`` 1, naming the row and the pitches.
+    """
+    if lattice is None:
+        if modes is None:
+            return
+        beta = float(np.ravel(np.asarray(ibpa_deg, float))[0])
+        kin = wave_kinematics(system, j, reduced_frequency, ibpa_deg_j=beta)
+        lattice = build_lattice(system, float(np.ravel(kin.m)[0]), float(np.ravel(kin.omega_abs)[0]), modes)
+    if len(lattice) == 1:
+        return
+    for l, row in enumerate(system):
+        classes = lattice.motion_classes(row)
+        if len(classes) > 1:
+            same = [f"{r.label(k)} s = {r.spacing:.4g}" for k, r in enumerate(system)
+                    if abs(r.blade_mach - row.blade_mach) <= 1e-12]
+            what = f"modes={modes!r}" if modes is not None else f"coupled modes ({len(lattice)} waves)"
+            raise DomainError(
+                f"{what}: {row.label(l)} is driven in {len(classes)} IBPA classes at the frequency of "
+                f"its own motion (rows of one frame with unequal pitches: {', '.join(same)}); the AC and DC "
+                "eigenproblems carry one class per row, so they would drop the others. Use modes=None, or "
+                "rows of one pitch in each frame", parameter="modes", value=len(classes), limit=1)

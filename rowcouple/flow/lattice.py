@@ -149,6 +149,20 @@ class Lattice:
                 groups.append([i])
         return [tuple(g) for g in groups]
 
+    def motion_classes(self, row) -> list:
+        """The groups of :meth:`row_classes` that ``row`` sees at the excitation's frame frequency.
+
+        Each is an IBPA class in which the row's blades would be driven at the frequency
+        of their own motion: one (the excitation's) unless two rows of one frame have
+        unequal pitches, when a neighbour's scattering reaches this row at the same
+        frequency with another reduced IBPA.
+        """
+        om = self.frame_frequency(row)
+        classes = self.row_classes(row)
+        k = classes[0][0]
+        scale = 1.0 + abs(om[k]) + abs(self.m[k]) * row.spacing
+        return [c for c in classes if abs(om[c[0]] - om[k]) <= SAME_WAVE * scale]
+
 
 def row_generators(system):
     """Rows grouped by (pitch, frame speed): ``(groups, steps)``, see :class:`Lattice`."""

@@ -97,10 +97,9 @@ import numpy as np
 from rowcouple.base.threads import one_blas_thread
 from rowcouple.base import checks as _checks
 from . import structure as ae
-from rowcouple.coupling.system import couple
 from rowcouple.flow.kinematics import row_index
 from rowcouple.flow.rows import RowSystem
-from rowcouple.coupling.sweep import CoupledSweep, as_systems, couple_sweeps
+from rowcouple.coupling.sweep import CoupledSweep, as_systems, check_motion_classes, couple_sweeps
 
 __all__ = [
     "ZERO_FREQUENCY",
@@ -212,10 +211,7 @@ def coupled_sweeps(systems, j: int, reduced_frequency, betas, **couple_options):
     j = row_index(systems[0], j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
     b = _betas(betas)
-    if couple_options.get("modes") is None:
-        return couple_sweeps(systems, j, lam, b, **{k: v for k, v in couple_options.items() if k != "modes"})
-    return tuple(CoupledSweep.from_couplings(
-        s, j, lam, b, (couple(s, j, lam, ibpa_deg=float(x), **couple_options) for x in b)) for s in systems)
+    return couple_sweeps(systems, j, lam, b, **couple_options)
 
 
 def _as_sweep(system, j, lam, b, couplings):
@@ -631,6 +627,7 @@ def dc_roots(system, j, reduced_frequency, betas, *, couplings=None, hysteresis=
     hysteresis = _check_hysteresis(hysteresis)
     b = _betas(betas)
     if couplings is None:
+        check_motion_classes(system, j, lam_j, b, couple_options.get("modes"))  # before the work
         couplings = coupled_sweep(system, j, lam_j, b, **couple_options)
     problem = _dc_problem(system, j, _as_sweep(system, j, lam_j, b, couplings), hysteresis)
     _dc_solve([problem], j, tol, max_iter)
@@ -663,6 +660,8 @@ def dc_roots_many(systems, j, reduced_frequency, betas, *, couplings=None, hyste
     hysteresis = _check_hysteresis(hysteresis)
     b = _betas(betas)
     if couplings is None:
+        for s in systems:
+            check_motion_classes(s, j, lam_j, b, couple_options.get("modes"))  # before the work
         couplings = coupled_sweeps(systems, j, lam_j, b, **couple_options)
     elif len(couplings) != len(systems):
         raise ValueError(f"couplings must hold one sweep per system ({len(systems)}), got {len(couplings)}")
@@ -675,6 +674,7 @@ def dc_roots_many(systems, j, reduced_frequency, betas, *, couplings=None, hyste
 def _dc_problem(system, j, sweep, hysteresis):
     """The DC inputs of one system over its IBPAs (Eqs. (9)-(12)), and room for the roots."""
     n, K = len(system), len(sweep)
+    check_motion_classes(system, j, None, None, lattice=sweep[0].lattice)
     r, mu, g, nu = row_structure(system)
     omega = np.asarray(sweep.frame_frequency, float)
     lam = np.array(sweep.row_reduced_frequency, float)
@@ -768,6 +768,10 @@ def stability_sweep(system, j, reduced_frequency, betas, *, hysteresis="signed",
         ``{"NC": SingleRowRoots, "AC": SingleRowRoots, "DC": DCRoots or None,
         "couplings": CoupledSweep}``.
     """
+    if dc and couple_options.get("modes") is not None:  # refused before the work (dc_roots)
+        system = as_systems([system])[0]
+        check_motion_classes(system, row_index(system, j), _checks.positive("reduced_frequency", reduced_frequency),
+                             _betas(betas), couple_options["modes"])
     cs = coupled_sweep(system, j, reduced_frequency, betas, **couple_options)
     out = {
         "NC": nc_roots(system, j, reduced_frequency, betas, couplings=cs),
