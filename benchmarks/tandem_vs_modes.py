@@ -16,7 +16,9 @@ of :func:`rowcouple.coupling.tandem.solve` (the reference) beside
 * the same truncation of the acoustic modes only, the convected ones complete
   in closed form (``vortical="all"``): exponential convergence in K;
 * when ``couple`` accepts ``modes=``: the coupled-mode model for K = 0..K_max
-  (with decaying waves), its relative error against the reference ("ref") and
+  (with decaying waves, and only the kept convected waves: ``vortical="modes"``;
+  ``benchmarks/coupled_modes_convergence.py`` shows the default ``vortical="all"``),
+  its relative error against the reference ("ref") and
   against the direct solution truncated to the same kept tangential wavenumbers
   ("trunc", read from ``wave_kinematics.m`` of the coupled solution when it has
   one, else |p| <= K): the two must agree to rounding.
@@ -97,7 +99,7 @@ def main(k_max=8):
                             - ref.delta) / abs(ref.delta) for k in TRUNCATIONS]
                 print(f"{g:5.2f}" + "".join(f" {e:8.1e}" for e in errs))
             if has_modes:
-                print(f"{'':5} coupled-mode model couple(modes=K, include_decaying=True): ref / trunc")
+                print(f"{'':5} coupled-mode model couple(modes=K, include_decaying=True, vortical='modes'): ref / trunc")
                 for g in GAPS:
                     ref = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,
                                        tangential_offset=OFFSET)
@@ -105,7 +107,7 @@ def main(k_max=8):
                     row = f"{g:5.2f}"
                     for k in range(k_max + 1):
                         kept = _kept_wavenumbers(cs_k := couple(system, 0, lam, ibpa_deg=beta, modes=k,
-                                                                include_decaying=True,
+                                                                include_decaying=True, vortical="modes",
                                                                 tangential_offsets=[0.0, OFFSET]), k)
                         dk = _delta(cs_k)
                         tr = tandem.solve(SPACE_CHORD, STAGGER, MACH, lam, beta, g, blades=blades,

@@ -4,10 +4,16 @@ Two stationary rows (s_A/c = 1, stagger 30 deg, M = 0.5, row A in torsion at
 lambda = 1, beta_A = 20 deg, one mode cut on). :func:`rowcouple.coupling.tandem.delta_moment`
 solves both rows' loadings in one linear system with the periodic kernel (no wave
 model); ``couple(..., modes=K, include_decaying=True)`` is the coupled-mode wave model.
-``benchmarks/tandem_vs_modes.py 32`` prints all 24 cases (3 excitations, s_B = s_A and
-s_A/2, gaps 0.25 to 2): every one is within 1e-3 for all K >= 18; against the direct
-solution truncated to the same modes the two agree to 8e-13 at every K.
+With only the kept convected waves (``vortical="modes"``) it needs K >= 18 for 1e-3
+(``benchmarks/tandem_vs_modes.py 32``: 24 cases, 3 excitations, s_B = s_A and s_A/2, gaps
+0.25 to 2), and against the direct solution truncated to the same modes the two agree
+to 8e-13 at every K. With the convected remainder in closed form (the default
+``vortical="all"``, :mod:`rowcouple.coupling.convected`) only the acoustic waves are
+truncated: K = 4 is within 1e-3 (``benchmarks/coupled_modes_convergence.py``), and the
+model equals the direct solve with the same acoustic truncation to rounding.
 """
+
+import numpy as np
 
 import pytest
 
@@ -38,7 +44,67 @@ def test_same_modes_same_answer():
     gap = 0.5
     system = tandem.tandem_system(CASE["space_chord"], CASE["stagger_deg"], CASE["mach"], gap)
     for k in (0, 3):
-        wave = _delta(couple(system, 0, LAM, ibpa_deg=BETA, modes=k, include_decaying=True))
+        wave = _delta(couple(system, 0, LAM, ibpa_deg=BETA, modes=k, include_decaying=True, vortical="modes"))
         direct = tandem.delta_moment(CASE["space_chord"], CASE["stagger_deg"], CASE["mach"], LAM, BETA, gap,
                                      modes=k)
         assert abs(wave - direct) < 1e-10 * abs(direct)
+
+
+# ------------------------------------------------- the convected remainder in closed form (vortical="all")
+UNTUNED = [  # (s_A/c, stagger [deg], M, lambda, beta_A [deg], blades, tangential offset of B): not tuned on
+    (0.7, 45.0, 0.3, 0.5, 60.0, (1, 1), 0.1),
+    (1.3, 0.0, 0.6, 2 * np.pi, 90.0, (1, 2), 0.25),
+    (0.8, 50.0, 0.45, 1.5, 150.0, (1, 2), -0.3),
+]
+
+
+def test_the_remainder_is_the_direct_solve_with_the_same_acoustic_modes():
+    """Equal pitches: the kept lattice is |p| <= K, so the two truncate the same acoustic modes."""
+    for s, xi, mach, lam, beta, offset in ((1.0, 30.0, 0.5, 1.0, 20.0, 0.0), (0.7, 45.0, 0.3, 0.5, 60.0, 0.1),
+                                           (1.3, -20.0, 0.7, 2.0, -100.0, 0.0)):
+        for gap, k in ((0.25, 4), (0.5, 0), (1.0, 2)):
+            system = tandem.tandem_system(s, xi, mach, gap)
+            wave = _delta(couple(system, 0, lam, ibpa_deg=beta, modes=k, include_decaying=True,
+                                 tangential_offsets=[0.0, offset]))
+            direct = tandem.solve(s, xi, mach, lam, beta, gap, tangential_offset=offset, modes=k,
+                                  vortical="all").delta
+            assert abs(wave - direct) < 1e-10 * abs(direct), (s, gap, k)
+
+
+@pytest.mark.parametrize("case", [(1.0, 30.0, 0.5, 1.0, 20.0, (1, 1), 0.0), (1.0, 30.0, 0.5, 1.0, 20.0, (1, 2), 0.0)]
+                         + UNTUNED, ids=["tuned", "tuned 1:2", "45 deg", "1:2 lam 2pi", "1:2 50 deg"])
+def test_four_modes_are_within_1e_3_of_the_direct_solve(case):
+    s, xi, mach, lam, beta, blades, offset = case
+    for gap in (0.25, 0.5, 1.0):
+        direct = tandem.solve(s, xi, mach, lam, beta, gap, blades=blades, tangential_offset=offset).delta
+        system = tandem.tandem_system(s, xi, mach, gap, blades=blades)
+        kw = dict(ibpa_deg=beta, include_decaying=True, tangential_offsets=[0.0, offset])
+        four = _delta(couple(system, 0, lam, modes=4, **kw))
+        truncated = _delta(couple(system, 0, lam, modes=4, vortical="modes", **kw))
+        assert abs(four - direct) < 1e-3 * abs(direct), gap
+        assert abs(four - direct) < abs(truncated - direct)          # the remainder is what helps
+
+
+def test_the_remainder_is_the_mode_sum_of_the_kept_waves_continued():
+    """Each kept wave's gust on row B per unit wake of row A is C0 V_p exp(i m_p eta) (convected.py)."""
+    import math
+
+    s, xi, mach, lam, gap, y_b = 0.9, 35.0, 0.55, 1.3, 0.4, 0.2
+    system = tandem.tandem_system(s, xi, mach, gap)
+    cs = couple(system, 0, lam, ibpa_deg=40.0, modes=3, tangential_offsets=[0.0, y_b])
+    a, b = cs.rows
+    x = math.radians(xi)
+    dx, dy = system[1].le_x - system[0].le_x, y_b
+    eta = dy - dx * math.tan(x)
+    c0 = 1j / (lam * s) * np.exp(-1j * lam * dx / math.cos(x))
+    m = np.asarray(cs.lattice.m)
+    V = lam ** 2 * math.cos(x) / ((m + lam * math.sin(x)) ** 2 + (lam * math.cos(x)) ** 2)
+    np.testing.assert_allclose(b.to_local[2] * a.out[2], c0 * V * np.exp(1j * m * eta), rtol=1e-12)
+
+
+def test_vortical_is_checked_and_the_one_wave_model_is_untouched():
+    system = tandem.tandem_system(1.0, 30.0, 0.5, 0.5)
+    with pytest.raises(ValueError, match=r"vortical must be one of \('all', 'modes'\)"):
+        couple(system, 0, LAM, ibpa_deg=BETA, modes=1, vortical="some")
+    one = couple(system, 0, LAM, ibpa_deg=BETA, include_decaying=True)
+    assert np.array_equal(one.C, couple(system, 0, LAM, ibpa_deg=BETA, include_decaying=True, vortical="modes").C)

@@ -62,6 +62,12 @@ class RowScattering:
     excitation's class per unit incoming slot (zero for waves the row sees at
     another frame frequency or IBPA); ``moment_motion``/``moment_gust``: the
     isolated row's own moment coefficients.
+
+    With coupled modes (:func:`mode_scattering`) also ``classes`` (the row's
+    classes of kept waves, :meth:`~rowcouple.flow.lattice.Lattice.row_classes`),
+    ``class_gust`` (n_classes, 3W): outgoing slots per unit local gust upwash in
+    each class, and ``to_local``/``out`` (3, W): the conversions of
+    :func:`wave_conversions`, which :func:`convected_remainder` needs.
     """
 
     scatter: np.ndarray
@@ -70,6 +76,10 @@ class RowScattering:
     moment_in: np.ndarray
     moment_motion: complex
     moment_gust: complex
+    classes: tuple = None
+    class_gust: np.ndarray = None
+    to_local: np.ndarray = None
+    out: np.ndarray = None
 
 
 def reference_phase(row, x_le, y0, k, m, point, log_scale=None):
@@ -241,6 +251,7 @@ def mode_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, classes, re
     motion = np.zeros((3, W), complex)
     gust = np.zeros((3, W), complex)
     moment_in = np.zeros((3, W), complex)
+    class_gust = np.zeros((len(classes), 3, W), complex)
     for c, idx in enumerate(classes):
         idx = np.asarray(idx)
         p = len(idx)
@@ -267,6 +278,7 @@ def mode_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, classes, re
                           glob[:, :, cols_down + 1] * to_local[1, idx],
                           glob[:, :, 1:2] * to_local[2, idx]], axis=2)                  # (3, p, 3, p)
         scatter[:, idx[:, None], :, idx[None, :]] = np.moveaxis(block, (0, 2), (2, 3))
+        class_gust[c][:, idx] = glob[:, :, 1]
         if c == 0:
             motion[:, idx] = glob[:, :, 0]
             gust[:, idx] = glob[:, :, 1]
@@ -279,10 +291,11 @@ def mode_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, classes, re
     through = kept * np.exp(np.where(kept > 0, (ls_out - ls_in).reshape(-1), 0.0))
     scatter = scatter.reshape(3 * W, 3 * W) + np.diag(through)
     return RowScattering(scatter, motion.reshape(-1), gust.reshape(-1), moment_in.reshape(-1),
-                         moment_motion, moment_gust)
+                         moment_motion, moment_gust, tuple(tuple(int(i) for i in c) for c in classes),
+                         class_gust.reshape(len(classes), 3 * W), to_local, out)
 
 
-def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG):
+def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()):
     r"""Assemble and solve B n-row wave systems of W waves each, Eq. (22) and its generalisation.
 
     Unknowns are the waves *incoming* to every row: slot w (A+, A-, G) of wave i
@@ -310,10 +323,17 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG):
     other systems go to one batched LAPACK call, which gives each system exactly
     the factorisation it gets alone.
 
+    ``extra`` adds couplings that skip the gap structure: each ``(a, b, P, p_src,
+    m_row, m_src)`` makes row b = a + 1 send, besides its own outgoing waves,
+    ``P x_a + p_src`` (row a's incoming waves and the sources) and adds
+    ``m_row x_a + m_src`` to its moment (the convected remainder,
+    :mod:`rowcouple.coupling.convected`).
+
     Parameters
     ----------
     scatter : (B, n, 3W, 3W); motion, gust, moment_in : (B, n, 3W); iso_C, iso_CG : (B, n)
         Every row's :class:`RowScattering`, stacked.
+    extra : sequence of (int, int, (B, 3W, 3W), (B, 3W, 2n), (B, 3W), (B, 2n))
 
     Returns
     -------
@@ -339,6 +359,12 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG):
             T[:, N * (l - 1) + up_slots, N * l:N * l + N] = scatter[:, l][:, up_slots]
             src[:, N * (l - 1) + up_slots, l] = motion[:, l][:, up_slots]
             src[:, N * (l - 1) + up_slots, n + l] = gust[:, l][:, up_slots]
+    for a, b, P, p_src, _, _ in extra:
+        if b + 1 < n:
+            T[:, N * (b + 1) + down_slots, N * a:N * a + N] += P[:, down_slots]
+            src[:, N * (b + 1) + down_slots] += p_src[:, down_slots]
+        T[:, N * a + up_slots, N * a:N * a + N] += P[:, up_slots]
+        src[:, N * a + up_slots] += p_src[:, up_slots]
     up_rows = (N * np.arange(n)[:, None] + up_slots[None, :]).ravel()
     lower = ~np.any(T[:, up_rows] != 0, axis=(1, 2))
     A = np.eye(n * N) - T
@@ -349,6 +375,8 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG):
         x[~lower] = np.linalg.solve(A[~lower], src[~lower])
     inc = x.reshape(B, n, N, 2 * n)
     moments = np.einsum("bls,blsc->blc", moment_in, inc)
+    for a, b, _, _, m_row, m_src in extra:
+        moments[:, b] += np.einsum("bs,bsc->bc", m_row, inc[:, a]) + m_src
     eye = np.eye(n, dtype=bool)
     C = moments[:, :, :n] + np.where(eye, iso_C[:, :, None], 0.0)
     CG = moments[:, :, n:] + np.where(eye, iso_CG[:, :, None], 0.0)
@@ -358,6 +386,9 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG):
     down = np.einsum("bos,bsc->boc", scatter[:, -1][:, down_slots], inc[:, -1])
     down[:, :, n - 1] += motion[:, -1][:, down_slots]
     down[:, :, 2 * n - 1] += gust[:, -1][:, down_slots]
+    for a, b, P, p_src, _, _ in extra:
+        if b == n - 1:
+            down += np.einsum("bos,bsc->boc", P[:, down_slots], inc[:, a]) + p_src[:, down_slots]
     return C, CG, inc, up, down.reshape(B, 2, W, 2 * n)
 
 

@@ -165,7 +165,7 @@ def signature(system):
 @one_blas_thread
 def couple_sweep(system, j, reduced_frequency, ibpa_deg=None, *, m=None, modes=None, include_decaying=False,
                  tangential_offsets=None, n_points=None, reference_points=None, model=None,
-                 allow_large=False, variant=None) -> CoupledSweep:
+                 allow_large=False, vortical="all", variant=None) -> CoupledSweep:
     r"""The system of :func:`~rowcouple.coupling.system.couple` for an array of row j's IBPAs.
 
     Parameters
@@ -179,7 +179,7 @@ def couple_sweep(system, j, reduced_frequency, ibpa_deg=None, *, m=None, modes=N
         IBPAs of row j, [deg]. Or give ``m``.
     m : array_like, (K,), optional
         Tangential wavenumbers of the excitation, [1/c_ref] (:func:`couple_sweeps`).
-    modes, include_decaying, tangential_offsets, n_points, reference_points, model, allow_large
+    modes, include_decaying, tangential_offsets, n_points, reference_points, model, allow_large, vortical
         As in :func:`rowcouple.coupling.system.couple`. ``modes=None`` (the paper's
         one-wave model) is solved in one batch; with ``modes`` each IBPA is one
         coupled-mode solve.
@@ -198,13 +198,14 @@ def couple_sweep(system, j, reduced_frequency, ibpa_deg=None, *, m=None, modes=N
     refs = reference_points_keyword(reference_points, variant, "couple_sweep")
     return couple_sweeps([system], j, reduced_frequency, ibpa_deg, m=m, modes=modes,
                          include_decaying=include_decaying, tangential_offsets=tangential_offsets,
-                         n_points=n_points, reference_points=refs, model=model, allow_large=allow_large)[0]
+                         n_points=n_points, reference_points=refs, model=model, allow_large=allow_large,
+                         vortical=vortical)[0]
 
 
 @one_blas_thread
 def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, modes=None, include_decaying=False,
                   tangential_offsets=None, n_points=None, reference_points=None, model=None,
-                  allow_large=False, variant=None):
+                  allow_large=False, vortical="all", variant=None):
     r""":func:`couple_sweep` for several row systems, solved together.
 
     Systems whose rows differ only in their axial positions (a gap study) share
@@ -249,7 +250,7 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, modes
     if modes is not None:
         # the coupled-mode model: one couple() per IBPA, stacked
         options = dict(modes=modes, include_decaying=include_decaying, tangential_offsets=y0, n_points=n_points,
-                       reference_points=refs, model=model, allow_large=allow_large)
+                       reference_points=refs, model=model, allow_large=allow_large, vortical=vortical)
         given = (lambda x: {"ibpa_deg": float(x)}) if m is None else (lambda x: {"m": float(x)})
         betas = waves if m is None else np.degrees(waves * systems[0][j].spacing)
         return tuple(CoupledSweep.from_couplings(s, j, lam, betas, (couple(s, j, lam, **given(x), **options)

@@ -105,6 +105,7 @@ from rowcouple.flow.kinematics import check_wave, wave_kinematics
 from rowcouple.flow.lattice import Lattice, build_lattice
 from rowcouple.flow.rows import RowSystem
 from .reference_points import reference_points_keyword
+from .convected import VORTICAL, remainder_couplings, remainder_terms, summed_pairs
 from .scattering import RowScattering, mode_scattering, one_wave_scattering, solve_wave_systems
 
 __all__ = ["isolated_row_coefficients", "CoupledSystem", "RowScattering", "couple"]
@@ -238,7 +239,8 @@ class CoupledSystem:
 @one_blas_thread
 def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, *,
            modes=None, include_decaying=False, tangential_offsets=None, n_points=None,
-           reference_points=None, model=None, allow_large=False, variant=None) -> CoupledSystem:
+           reference_points=None, model=None, allow_large=False, vortical="all",
+           variant=None) -> CoupledSystem:
     r"""Influence coefficients of a row system, Eqs. (16)–(22), for one or many coupled waves.
 
     Parameters
@@ -280,6 +282,14 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         beyond :data:`~rowcouple.base.domain.MAX_REDUCED_FREQUENCY`, the collocation
         points, modes and kernel budget of its cascade); passed to a custom
         ``model`` only when True. Acoustic resonances are refused all the same.
+    vortical : {"all", "modes"}, optional
+        With ``modes``: ``"all"`` (default) adds, between adjacent rows of one frame
+        and one stream, every convected wave beyond the kept ones in closed form
+        (:mod:`rowcouple.coupling.convected`), so that only the acoustic waves are
+        truncated and the model converges exponentially in K; ``"modes"`` keeps
+        only the convected waves of the kept modes (the exact counterpart of
+        :func:`rowcouple.coupling.tandem.solve` with the same ``modes``). No effect on
+        the one-wave model (``modes=None``).
     variant : str or ReferencePoints, optional
         The old name of ``reference_points`` (deprecated: a :class:`DeprecationWarning`).
 
@@ -309,6 +319,8 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     if (ibpa_deg is None) == (m is None):
         raise ValueError("give exactly one of ibpa_deg and m")
     refs = reference_points_keyword(reference_points, variant, "couple")
+    if vortical not in VORTICAL:
+        raise ValueError(f"vortical must be one of {VORTICAL}, got {vortical!r}")
     if model is not None and not isinstance(model, _isolated.IsolatedRowModel):
         raise ValueError(f"model must implement rowcouple.isolated.interface.IsolatedRowModel, got {model!r}")
     allow_large = _checks.flag("allow_large", allow_large)
@@ -352,19 +364,18 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         g_min = float(np.min(system.gaps)) if n > 1 else np.inf
         acoustic = cut | ((rate * g_min <= NEGLIGIBLE_DECAY) & (rate <= MAX_DECAY_RATE))
     W = len(lattice)
-    if W > 1:
-        # log of each incoming slot's |phase factor| where the wave first reaches its row:
-        # A+ at the leading edge, A- at the trailing edge, G (never evanescent) 0
-        le = np.array([row.le_x for row in system])[:, None]
-        te = np.array([row.te_x for row in system])[:, None]
-        ls_in = np.stack([-kd.imag[None, :] * le, -ku.imag[None, :] * te, np.zeros((n, W))], axis=1)
-        # outgoing slots are scaled as the slot they feed; waves leaving the system at the edge row
-        ls_out = np.zeros_like(ls_in)
-        ls_out[:-1, 0] = ls_in[1:, 0]
-        ls_out[-1, 0] = -kd.imag * te[-1]
-        ls_out[1:, 1] = ls_in[:-1, 1]
-        ls_out[0, 1] = -ku.imag * le[0]
-    if W == 1:
+    # log of each incoming slot's |phase factor| where the wave first reaches its row (coupled modes):
+    # A+ at the leading edge, A- at the trailing edge, G (never evanescent) 0
+    le = np.array([row.le_x for row in system])[:, None]
+    te = np.array([row.te_x for row in system])[:, None]
+    ls_in = np.stack([-kd.imag[None, :] * le, -ku.imag[None, :] * te, np.zeros((n, W))], axis=1)
+    # outgoing slots are scaled as the slot they feed; waves leaving the system at the edge row
+    ls_out = np.zeros_like(ls_in)
+    ls_out[:-1, 0] = ls_in[1:, 0]
+    ls_out[-1, 0] = -kd.imag * te[-1]
+    ls_out[1:, 1] = ls_in[:-1, 1]
+    ls_out[0, 1] = -ku.imag * le[0]
+    if W == 1 and (modes is None or vortical != "all" or not summed_pairs(system)):
         # the paper's model: the sweeps' kernel, a batch of one
         le = np.array([[row.le_x for row in system]])
         tables = one_wave_scattering(tuple(system), le, y0, lam, lattice.m, kd, ku, kv, acoustic, refs,
@@ -376,7 +387,9 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         rows.append(mode_scattering(row, np.array([lam[l, c[0]] for c in classes]), lattice.m, kd, ku, kv, y0[l],
                                     acoustic, classes, refs, _isolated.FLAT_PLATE if model is None else model,
                                     n_points, ls_in[l], ls_out[l], allow_large))
-    return _solve(tuple(rows), kin, lattice, kins, acoustic, (ls_in, ls_out))
+    extra = remainder_terms(rows, remainder_couplings(system, lattice, rows, refs, y0, lam)) \
+        if vortical == "all" else ()
+    return _solve(tuple(rows), kin, lattice, kins, acoustic, (ls_in, ls_out), extra)
 
 
 def one_wave_system(tables, g, k, kin, lattice, acoustic, solved=None) -> CoupledSystem:
@@ -400,7 +413,7 @@ def one_wave_system(tables, g, k, kin, lattice, acoustic, solved=None) -> Couple
                          inc[:, :, None, :], up, down, np.array([acoustic]), None)
 
 
-def _solve(rows, kin, lattice, kins, acoustic, scale) -> CoupledSystem:
+def _solve(rows, kin, lattice, kins, acoustic, scale, extra=()) -> CoupledSystem:
     r"""Solve the coupled-mode system (:func:`~rowcouple.coupling.scattering.solve_wave_systems`,
     a batch of one) and refer the waves back to global amplitudes.
 
@@ -419,7 +432,7 @@ def _solve(rows, kin, lattice, kins, acoustic, scale) -> CoupledSystem:
     stack = [np.stack([getattr(rs, f) for rs in rows])[None] for f in ("scatter", "motion", "gust", "moment_in")]
     iso_C = np.array([[rs.moment_motion for rs in rows]])
     iso_CG = np.array([[rs.moment_gust for rs in rows]])
-    C, CG, inc, up, down = (x[0] for x in solve_wave_systems(*stack, iso_C, iso_CG))
+    C, CG, inc, up, down = (x[0] for x in solve_wave_systems(*stack, iso_C, iso_CG, extra))
     inc_modes = inc.reshape(n, 3, W, 2 * n)
     # back to global amplitudes (a decaying wave's may overflow to inf: it is then nil in the rows)
     ls_in, ls_out = scale
