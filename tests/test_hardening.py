@@ -107,7 +107,6 @@ def test_couple_computes_beyond_the_reduced_frequency_limit_only_when_asked():
 
 
 def test_the_sweeps_and_the_stability_drivers_pass_allow_large(monkeypatch):
-    from rowcouple.response import stability
     from rowcouple.coupling import sweep
 
     system, betas = _dense_stators(), [30.0, 60.0]
@@ -119,9 +118,9 @@ def test_the_sweeps_and_the_stability_drivers_pass_allow_large(monkeypatch):
     np.testing.assert_allclose(sw.C, [cs.C for cs in one], rtol=1e-13)
 
     def no_fallback(*args, **kwargs):
-        raise AssertionError("stability fell back to one couple() per IBPA")
+        raise AssertionError("the sweep fell back to one couple() per IBPA")
 
-    monkeypatch.setattr(stability, "couple", no_fallback)  # allow_large is a batched-sweep option
+    monkeypatch.setattr(sweep, "couple", no_fallback)  # allow_large is a batched-sweep option
     np.testing.assert_array_equal(coupled_sweep(system, 0, LARGE_LAM, betas, allow_large=True).C, sw.C)
     nc = nc_roots(system, 0, LARGE_LAM, betas, allow_large=True)
     dc = dc_roots(system, 0, LARGE_LAM, betas, allow_large=True)
