@@ -65,7 +65,7 @@ from .scattering import one_wave_scattering, solve_wave_systems
 __all__ = ["CoupledSweep", "couple_sweep", "couple_sweeps", "check_motion_classes"]
 
 class CoupledSweep(Sequence):
-    r"""One-wave couplings of a row system over row j's IBPAs, stacked.
+    r"""The couplings of a row system over row j's IBPAs, stacked (one wave or coupled modes): the sweep type.
 
     Indexing gives the :class:`~rowcouple.coupling.system.CoupledSystem` of one IBPA
     (built on access); the attributes are the arrays over all K IBPAs.

@@ -82,7 +82,10 @@ reduced IBPA (a class), through one isolated-row response per class
 (:mod:`rowcouple.isolated.interface`, any incident mode r to any outgoing mode r′), and
 the 3nW system is solved once for all 2n sources. ``C`` and ``CG`` stay the
 moments in the excitation wave's class; the other waves' amplitudes are in
-``incoming_modes`` and ``leaving_*_modes``. ``modes=None`` is the paper's model: the batch of one of the sweeps'
+``incoming_modes`` and ``leaving_*_modes``. Between adjacent rows of one frame
+the convected waves beyond the kept ones are added in closed form
+(:mod:`rowcouple.coupling.convected`, ``vortical="all"``), so that only the
+acoustic waves are truncated. ``modes=None`` is the paper's model: the batch of one of the sweeps'
 kernel (:func:`rowcouple.coupling.scattering.one_wave_scattering`), so a
 single solve and a sweep give the same numbers bit for bit.
 
