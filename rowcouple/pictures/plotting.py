@@ -14,8 +14,9 @@ chooses a backend.
   reads "beta (2)", as in the paper.
 * :func:`least_stable_vs_gap` -- Fig. 6: real part of the least stable root
   against delta/c, the isolated (NC) value drawn as the reference.
-* :func:`response_ratio` -- Fig. 9, :func:`peak_ratio_vs_gap` -- Fig. 10.
-* :func:`noise_amplitude` -- Fig. 2 (Mach sweep and gap sweep).
+* :func:`response_ratio` -- Fig. 9, :func:`peak_ratio_vs_gap` -- Fig. 10,
+  :func:`noise_amplitude` -- Fig. 2: the response panels, in
+  :mod:`rowcouple.pictures.response_panels` (also named here).
 * the paper's stated values (the ``PAPER_*`` constants: Fig. 3's flutter band,
   Fig. 6's thresholds, the levels of Figs. 9 and 10) are options of these
   functions; :func:`rowcouple.paper.data.draw_figure` draws any of Figs. 2-10 by name
@@ -33,6 +34,14 @@ axes and the unstable half-plane is shaded. Only the drawing changes: the data
 from __future__ import annotations
 
 import numpy as np
+
+from . import palette
+from . import published
+from .figure_style import FONT_SIZE, PAPER_LINE as _PAPER, finish as _finish, new_axes as _axes
+# the response panels (Figs. 2, 9, 10) and their published values, still named here
+from .response_panels import (FIG2_AMPLITUDE_LABEL, PAPER_FIG9_OFF_RESONANCE_RATIO, PAPER_FIG9_PEAK_RATIO,
+                              PAPER_FIG10_HIGH_RANGE, PAPER_FIG10_HIGH_SOLIDITY, PAPER_FIG10_LOW_LEVEL,
+                              PAPER_FIG10_LOW_SOLIDITY, noise_amplitude, peak_ratio_vs_gap, response_ratio)
 
 __all__ = [
     "PAPER_FIG3_FLUTTER_BETA_DEG",
@@ -55,68 +64,37 @@ __all__ = [
     "ROOT_YLABEL",
 ]
 
-ROOT_XLABEL = r"Re$(i\omega/\omega_u)$"
-ROOT_YLABEL = r"Im$(i\omega/\omega_u)$"
+ROOT_XLABEL = r"Re$(i\omega/\omega_u)$ [-]"
+ROOT_YLABEL = r"Im$(i\omega/\omega_u)$ [-]"
 _STYLE = {
     "NC": dict(marker="o", mfc="none", color="0.25", ms=8.5, mew=1.2),
     "AC": dict(marker="s", mfc="none", color="tab:blue", ms=5.5, mew=1.2),
     "DC": dict(marker="^", mfc="none", color="tab:red", ms=6.5, mew=1.2),
     "DC_all": dict(marker="v", mfc="none", color="tab:orange", ms=6.5, mew=1.2),
 }
-_ROW_COLOURS = ("tab:green", "tab:red", "tab:purple", "tab:brown", "tab:olive")
 
-#: Smallest font of legends, ticks and axis labels, [pt] (at the saved size).
-FONT_SIZE = 9
+#: Legend title of a root locus: what the marker and its fill say.
+LOCUS_LEGEND_TITLE = "marker: solution; fill: \u03b2 (colour bar)"
+#: Legend title of a DC root locus: what the edge and the fill of a marker say.
+DC_LEGEND_TITLE = ("edge: row dominating the mode\n(two of a kind: dark upstream, light downstream)\n"
+                   "fill: \u03b2 (colour bar)")
 #: Size of the beta labels beside root-locus points, [pt].
 LABEL_SIZE = 7.5
 #: Cyclic colour map of beta in (-180, 180] deg (the fill colour of every root).
 BETA_CMAP = "twilight_shifted"
-#: Fill of the unstable half-plane Re(i omega/omega_u) > 0.
-UNSTABLE_COLOUR = "#fbe3e3"
+#: Fill of the unstable half-plane Re(i omega/omega_u) > 0 (:data:`rowcouple.pictures.palette.UNSTABLE_COLOUR`).
+UNSTABLE_COLOUR = palette.UNSTABLE_COLOUR
 
 # The paper's stated values, drawn on the figures so the reader compares without
-# reading the text (Buffum 1995, the text on each figure; numbers as printed there).
+# reading the text: names kept from before the registry; every number is read from
+# :mod:`rowcouple.pictures.published`, their one home.
 #: Fig. 3: the AC roots with 75 <= beta_2 <= 120 deg flutter (Re > 0), [deg].
-PAPER_FIG3_FLUTTER_BETA_DEG = (75.0, 120.0)
+PAPER_FIG3_FLUTTER_BETA_DEG = (min(published.values("fig3.ac_flutter_betas")),
+                               max(published.values("fig3.ac_flutter_betas")))
 #: Fig. 6: the rotor is unstable for delta/c below this, [-].
-PAPER_FIG6_UNSTABLE_BELOW = 0.31
+PAPER_FIG6_UNSTABLE_BELOW = published.value("fig6.unstable_below")
 #: Fig. 6: the coupling is stabilising for delta/c above this, [-].
-PAPER_FIG6_STABILISING_ABOVE = 0.8
-#: Fig. 9: AC response over the isolated response at resonance ("nearly 45 % greater"), [-].
-PAPER_FIG9_PEAK_RATIO = 1.45
-#: Fig. 9: the same away from resonance ("about 20 % greater"), [-].
-PAPER_FIG9_OFF_RESONANCE_RATIO = 1.2
-#: Fig. 10: rotor solidity whose peak ratio spans PAPER_FIG10_HIGH_RANGE, [-].
-PAPER_FIG10_HIGH_SOLIDITY = 1.55
-#: Fig. 10: "nearly 60 % above to 15 % below the isolated stator", [-].
-PAPER_FIG10_HIGH_RANGE = (0.85, 1.60)
-#: Fig. 10: rotor solidity whose peak ratio stays near PAPER_FIG10_LOW_LEVEL, [-].
-PAPER_FIG10_LOW_SOLIDITY = 1.45
-#: Fig. 10: "about 13 % greater than the isolated stator", [-].
-PAPER_FIG10_LOW_LEVEL = 1.13
-#: Fig. 2: what the amplitude axis shows (:func:`rowcouple.response.noise.downstream_amplitude`).
-FIG2_AMPLITUDE_LABEL = (r"$|p^+|/\rho V_2^2$ per unit stator gust $w/V_2$" "\n"
-                        "(downstream-running wave, at the stator leading edge)")
-_PAPER = dict(color="tab:purple", lw=1.1, ls=(0, (4, 2)), zorder=1)
-
-
-def _finish(ax, title, legend_size=FONT_SIZE, loc="best"):
-    """Legend, tick fonts and optional title, shared by every figure; returns ``ax``."""
-    ax.legend(loc=loc, fontsize=legend_size)
-    ax.tick_params(labelsize=FONT_SIZE)
-    ax.xaxis.label.set_size(max(FONT_SIZE, ax.xaxis.label.get_size()))
-    ax.yaxis.label.set_size(max(FONT_SIZE, ax.yaxis.label.get_size()))
-    if title:
-        ax.set_title(title, fontsize=10)
-    return ax
-
-
-def _axes(ax, **subplot_kw):
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, ax = plt.subplots(figsize=(6.4, 5.2), **subplot_kw)
-    return ax
+PAPER_FIG6_STABILISING_ABOVE = published.value("fig6.stabilising_above")
 
 
 def _neutral_line(ax):
@@ -311,14 +289,14 @@ def root_locus(data, ax=None, solutions=None, label=True, title=None, paper_flut
     if paper_flutter_band is not None:
         lo, hi = sorted(float(v) for v in paper_flutter_band)
         m = (sol == "AC") & (beta >= lo) & (beta <= hi)
-        ax.plot(re[m], im[m], ls="none", marker="o", ms=14, mfc="none", mec="tab:purple", mew=1.4,
+        ax.plot(re[m], im[m], ls="none", marker="o", ms=14, mfc="none", mec=palette.PAPER_COLOUR, mew=1.4,
                 zorder=1, label=f"paper: AC flutters for {lo:g}\u00b0 \u2264 \u03b2 \u2264 {hi:g}\u00b0")
     ax.set_xlabel(ROOT_XLABEL)
     ax.set_ylabel(ROOT_YLABEL)
     _neutral_line(ax)
     if colourbar and fill is not None:
         _beta_colourbar(ax, fill)
-    _finish(ax, title, loc="upper left")
+    _finish(ax, title, loc="upper left", legend_title=LOCUS_LEGEND_TITLE)
     items = [(x, y, _beta_text(b), c) for x, y, b, c in labels if wanted & set(b)]
     _place_labels(ax, items, np.column_stack([re[shown], im[shown]]))
     return ax
@@ -352,11 +330,15 @@ def dc_root_locus(data, ax=None, row_names=None, label=True, title=None, coincid
     rows = np.asarray(data["row"], int)
     re, im, beta = (np.asarray(data[k], float) for k in ("re", "im", "beta_deg"))
     fill = None
+    n_rows = max(len(row_names) if row_names is not None else 0, int(rows.max()) + 1 if rows.size else 0)
+    names = [row_names[r] if row_names is not None and r < len(row_names) else f"row {r}" for r in range(n_rows)]
+    colours = palette.row_colours(names)
+    where = palette.position_names(names)
     for r in sorted(set(rows.tolist())):
         m = rows == r
-        name = row_names[r] if row_names is not None and 0 <= r < len(row_names) else f"row {r}"
+        shade = where[r][where[r].find(" ("):] if " (" in where[r] else ""
         ax.plot(re[m], im[m], ls="none", marker="o", mfc="none", ms=7.5, mew=1.6, zorder=3,
-                color=_ROW_COLOURS[r % len(_ROW_COLOURS)], label=f"dominated by {name}")
+                color=colours[r], label=f"{names[r]}{shade}")
         fill = _beta_fill(ax, re[m], im[m], beta[m], 22.0, _beta_limits(beta))
     items = []
     if label and re.size:
@@ -372,13 +354,13 @@ def dc_root_locus(data, ax=None, row_names=None, label=True, title=None, coincid
             done |= same
             if beta[i] in wanted:
                 text = f"{beta[i]:g}" + (f" ({int(same.sum())})" if same.sum() > 1 else "")
-                items.append((re[i], im[i], text, _ROW_COLOURS[rows[i] % len(_ROW_COLOURS)]))
+                items.append((re[i], im[i], text, colours[rows[i]]))
     ax.set_xlabel(ROOT_XLABEL)
     ax.set_ylabel(ROOT_YLABEL)
     _neutral_line(ax)
     if colourbar and fill is not None:
         _beta_colourbar(ax, fill)
-    _finish(ax, title, loc="upper left")
+    _finish(ax, title, loc="upper left", legend_title=DC_LEGEND_TITLE)
     _place_labels(ax, items, np.column_stack([re, im]))
     return ax
 
@@ -422,142 +404,6 @@ def least_stable_vs_gap(data, ax=None, title=None, paper_thresholds=False):
         ax.axvline(a, label=f"paper: rotor unstable for $\\delta/c$ < {a:g}", **_PAPER)
         ax.axvline(b, label=f"paper: coupling stabilising for $\\delta/c$ > {b:g}",
                    **dict(_PAPER, ls=(0, (1, 1.5))))
-    ax.set_xlabel(r"$\delta/c$")
-    ax.set_ylabel(r"Re$(i\omega/\omega_u)$ of least stable root")
+    ax.set_xlabel(r"$\delta/c$ [-]")
+    ax.set_ylabel(r"Re$(i\omega/\omega_u)$ of least stable root [-]")
     return _finish(ax, title)
-
-
-def response_ratio(data, ax=None, title=None, paper_levels=False):
-    """Stator response over isolated-stator response against omega/omega_u (Fig. 9).
-
-    Parameters
-    ----------
-    data : dict
-        Columns ``frequency_ratio, solution, response_ratio``.
-    paper_levels : bool, optional
-        Draw the paper's levels: :data:`PAPER_FIG9_PEAK_RATIO` at resonance and
-        :data:`PAPER_FIG9_OFF_RESONANCE_RATIO` away from it.
-
-    Returns
-    -------
-    matplotlib.axes.Axes
-    """
-    ax = _axes(ax)
-    sol = np.asarray(data["solution"])
-    for name in dict.fromkeys(sol.tolist()):
-        m = sol == name
-        style = {"AC": dict(ls="-", color="tab:blue"), "DC": dict(ls="--", color="tab:red")}.get(name, {})
-        ax.plot(data["frequency_ratio"][m], data["response_ratio"][m], label=name, **style)
-    ax.axhline(1.0, color="0.5", lw=0.8)
-    if paper_levels:
-        ax.axhline(PAPER_FIG9_PEAK_RATIO, label=f"paper: {PAPER_FIG9_PEAK_RATIO:g} at resonance", **_PAPER)
-        ax.axhline(PAPER_FIG9_OFF_RESONANCE_RATIO, label=f"paper: {PAPER_FIG9_OFF_RESONANCE_RATIO:g} "
-                   "away from resonance", **dict(_PAPER, ls=(0, (1, 1.5))))
-    ax.set_xlabel(r"$\omega_2/\omega_{u2}$")
-    ax.set_ylabel(r"$|\alpha_2| / |\alpha_{2,\mathrm{isolated}}|$")
-    return _finish(ax, title, loc="center right" if paper_levels else "best")
-
-
-def peak_ratio_vs_gap(data, ax=None, title=None, paper_levels=False):
-    """Peak stator response ratio against the upstream gap, per rotor solidity (Fig. 10).
-
-    Parameters
-    ----------
-    data : dict
-        Columns ``rotor_solidity, gap_over_c, solution, peak_response_ratio``.
-    paper_levels : bool, optional
-        Draw the paper's levels in the colour of their solidity: the range
-        :data:`PAPER_FIG10_HIGH_RANGE` of solidity 1.55 (shaded between its two
-        ends) and :data:`PAPER_FIG10_LOW_LEVEL` of solidity 1.45.
-
-    Returns
-    -------
-    matplotlib.axes.Axes
-    """
-    ax = _axes(ax)
-    sol = np.asarray(data["solution"])
-    sols = np.asarray(data["rotor_solidity"], float)
-    colours = dict(zip(sorted(set(sols.tolist())), ("tab:green", "tab:blue", "tab:red", "tab:purple")))
-    for s in sorted(set(sols.tolist())):
-        for name in dict.fromkeys(sol.tolist()):
-            m = (sols == s) & (sol == name)
-            order = np.argsort(data["gap_over_c"][m])
-            ax.plot(data["gap_over_c"][m][order], data["peak_response_ratio"][m][order],
-                    ls="-" if name == "AC" else "--", color=colours.get(s),
-                    label=f"(c/s) rotor = {s:g}, {name}")
-    ax.axhline(1.0, color="0.5", lw=0.8)
-    if paper_levels:
-        lo, hi = PAPER_FIG10_HIGH_RANGE
-        c_hi = colours.get(PAPER_FIG10_HIGH_SOLIDITY, "tab:red")
-        c_lo = colours.get(PAPER_FIG10_LOW_SOLIDITY, "tab:green")
-        ax.axhspan(lo, hi, color=c_hi, alpha=0.07, lw=0, zorder=-2)
-        for v in (lo, hi):
-            ax.axhline(v, **dict(_PAPER, color=c_hi, lw=0.9))
-        ax.plot([], [], **dict(_PAPER, color=c_hi, lw=0.9),
-                label=f"paper, (c/s) = {PAPER_FIG10_HIGH_SOLIDITY:g}: {lo:g} to {hi:g}")
-        ax.axhline(PAPER_FIG10_LOW_LEVEL, label=f"paper, (c/s) = {PAPER_FIG10_LOW_SOLIDITY:g}: "
-                   f"\u2248 {PAPER_FIG10_LOW_LEVEL:g}", **dict(_PAPER, color=c_lo, ls=(0, (1, 1.5)), lw=1.4))
-    ax.set_xlabel("upstream axial gap / c")
-    ax.set_ylabel("peak response / peak isolated response")
-    return _finish(ax, title)
-
-
-def noise_amplitude(data, ax=None, title=None):
-    """Downstream acoustic amplitude of the rotor-stator pair (Fig. 2).
-
-    The data hold a Mach sweep at one gap and a gap sweep at one Mach number
-    (:func:`rowcouple.response.noise.fig2_data`). With ``ax=None`` both are drawn on two new
-    axes; with one Axes only the Mach sweep; with a pair of Axes, one each.
-
-    Parameters
-    ----------
-    data : dict
-        Columns ``relative_mach, gap_over_c, solution, amplitude``.
-
-    Returns
-    -------
-    Axes or list of Axes
-    """
-    mach = np.asarray(data["relative_mach"], float)
-    gap = np.asarray(data["gap_over_c"], float)
-    amp = np.asarray(data["amplitude"], float)
-    sol = np.asarray(data["solution"])
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, axs = plt.subplots(1, 2, figsize=(10, 4.2))
-        axs = list(axs)
-    elif isinstance(ax, (list, tuple, np.ndarray)):
-        axs = list(ax)
-    else:
-        axs = [ax]
-
-    def mode(x):
-        vals, counts = np.unique(x, return_counts=True)
-        return vals[np.argmax(counts)]
-
-    g0, m0 = mode(gap), mode(mach)
-    panels = [("relative Mach number", mach, gap == g0, f"gap = {g0:g} c"),
-              ("axial gap / c", gap, mach == m0, f"M = {m0:g}")]
-    from rowcouple.response.noise import resonant_machs
-
-    sweep = mach[gap == g0]
-    if sweep.size > 1:
-        # where a neglected mode cuts on, the single-m model is singular: the peaks sit there
-        res = [M for M in resonant_machs(float(sweep.max())) if M >= sweep.min()]
-        for k, M in enumerate(res):
-            axs[0].axvline(M, color="0.6", lw=0.7, ls=":", zorder=0, gid="resonant-mach",
-                           label="acoustic resonances" if k == 0 else None)
-    for a, (xlabel, x, sel, what) in zip(axs, panels):
-        for name in dict.fromkeys(sol.tolist()):
-            m = sel & (sol == name)
-            order = np.argsort(x[m])
-            a.plot(x[m][order], amp[m][order], label=f"{name} ({what})",
-                   ls="-" if name != "isolated" else "--")
-        a.set_xlabel(xlabel, fontsize=FONT_SIZE + 1)
-        a.set_ylabel(FIG2_AMPLITUDE_LABEL, fontsize=FONT_SIZE)
-        a.legend(loc="best", fontsize=FONT_SIZE)
-        a.tick_params(labelsize=FONT_SIZE)
-        if title:
-            a.set_title(title, fontsize=10)
-    return axs if len(axs) > 1 else axs[0]
