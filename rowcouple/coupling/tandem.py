@@ -222,7 +222,7 @@ def solve(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, gap, *, b
     modes : None, int or array of float
         Tangential modes kept in the cross-kernels (acoustic and convected), the
         self-kernels staying complete: ``None`` keeps all (the reference);
-        an int K keeps :math:`m + 2\pi p/S` for |p| <= K; an array keeps exactly
+        an int K keeps :math:`m + 2\pi p/S` for ``|p| <= K``; an array keeps exactly
         those tangential wavenumbers [1/c] (each must lie on that lattice). The
         truncated solution is what a wave model that carries exactly those
         modes (with their decaying waves) must reproduce to rounding.

@@ -73,7 +73,7 @@ further p (the bound of each term over both chords; :func:`acoustic_modes`).
 
 The convected terms do not decay with distance (:math:`k_v` is real) and
 :math:`V_p \sim 1/p^2`: the mode sum converges only algebraically (its tail
-beyond |p| > P is bounded by :math:`\lambda^2\cos\xi\,s/(2\pi^2 (P - P_0))`,
+beyond ``|p| > P`` is bounded by :math:`\lambda^2\cos\xi\,s/(2\pi^2 (P - P_0))`,
 :func:`vortical_tail_bound`). It does not need truncating: along the blade,
 :math:`k_v\Delta x + m_p\Delta y = -\lambda\Delta x/\cos\xi + m_p\eta`,
 :math:`\eta = \Delta y - \Delta x\tan\xi` (the same for every pair of chord
@@ -201,7 +201,7 @@ def vortical_sum(eta, space, phase, lam, stagger_deg):
 
 
 def vortical_mode_sum(eta, space, phase, lam, stagger_deg, P):
-    """The same sum truncated to |p| <= P (for the convergence test)."""
+    """The same sum truncated to ``|p| <= P`` (for the convergence test)."""
     xi = math.radians(stagger_deg)
     p = np.arange(-P, P + 1)
     m = (phase + 2 * np.pi * p) / space
@@ -210,7 +210,7 @@ def vortical_mode_sum(eta, space, phase, lam, stagger_deg, P):
 
 
 def vortical_tail_bound(space, phase, lam, stagger_deg, P):
-    r"""Bound on the part of :func:`vortical_mode_sum` beyond |p| > P.
+    r"""Bound on the part of :func:`vortical_mode_sum` beyond ``|p| > P``.
 
     For :math:`|m_p + \lambda\sin\xi| \ge 2\pi(|p| - P_0)/s`, with
     :math:`P_0 = 1 + (|\mathrm{phase}| + \lambda s)/2\pi`, the terms are below
