@@ -105,14 +105,14 @@ def test_no_stored_output_shows_the_answer(key):
 def test_notebook_11_outputs_do_not_show_its_answers():
     """Exercise 1 asks for one row of the scan that the notebook's table leaves out; exercise 2
     for two phases that no cell prints."""
-    from rowcouple.coupling.reference_points import Variant
+    from rowcouple.coupling.reference_points import ReferencePoints
     from rowcouple.flow.configurations import I_ROTOR, configuration_I
     from rowcouple.flow.kinematics import wave_kinematics
     nb = _notebook("11")
     texts = stored_outputs(nb)
     code = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code")
     slots = re.search(r"check_scan_row\(.*slots=(\[[^\]]*\])", code).group(1)
-    label = Variant(**{s: "TE" for s in json.loads(slots.replace("'", '"'))}).label
+    label = ReferencePoints(**{s: "TE" for s in json.loads(slots.replace("'", '"'))}).label
     row = re.compile(re.escape(label) + r"(?![,\w])")              # not the start of a longer label
     assert not [c for c, t in texts if row.search(t)], f"the stored scan table shows the row {label!r}"
     rotor = configuration_I()[I_ROTOR]

@@ -514,29 +514,29 @@ def _ex_12_2():
 # Notebook 11 (why the published figures differ): checkers that compute the scan
 # themselves and say what differs, never the expected values.
 from rowcouple.paper import reconstruction as _rc  # noqa: E402  (after the light helpers above)
-from rowcouple.coupling.reference_points import resolve_variant  # noqa: E402
+from rowcouple.coupling.reference_points import resolve_reference_points  # noqa: E402
 
 
-def check_scan_row(variant, fig3_unstable, fig6_unstable_to, grid=_rc.COARSE, slots=None):
+def check_scan_row(reference_points, fig3_unstable, fig6_unstable_to, grid=_rc.COARSE, slots=None):
     """Exercise 1 of notebook 11: one row of the reference-point scan, repeated by hand; returns a message.
 
-    ``variant`` is the student's Variant; ``fig3_unstable`` the unstable AC IBPAs of the
+    ``reference_points`` is the student's ReferencePoints; ``fig3_unstable`` the unstable AC IBPAs of the
     configuration-I rotor on the 15° grid [deg] (empty if none); ``fig6_unstable_to`` the largest
     delta/c of the run of unstable gaps from 0 on the coarse grid (delta every 0.1, beta every
     5°), or ``float("nan")`` if the rotor is stable at delta = 0; ``slots``: the trailing-edge
     slots the exercise asks for (any if None).
     """
-    if variant is None or fig3_unstable is None or fig6_unstable_to is None:
-        return ("Not answered yet. Build the Variant, pass it as variant= to the AC roots over the "
+    if reference_points is None or fig3_unstable is None or fig6_unstable_to is None:
+        return ("Not answered yet. Build the ReferencePoints, pass it as reference_points= to the AC roots over the "
                 "15° grid, then take the least stable root over beta at each delta.")
     try:
-        v = resolve_variant(variant)
+        v = resolve_reference_points(reference_points)
     except ValueError as exc:
-        return f"The variant is not valid: {exc}"
+        return f"The reference points are not valid: {exc}"
     if v.is_faithful:
         return "That is the faithful assignment (all leading edge); choose one with a trailing-edge slot."
     if slots is not None and set(v.trailing_edge_slots) != set(slots):
-        return (f"That variant puts {v.label}; the exercise asks for exactly the slots {tuple(slots)} at the "
+        return (f"That choice puts {v.label}; the exercise asks for exactly the slots {tuple(slots)} at the "
                 "trailing edge.")
     expected = _rc.evaluate_claims(v, grid, dc=False)
     text3 = expected["fig3_unstable_15"]
