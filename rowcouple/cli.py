@@ -9,7 +9,14 @@
 * ``rowcouple figures --out DIR [--variant paper | --modes K] [--jobs N]`` writes
   the paper's figures into ``DIR`` (:mod:`rowcouple.paper.figures`); ``--modes K`` with
   the coupled-mode model of order K (:func:`rowcouple.paper.data.modes_variant`).
+  Every file is written atomically and ``DIR/manifest.json`` last;
+  ``rowcouple figures --check DIR`` verifies a folder against its manifest.
 * ``rowcouple --version``.
+
+Every bad argument is reported as one ``rowcouple: error:`` line with exit code 2
+(never a traceback); a command that cannot run exits with 1; Ctrl-C (or SIGTERM,
+SIGHUP) stops the command with one line, its worker processes with it, and exit
+code 130 (128 + the signal number for the others).
 
 The figure machinery (:mod:`rowcouple.paper.data`, :mod:`rowcouple.paper.figures`, matplotlib)
 is imported inside the commands, so ``rowcouple --help`` starts quickly.
@@ -19,6 +26,9 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
+import re
+import signal
 import sys
 import textwrap
 from collections.abc import Sequence
@@ -92,6 +102,30 @@ def format_table(table) -> str:
     return "\n".join(lines)
 
 
+#: The ``demo`` option of each parameter of :func:`rowcouple.isolated.linsub.linsub_table`.
+DEMO_OPTIONS = {
+    "space_chord": "--space-chord",
+    "stagger_deg": "--stagger",
+    "mach": "--mach",
+    "reduced_frequency": "--reduced-frequency",
+    "ibpa_deg": "--ibpa",
+}
+
+
+def _with_option(exc: ValueError) -> str:
+    """The message of a library error, led by the demo option of the parameter it names."""
+    from .base.domain import OVERRIDE_HINT
+
+    # the library's hint names the Python keyword; here it is the option
+    message = str(exc).replace(OVERRIDE_HINT, " (pass --allow-large to compute it anyway)")
+    message = message.replace("allow_large=True", "--allow-large")
+    parameter = getattr(exc, "parameter", None)
+    if parameter not in DEMO_OPTIONS:
+        found = re.search(r"\b(" + "|".join(DEMO_OPTIONS) + r")\b", message)
+        parameter = found.group(1) if found else None
+    return f"{DEMO_OPTIONS[parameter]}: {message}" if parameter else message
+
+
 def run_demo(
     space_chord: float,
     stagger_deg: float,
@@ -101,18 +135,14 @@ def run_demo(
     allow_large: bool = False,
 ) -> int:
     """Print the isolated-cascade table and the resonant inter-blade phase angles."""
-    from .base.domain import OVERRIDE_HINT
-    from .base.errors import DomainError
     from .isolated.linsub import linsub_table, resonant_ibpa_deg
 
     try:
         table = linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
                              allow_large=allow_large)
-    except DomainError as exc:
-        # the library's hint names the Python keyword; here it is the option
-        message = str(exc).replace(OVERRIDE_HINT, " (pass --allow-large to compute it anyway)")
-        raise DomainError(message, parameter=exc.parameter, value=exc.value, limit=exc.limit) from None
-    resonant = resonant_ibpa_deg(space_chord, stagger_deg, mach, reduced_frequency)
+        resonant = resonant_ibpa_deg(space_chord, stagger_deg, mach, reduced_frequency)
+    except ValueError as exc:
+        raise CommandError(_with_option(exc), code=2) from None
 
     print(
         "Isolated flat-plate cascade (LINSUB): "
@@ -146,21 +176,46 @@ def _as_list(values) -> list:
 def run_figures(out_dir: str, jobs: int = 2, variant: str = "faithful") -> int:
     """Write the paper's figures, their data and the claims table into ``out_dir``.
 
-    The directory is checked before any work (a ValueError, exit code 2, if it is
-    empty, a file, under a file or not writable)."""
+    The directory and every output name in it are checked before any work (a
+    ValueError, exit code 2, if it is empty, a file, under a file or not writable,
+    or an output name is a directory or a symbolic link)."""
     figures = importlib.import_module("rowcouple.paper.figures")
-    run = figures.generate(out_dir, jobs=jobs, variant=variant)
-    print(f"wrote {len(run.written)} files to {out_dir}")
+    command = [PROG, *sys.argv[1:]] if _ARGV is None else [PROG, *_ARGV]
+    run = figures.generate(out_dir, jobs=jobs, variant=variant, command=command)
+    print(f"wrote {len(run.written)} files and {os.path.basename(run.manifest)} to {out_dir}")
     return 0
+
+
+def run_check(out_dir: str) -> int:
+    """Verify ``out_dir`` against its manifest: 0 and one line if complete, else 1."""
+    figures = importlib.import_module("rowcouple.paper.figures")
+    if not os.path.isdir(out_dir):
+        raise ValueError(f"--check: {out_dir!r} is not a directory")
+    try:
+        problems = figures.check(out_dir)
+    except ValueError as exc:  # no readable manifest: not a complete run
+        raise CommandError(str(exc), code=1) from None
+    if problems:
+        shown = "; ".join(problems[:5]) + (f"; and {len(problems) - 5} more" if len(problems) > 5 else "")
+        raise CommandError(f"{out_dir} is not a complete run ({len(problems)} problems): {shown}", code=1)
+    record = importlib.import_module("rowcouple.base.atomic").read_manifest(out_dir)
+    print(f"{out_dir}: complete ({len(record['files'])} files as in its manifest; rowcouple "
+          f"{record.get('version')}, {record.get('variant', '?')} model)")
+    return 0
+
+
+#: Most ``--jobs`` (:data:`rowcouple.paper.figures.MAX_JOBS`, held equal by a test).
+MAX_JOBS = 64
 
 
 def _jobs(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number >= 1, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be a whole number >= 1, got {value}")
+        raise argparse.ArgumentTypeError(f"must be a whole number 1..{MAX_JOBS}, got {text!r}") from None
+    if not 1 <= value <= MAX_JOBS:
+        shown = text if len(text) <= 24 else text[:21] + "..."
+        raise argparse.ArgumentTypeError(f"must be a whole number 1..{MAX_JOBS}, got {shown}")
     return value
 
 
@@ -183,8 +238,23 @@ def _version() -> str:
     return importlib.import_module("rowcouple").__version__
 
 
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose every error is one line (and exit code 2)."""
+
+    def error(self, message):
+        message = " ".join(str(message).split())
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _number(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog=PROG,
         description=(
             "Blade row interaction effects on flutter and forced response "
@@ -204,15 +274,15 @@ def build_parser() -> argparse.ArgumentParser:
         ),
     )
     c = CONFIG_I_ROTOR
-    demo.add_argument("--space-chord", type=float, default=c["space_chord"],
+    demo.add_argument("--space-chord", type=_number, default=c["space_chord"],
                       help="space/chord ratio s/c [-] (default: 1/1.4)")
-    demo.add_argument("--stagger", dest="stagger_deg", type=float,
+    demo.add_argument("--stagger", dest="stagger_deg", type=_number,
                       default=c["stagger_deg"], help="stagger angle [deg] (default: 60)")
-    demo.add_argument("--mach", type=float, default=c["mach"],
+    demo.add_argument("--mach", type=_number, default=c["mach"],
                       help="relative inlet Mach number [-] (default: 0.8)")
-    demo.add_argument("--reduced-frequency", type=float, default=c["reduced_frequency"],
+    demo.add_argument("--reduced-frequency", type=_number, default=c["reduced_frequency"],
                       help="reduced frequency lambda, based on chord [-] (default: 1)")
-    demo.add_argument("--ibpa", dest="ibpa_deg", type=float, default=c["ibpa_deg"],
+    demo.add_argument("--ibpa", dest="ibpa_deg", type=_number, default=c["ibpa_deg"],
                       help="inter-blade phase angle [deg] (default: 90)")
     demo.add_argument("--allow-large", action="store_true",
                       help="lift the work limits (reduced frequency <= 100, collocation points, "
@@ -230,9 +300,13 @@ def build_parser() -> argparse.ArgumentParser:
         ),
     )
     fig.add_argument("--out", default="figures", metavar="DIR",
-                     help="output directory, created if needed (default: figures)")
+                     help="output directory, created if needed (default: figures); every file is "
+                          "written atomically, manifest.json last")
+    fig.add_argument("--check", default=None, metavar="DIR",
+                     help="compute nothing: verify that DIR holds a complete run (every file of its "
+                          "manifest, with its size and SHA-256); exit 0 if so, else 1")
     fig.add_argument("--jobs", type=_jobs, default=2, metavar="N",
-                     help="worker processes, 1 = serial (default: 2)")
+                     help=f"worker processes 1..{MAX_JOBS}, 1 = serial (default: 2)")
     model = fig.add_mutually_exclusive_group()
     model.add_argument("--variant", choices=("faithful", "paper"), default="faithful",
                        help="faithful: the paper's method as stated (default); paper: the labelled "
@@ -258,25 +332,47 @@ def main(argv: Sequence[str] | None = None) -> int:
         0 on success, 2 for invalid input (reported as one ``rowcouple: error:``
         line), 1 when a command cannot run.
     """
+    global _ARGV
     args = build_parser().parse_args(argv)
+    _ARGV = None if argv is None else list(argv)
+    workers = importlib.import_module("rowcouple.base.workers")
     try:
-        if args.command == "demo":
-            return run_demo(args.space_chord, args.stagger_deg, args.mach,
-                            args.reduced_frequency, args.ibpa_deg, args.allow_large)
-        variant = args.variant if args.modes is None else f"modes{args.modes}"
-        return run_figures(args.out, args.jobs, variant)
+        with workers.interrupt_signals():
+            if args.command == "demo":
+                return run_demo(args.space_chord, args.stagger_deg, args.mach,
+                                args.reduced_frequency, args.ibpa_deg, args.allow_large)
+            if args.check is not None:
+                return run_check(args.check)
+            variant = args.variant if args.modes is None else f"modes{args.modes}"
+            return run_figures(args.out, args.jobs, variant)
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM/SIGHUP (workers.Interrupted)
+        signum = getattr(exc, "signal", signal.SIGINT)
+        name = "Ctrl-C" if signum == signal.SIGINT else signal.Signals(signum).name
+        print(f"{PROG}: interrupted ({name}): stopped; no partial file is left under a final name",
+              file=sys.stderr)
+        return 128 + int(signum)
     except ValueError as exc:
         _error(exc)
         return 2
     except CommandError as exc:
         _error(exc)
         return exc.code
+    except MemoryError:
+        _error("out of memory: the computation asked for more memory than this machine has "
+               "(choose smaller inputs)")
+        return 1
     except OSError as exc:  # e.g. the disk filled up while writing
         _error(exc)
         return 1
+    finally:
+        _ARGV = None
 
 
-def _error(exc: Exception) -> None:
+#: The argument list :func:`main` was given (None: ``sys.argv``), for the manifest.
+_ARGV = None
+
+
+def _error(exc) -> None:
     message = " ".join(str(exc).split())  # always a single line
     print(f"{PROG}: error: {message}", file=sys.stderr)
 

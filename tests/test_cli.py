@@ -161,7 +161,9 @@ def test_jobs_and_variant_reach_the_run(monkeypatch, tmp_path, capsys):
         seen.update(kwargs, out_dir=out_dir)
         return figures.Run([], {}, {}, {}, kwargs["variant"], [], 0.0)
     monkeypatch.setattr(figures, "generate", generate)
-    assert cli.main(["figures", "--out", str(tmp_path), "--jobs", "1", "--variant", "paper"]) == 0
+    argv = ["figures", "--out", str(tmp_path), "--jobs", "1", "--variant", "paper"]
+    assert cli.main(argv) == 0
+    assert seen.pop("command") == ["rowcouple", *argv]  # recorded in the manifest
     assert seen == {"out_dir": str(tmp_path), "jobs": 1, "variant": "paper"}
 
 

@@ -4,10 +4,14 @@ Each check raises :class:`ValueError` naming the parameter and its valid range,
 so that bad input never fails silently deep inside a linear solve.
 
 Type rule: a number is a real number object (``int``, ``float``, a numpy real
-scalar or 0-d array), never a string, bytes, ``None`` or a bool; an array is
-anything numpy turns into a real numeric array, again without strings. The wrong
-type raises :class:`~rowcouple.base.errors.InputTypeError` (both a TypeError and a
-ValueError) naming the parameter: ``mach='0.8'`` is refused, not parsed.
+scalar or 0-d array), never a string, bytes, ``None`` or a bool; an array is one
+of integers or floats (or an object array holding only such numbers), never of
+strings, bools, complex numbers or other objects: an array is refused exactly
+when its elements would be as scalars, and nothing is silently converted (a
+complex array does not lose its imaginary part). The wrong type raises
+:class:`~rowcouple.base.errors.InputTypeError` (both a TypeError and a ValueError)
+naming the parameter: ``mach='0.8'`` is refused, not parsed. Every numeric error
+names its parameter.
 
 Examples
 --------
@@ -27,7 +31,19 @@ import operator
 
 import numpy as np
 
-from .errors import InputTypeError
+from .errors import DomainError, InputTypeError
+
+#: Largest magnitude of a phase (an inter-blade phase angle) in turns: beyond it a
+#: float64 holds the phase to less than the 1e-7 deg that tells a resonance apart.
+MAX_PHASE_TURNS = 1e5
+
+_KIND = {"b": "boolean", "c": "complex", "U": "string", "S": "bytes", "M": "datetime",
+         "m": "timedelta", "V": "structured", "O": "object"}
+
+
+def _short(value, width=60):
+    text = repr(value)
+    return text if len(text) <= width else text[:width - 3] + "..."
 
 
 def _numeric_type(name: str, value):
@@ -85,13 +101,21 @@ def numeric_array(name: str, value) -> np.ndarray:
         raise InputTypeError(f"{name} must be a real number or array, got {value!r}",
                              parameter=name) from None
     if raw.dtype.kind == "O":
-        flat = raw.ravel().tolist()
-        for x in flat:
-            _numeric_type(name, x)
+        for x in raw.ravel().tolist():
+            if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+                raise InputTypeError(
+                    f"{name} must be a real number or array of real numbers, got an object array "
+                    f"holding {x!r} (a {type(x).__name__})", parameter=name)
     elif raw.dtype.kind not in "iuf":
         raise InputTypeError(
-            f"{name} must be a real number or array, got {value!r} (dtype {raw.dtype})", parameter=name)
-    return np.asarray(raw, dtype=float)
+            f"{name} must be a real number or array of real numbers, got a "
+            f"{_KIND.get(raw.dtype.kind, str(raw.dtype))} array {_short(value)} (dtype {raw.dtype}); "
+            f"it is refused, not converted", parameter=name)
+    try:
+        return np.asarray(raw, dtype=float)
+    except OverflowError:  # an object array holding an int beyond float range
+        raise ValueError(f"{name} must be finite everywhere, got an integer beyond the float range") \
+            from None
 
 
 def finite_array(name: str, value) -> np.ndarray:
@@ -99,6 +123,28 @@ def finite_array(name: str, value) -> np.ndarray:
     a = numeric_array(name, value)
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be finite everywhere (no NaN or inf)")
+    return a
+
+
+def phase_array(name: str, value, half_period: float = 180.0) -> np.ndarray:
+    """A finite phase array (``half_period`` 180 for degrees, pi for radians) of magnitude
+    at most :data:`MAX_PHASE_TURNS` turns, named ``name`` (a DomainError beyond).
+
+    >>> phase_array("ibpa_deg", [30.0, 400.0]).tolist()
+    [30.0, 400.0]
+    >>> phase_array("ibpa_deg", 1e300)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    rowcouple.base.errors.DomainError: ibpa_deg = 1e+300 exceeds the supported magnitude 3.6e+07: ...
+    """
+    a = finite_array(name, value)
+    limit = MAX_PHASE_TURNS * 2.0 * half_period
+    worst = float(np.max(np.abs(a))) if a.size else 0.0
+    if worst > limit:
+        raise DomainError(
+            f"{name} = {worst:.6g} exceeds the supported magnitude {limit:.6g}: a phase of more than "
+            f"{MAX_PHASE_TURNS:g} turns cannot be reduced to (-{half_period:g}, {half_period:g}] "
+            f"accurately in double precision", parameter=name, value=worst, limit=limit)
     return a
 
 

@@ -19,10 +19,36 @@ Examples
 
 from __future__ import annotations
 
-__all__ = ["ResonanceError", "InputTypeError", "DomainError"]
+__all__ = ["ResonanceError", "InputTypeError", "DomainError", "BudgetError", "PicklableError"]
 
 
-class InputTypeError(TypeError, ValueError):
+def _rebuild(cls, args, state):
+    """Unpickle an exception of the package: its message, then its attributes."""
+    exc = cls.__new__(cls, *args)
+    exc.args = args
+    exc.__dict__.update(state)
+    return exc
+
+
+class PicklableError(Exception):
+    """Mixin: an exception whose keyword-only attributes survive pickling.
+
+    The default pickling of an exception calls ``cls(*args)``, which fails for an
+    ``__init__`` with required keywords; an error raised in a worker process would
+    then reach the caller as a broken process pool instead of as itself. Every
+    exception class of the package derives from this mixin.
+
+    >>> import pickle
+    >>> exc = pickle.loads(pickle.dumps(DomainError("m too big", parameter="m", value=2, limit=1)))
+    >>> exc.parameter, exc.value, exc.limit, str(exc)
+    ('m', 2, 1, 'm too big')
+    """
+
+    def __reduce__(self):
+        return _rebuild, (type(self), self.args, dict(self.__dict__))
+
+
+class InputTypeError(PicklableError, TypeError, ValueError):
     """An argument of the wrong type (a string where a number is needed, ...).
 
     Attributes
@@ -36,7 +62,7 @@ class InputTypeError(TypeError, ValueError):
         self.parameter = parameter
 
 
-class DomainError(ValueError):
+class DomainError(PicklableError, ValueError):
     """An input outside the supported domain (:mod:`rowcouple.base.domain`).
 
     Attributes
@@ -56,7 +82,7 @@ class DomainError(ValueError):
         self.limit = limit
 
 
-class ResonanceError(ValueError):
+class ResonanceError(PicklableError, ValueError):
     """An acoustic mode exactly on its cut-on boundary, where the linear theory is singular.
 
     Attributes
@@ -82,3 +108,26 @@ class ResonanceError(ValueError):
         self.r = r
         self.boundary_deg = boundary_deg
         self.distance_deg = distance_deg
+
+
+class BudgetError(DomainError):
+    """A computation whose estimated work or memory exceeds the budget (:mod:`rowcouple.base.budget`).
+
+    Attributes
+    ----------
+    parameter : str
+        The input that sets the size of the computation.
+    value : int or float
+        Its value (e.g. the number of IBPAs).
+    limit : float
+        The limit exceeded: seconds for ``resource == "time"``, bytes for ``"memory"``.
+    estimate : float
+        The estimated seconds or bytes.
+    resource : {"time", "memory"}
+        Which budget is exceeded.
+    """
+
+    def __init__(self, message, *, parameter, value, limit, estimate, resource):
+        super().__init__(message, parameter=parameter, value=value, limit=limit)
+        self.estimate = estimate
+        self.resource = resource

@@ -153,7 +153,7 @@ def reduce_ibpa_deg(beta_deg):
     >>> red.tolist(), r.tolist()
     ([55.0, 180.0, 180.0], [1, 0, -1])
     """
-    return _reduce_phase(_checks.finite_array("ibpa_deg", beta_deg), 180.0)
+    return _reduce_phase(_checks.phase_array("ibpa_deg", beta_deg), 180.0)
 
 
 def reduce_ibpa(beta_rad):
@@ -164,7 +164,7 @@ def reduce_ibpa(beta_rad):
     >>> reduce_ibpa(3 * np.pi) == np.pi
     True
     """
-    red, _ = _reduce_phase(_checks.finite_array("ibpa", beta_rad), np.pi)
+    red, _ = _reduce_phase(_checks.phase_array("ibpa", beta_rad, np.pi), np.pi)
     return float(red) if red.ndim == 0 else red
 
 
@@ -344,7 +344,7 @@ def wave_kinematics(system: RowSystem, j: int, reduced_frequency_j, ibpa_deg_j=N
     ref = system[j]
     if m is None:
         # the one reducer (Eq. (15)): beta and beta + 360 deg are the same wave
-        beta_j, _ = _reduce_phase(_checks.finite_array("ibpa_deg_j", ibpa_deg_j), 180.0)
+        beta_j, _ = _reduce_phase(_checks.phase_array("ibpa_deg_j", ibpa_deg_j), 180.0)
         m = np.radians(beta_j) / ref.spacing
     else:
         m = _checks.finite_array("m", m)

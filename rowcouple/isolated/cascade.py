@@ -611,7 +611,7 @@ class FlatPlateCascade:
         once and the influence matrices are formed and factorised together. Returns a
         list, one :class:`FlatPlateCascade` per IBPA, equal to building them one by one.
         """
-        ibpas = np.atleast_1d(np.asarray(ibpa_deg, dtype=float))
+        ibpas = np.atleast_1d(_checks.numeric_array("ibpa_deg", ibpa_deg))
         if ibpas.ndim != 1:
             raise ValueError(f"ibpa_deg must be a scalar or a 1-D array, got shape {ibpas.shape}")
         out = [cls(space_chord, stagger_deg, mach, reduced_frequency, float(b), n_points=n_points,

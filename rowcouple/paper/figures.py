@@ -13,36 +13,45 @@ and then
 
 * ``claims.csv`` (figure, claim, paper, reproduced, variant) from
   :func:`rowcouple.paper.data.claims`: the same bytes on every run;
-* ``timings.csv`` (figure, compute_s, draw_s): the seconds, which change every run.
+* ``timings.csv`` (figure, compute_s, draw_s): the seconds, which change every run;
+* last, ``manifest.json`` (:mod:`rowcouple.base.atomic`): every file's name, size and
+  SHA-256, the command and the version; :func:`check` (``rowcouple figures --check
+  DIR``) tells a complete folder from a partial one.
 
-The output directory is checked (:func:`check_out_dir`) before any work. The
-figures of one registry group share cached sweeps and are computed, written and
-drawn in one worker process (``jobs`` processes, longest group first); a line per
-figure reports progress on stderr as it finishes.
+The output directory and every output name in it are checked (:func:`check_out_dir`)
+before any work: a name that is a directory, a symbolic link or not a regular file is
+refused, so nothing is written outside ``DIR``. Every file is written to a hidden
+temporary name and moved into place when complete (:func:`rowcouple.base.atomic.atomic_write`):
+a run killed at any point leaves no partial file under a final name, and no manifest.
+The figures of one registry group share cached sweeps and are computed, written and
+drawn in one worker process (``jobs`` processes, longest group first; the workers die
+with the parent, :mod:`rowcouple.base.workers`); a line per figure reports progress on
+stderr as it finishes.
 """
 
 from __future__ import annotations
 
 import csv
-import hashlib
 import importlib
-import multiprocessing
+import io
 import os
 import sys
 import tempfile
 import time
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import data as paper
 
 from rowcouple.pictures import plotting
+from rowcouple.base import atomic
 from rowcouple.base.threads import single_threaded_blas
+from rowcouple.base.workers import NoWorkers, map_in_workers
 
 __all__ = ["write_all", "generate", "Run", "check_out_dir", "planned_files", "write_csv", "format_table",
-           "summary", "file_sha256", "DATA_TAG", "FIG2_OPTIONS", "TITLES", "TIMING_COLUMNS"]
+           "summary", "file_sha256", "check", "DATA_TAG", "FIG2_OPTIONS", "TITLES", "TIMING_COLUMNS",
+           "MAX_JOBS"]
 
 #: Options passed to :func:`rowcouple.response.noise.fig2_data` (:data:`rowcouple.paper.data.FIG2_OPTIONS`).
 FIG2_OPTIONS = paper.FIG2_OPTIONS
@@ -55,10 +64,13 @@ TIMING_COLUMNS = ("figure", "compute_s", "draw_s")
 DATA_TAG = "rowcouple data sha256"
 
 
+#: Most worker processes of a run (the figures come in fewer groups than this).
+MAX_JOBS = 64
+
+
 def file_sha256(path):
     """SHA-256 hex digest of a file's bytes."""
-    with open(path, "rb") as fh:
-        return hashlib.sha256(fh.read()).hexdigest()
+    return atomic.sha256_of(path)
 
 
 def _fmt(value):
@@ -68,13 +80,18 @@ def _fmt(value):
 
 
 def write_csv(path, columns, table):
-    """Write ``table`` (dict of equal-length arrays) with a header row of ``columns``."""
+    """Write ``table`` (dict of equal-length arrays) with a header row of ``columns``.
+
+    Written atomically (:func:`rowcouple.base.atomic.atomic_write`): complete or not at all."""
     n = len(table[columns[0]]) if columns else 0
-    with open(path, "w", newline="") as fh:
+
+    def write(fh):
         w = csv.writer(fh)
         w.writerow(columns)
         for i in range(n):
             w.writerow([_fmt(table[c][i]) for c in columns])
+    folder, name = os.path.split(os.fspath(path))
+    atomic.atomic_write(folder or ".", name, write, text=True)
     return path
 
 
@@ -104,13 +121,16 @@ def check_out_dir(out_dir):
 
     Creates it (and its parents) if missing, then writes and removes a probe file,
     so a read-only directory is found here and not after the computation (a test of
-    the permission bits alone would pass for root). Returns the path.
+    the permission bits alone would pass for root); then checks that every output
+    name (:func:`planned_files` and the manifest) is free or a regular file it may
+    replace. Returns the path.
 
     Raises
     ------
     ValueError
         ``out_dir`` is empty, is a file, lies under a file, or cannot be created
-        or written; the message names the path and the reason.
+        or written, or an output name in it is a directory, a symbolic link or not
+        a regular file; the message names the path and the reason.
     """
     path = os.fspath(out_dir) if out_dir is not None else ""
     if not str(path).strip():
@@ -131,6 +151,8 @@ def check_out_dir(out_dir):
             pass
     except OSError as exc:
         raise ValueError(f"cannot write into the output directory {path!r}: {exc.strerror or exc}") from None
+    for name in [os.path.basename(p) for p in planned_files(path)] + [atomic.MANIFEST]:
+        atomic.check_target(path, name)
     return path
 
 
@@ -158,10 +180,11 @@ def _draw(spec, table):
 def _write_figure(spec, table, out_dir):
     """CSV, then the PNG that names the CSV's SHA-256; returns the two paths."""
     csv_path = write_csv(os.path.join(out_dir, f"{spec.name}.csv"), spec.columns, table)
-    png_path = os.path.join(out_dir, f"{spec.name}.png")
     # the PNG names the data it was drawn from, so a stale image can be detected
-    _draw(spec, table).savefig(png_path, dpi=130,
+    image = io.BytesIO()
+    _draw(spec, table).savefig(image, format="png", dpi=130,
                                metadata={"Description": f"{DATA_TAG} {file_sha256(csv_path)}"})
+    png_path = atomic.atomic_write(out_dir, f"{spec.name}.png", lambda fh: fh.write(image.getvalue()))
     return [csv_path, png_path]
 
 
@@ -194,15 +217,11 @@ def _compute(jobs, variant, out_dir, options, verbose, reuse):
     groups = list(dict.fromkeys(spec.group for spec in paper.FIGURES.values()))
     results = []
     if jobs > 1:
+        tasks = [(g, variant, out_dir, options, verbose,
+                  {k: v for k, v in reuse.items() if paper.FIGURES[k].group == g}) for g in groups]
         try:
-            ctx = multiprocessing.get_context("fork") if "fork" in multiprocessing.get_all_start_methods() \
-                else None
-            with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
-                futures = [pool.submit(_group_task, g, variant, out_dir, options, verbose,
-                                       {k: v for k, v in reuse.items() if paper.FIGURES[k].group == g})
-                           for g in groups]
-                results = [fut.result() for fut in futures]
-        except (OSError, PermissionError, NotImplementedError) as exc:  # no processes available
+            results = map_in_workers(min(jobs, len(groups)), _group_task, tasks)
+        except NoWorkers as exc:  # no processes available (not an error of a figure)
             print(f"note: running serially ({exc})", file=sys.stderr)
             results = []
     if not results:
@@ -221,7 +240,8 @@ def _compute(jobs, variant, out_dir, options, verbose, reuse):
 class Run:
     """What :func:`generate` did: ``written`` files, figure ``data`` (for reuse, e.g.
     by the tests), ``timings`` {figure: (compute_s, draw_s)}, the ``claims`` table,
-    the ``variant``, the files that existed before (``overwritten``) and the wall time."""
+    the ``variant``, the files that existed before (``overwritten``), the wall time and
+    the path of the ``manifest`` (written last; not in ``written``)."""
 
     written: list
     data: dict
@@ -230,10 +250,18 @@ class Run:
     variant: str
     overwritten: list
     wall: float
+    manifest: str = field(default="")
+
+
+def _command(out_dir, jobs, variant):
+    """The command line equivalent to a :func:`generate` call (recorded in the manifest)."""
+    model = [] if variant == paper.DEFAULT_VARIANT else (
+        ["--modes", variant[len("modes"):]] if variant.startswith("modes") else ["--variant", variant])
+    return ["rowcouple", "figures", "--out", os.fspath(out_dir), "--jobs", str(jobs), *model]
 
 
 def generate(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
-             variant: str = paper.DEFAULT_VARIANT, reuse=None) -> Run:
+             variant: str = paper.DEFAULT_VARIANT, reuse=None, command=None) -> Run:
     """Compute every figure, write PNG and CSV files, the claims and the timings.
 
     Parameters
@@ -251,17 +279,27 @@ def generate(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
     reuse : dict, optional
         Tables already computed for this variant (or variant-independent, such as
         Fig. 2), keyed by figure name: written and drawn, not recomputed.
+    command : list of str, optional
+        The command recorded in the manifest (default: the equivalent ``rowcouple
+        figures`` line).
 
     Returns
     -------
     Run
+
+    Notes
+    -----
+    Everything about ``out_dir`` that can be checked is checked before any work
+    (:func:`check_out_dir`); then the old manifest is removed, the files are written
+    atomically as they are done, and the new manifest is written last.
     """
     t0 = time.perf_counter()
-    if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1:
-        raise ValueError(f"jobs must be a whole number >= 1, got {jobs!r}")
+    if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or not 1 <= jobs <= MAX_JOBS:
+        raise ValueError(f"jobs must be a whole number 1..{MAX_JOBS}, got {jobs!r}")
     variant = paper._variant(variant)
     out_dir = check_out_dir(out_dir)
     overwritten = [p for p in planned_files(out_dir) if os.path.exists(p)]
+    atomic.start_run(out_dir)  # from here on the folder has no manifest: it is partial
     if verbose:
         if overwritten:
             print(f"note: overwriting {len(overwritten)} existing files in {out_dir}", file=sys.stderr)
@@ -286,7 +324,11 @@ def generate(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
     rows["compute_s"].append(round(wall, 3))
     rows["draw_s"].append("")
     written.append(write_csv(os.path.join(out_dir, "timings.csv"), TIMING_COLUMNS, rows))
-    run = Run(written, data, timings, table, variant, overwritten, wall)
+    manifest = atomic.write_manifest(
+        out_dir, [os.path.basename(p) for p in written], variant=variant,
+        command=_command(out_dir, jobs, variant) if command is None else command,
+        version=importlib.import_module("rowcouple").__version__)
+    run = Run(written, data, timings, table, variant, overwritten, wall, manifest)
     if verbose:
         print(summary(run, os.path.join(out_dir, "claims.csv")))
         print(f"\ntotal wall time {wall:.1f} s with jobs={jobs} (seconds per figure in "
@@ -299,6 +341,25 @@ def write_all(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True
     """:func:`generate`, returning the list of files written (figure order, then
     ``claims.csv`` and ``timings.csv``)."""
     return generate(out_dir, jobs=jobs, fig2_options=fig2_options, verbose=verbose, variant=variant).written
+
+
+def check(out_dir):
+    """Whether ``out_dir`` holds a complete run: the problems found (an empty list if complete).
+
+    Every file the manifest lists must be there, a regular file with its size and
+    SHA-256; the manifest must list every file a run writes (:func:`planned_files`).
+
+    Raises
+    ------
+    ValueError
+        ``out_dir`` is not a directory or has no readable manifest (a run that did
+        not finish, or not an output folder).
+    """
+    problems = atomic.verify_manifest(out_dir)
+    listed = {item.get("name") for item in atomic.read_manifest(out_dir)["files"] if isinstance(item, dict)}
+    problems += [f"{os.path.basename(p)}: not in the manifest" for p in planned_files(out_dir)
+                 if os.path.basename(p) not in listed]
+    return problems
 
 
 def summary(run, claims_path=None, width=100):

@@ -68,6 +68,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rowcouple.base import checks as _checks
+from rowcouple.base.errors import PicklableError
 
 __all__ = [
     "ConvergenceError",
@@ -199,7 +200,7 @@ def _freeze(a):
 
 
 # ----------------------------------------------------------------------- results
-class ConvergenceError(RuntimeError):
+class ConvergenceError(PicklableError, RuntimeError):
     """A dynamic-coupling root did not converge in the frequency-ratio iteration.
 
     Attributes
