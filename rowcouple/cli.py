@@ -120,6 +120,8 @@ def _with_option(exc: ValueError) -> str:
     message = str(exc).replace(OVERRIDE_HINT, " (pass --allow-large to compute it anyway)")
     message = message.replace("allow_large=True", "--allow-large")
     parameter = getattr(exc, "parameter", None)
+    # the demo's collocation points and modes follow from its reduced frequency
+    parameter = {"n_points": "reduced_frequency", "n_modes": "reduced_frequency"}.get(parameter, parameter)
     if parameter not in DEMO_OPTIONS:
         found = re.search(r"\b(" + "|".join(DEMO_OPTIONS) + r")\b", message)
         parameter = found.group(1) if found else None

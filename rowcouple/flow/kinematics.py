@@ -348,6 +348,13 @@ def wave_kinematics(system: RowSystem, j: int, reduced_frequency_j, ibpa_deg_j=N
         m = np.radians(beta_j) / ref.spacing
     else:
         m = _checks.finite_array("m", m)
+        # each row's phase m s must stay reducible (rowcouple.base.checks.phase_array)
+        limit = _checks.MAX_PHASE_TURNS * 2.0 * np.pi / max(row.spacing for row in system)
+        if m.size and float(np.max(np.abs(m))) > limit:
+            worst = float(np.max(np.abs(m)))
+            raise DomainError(f"m = {worst:.6g} exceeds the supported magnitude {limit:.6g} [1/chord]: "
+                              f"its phase across a blade pitch would exceed {_checks.MAX_PHASE_TURNS:g} turns",
+                              parameter="m", value=worst, limit=limit)
     lam_j = _checks.finite_array("reduced_frequency_j", reduced_frequency_j)
     m, lam_j = np.broadcast_arrays(m, lam_j)
     m = m.copy()

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rowcouple.base import budget as _budget
 from rowcouple.base import checks as _checks
 from rowcouple.base.threads import one_blas_thread
 from .cascade import FlatPlateCascade
@@ -102,9 +103,21 @@ def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_
         cas = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
                                n_points=n_points, kernel=kernel, allow_large=allow_large)
         return table_from_cascade(cas)
-    cascades = FlatPlateCascade.batch(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg,
-                                      n_points=n_points, kernel=kernel, allow_large=allow_large)
-    return tables_from_cascades(cascades)
+    # the work budget (rowcouple.base.budget) from the first cascade's N and R, before any
+    # build; then chunks of at most CHUNK_BYTES of cascades, so memory stays bounded
+    ibpas = np.atleast_1d(_checks.numeric_array("ibpa_deg", ibpa_deg))
+    if ibpas.ndim != 1 or ibpas.size == 0:
+        raise ValueError(f"ibpa_deg must be a scalar or a non-empty 1-D array, got shape {ibpas.shape}")
+    first = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpas[0], n_points=n_points,
+                             kernel=kernel, allow_large=allow_large, _defer_build=True)
+    seconds, nbytes = _budget.table_cost(ibpas.size, first.n_points, first.n_modes)
+    _budget.check_budget("ibpa_deg", ibpas.size, seconds=seconds, nbytes=nbytes, allow_large=allow_large,
+                         what=f"LINSUB tables for {ibpas.size} IBPAs (N = {first.n_points})")
+    parts = [tables_from_cascades(FlatPlateCascade.batch(space_chord, stagger_deg, mach, reduced_frequency,
+                                                         ibpas[part], n_points=n_points, kernel=kernel,
+                                                         allow_large=allow_large))
+             for part in _budget.chunks(ibpas.size, _budget.ibpa_cost(first.n_points, first.n_modes)[1])]
+    return parts[0] if len(parts) == 1 else np.concatenate(parts)
 
 
 def table_from_cascade(cas: FlatPlateCascade) -> np.ndarray:

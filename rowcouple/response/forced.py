@@ -73,6 +73,7 @@ import scipy.optimize
 
 from rowcouple.base.threads import one_blas_thread
 from rowcouple.base import checks as _checks
+from rowcouple.base.budget import check_sweep, gap_cost
 from . import structure as ae
 from rowcouple.flow.configurations import II_ROTOR_1, II_STATOR, configuration_II
 from rowcouple.coupling.system import CoupledSystem, couple
@@ -464,6 +465,7 @@ def peak_ratio_vs_gap(gaps, rotor_solidity=1.5, normalisation="own", **couple_op
     if normalisation not in NORMALISATIONS:
         raise ValueError(f"normalisation must be one of {NORMALISATIONS}, got {normalisation!r}")
     gaps = np.atleast_1d(_checks.finite_array("gaps", gaps))
+    check_sweep("gaps", len(gaps), couple_options, cost=gap_cost, what="the gap study")
     ac, dc = np.empty(len(gaps)), np.empty(len(gaps))
     base = None
     if normalisation == "baseline":

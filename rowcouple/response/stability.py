@@ -96,6 +96,7 @@ import numpy as np
 
 from rowcouple.base.threads import one_blas_thread
 from rowcouple.base import checks as _checks
+from rowcouple.base.budget import check_sweep
 from . import structure as ae
 from rowcouple.coupling.system import couple
 from rowcouple.flow.kinematics import row_index
@@ -212,6 +213,7 @@ def coupled_sweeps(systems, j: int, reduced_frequency, betas, **couple_options):
     j = row_index(systems[0], j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
     b = _betas(betas)
+    check_sweep("betas", len(b) * len(systems), couple_options, what="the coupled sweep")
     if couple_options.get("modes") is None:
         return couple_sweeps(systems, j, lam, b, **{k: v for k, v in couple_options.items() if k != "modes"})
     return tuple(CoupledSweep.from_couplings(
