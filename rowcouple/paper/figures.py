@@ -45,7 +45,7 @@ import numpy as np
 from . import data as paper
 
 from rowcouple.pictures import plotting
-from rowcouple.base import atomic
+from rowcouple.base import atomic, budget
 from rowcouple.base.threads import single_threaded_blas
 from rowcouple.base.workers import NoWorkers, map_in_workers
 
@@ -191,7 +191,8 @@ def _write_figure(spec, table, out_dir):
 def _group_task(group, variant, out_dir, options, verbose, reuse):
     """Compute, write and draw every figure of one registry group (in a worker)."""
     data, timings, written = {}, {}, []
-    with single_threaded_blas():
+    # the figures' work is fixed and announced (minutes for --modes): no work budget
+    with single_threaded_blas(), budget.lifted():
         for spec in paper.FIGURES.values():
             if spec.group != group:
                 continue
@@ -309,9 +310,14 @@ def generate(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
     unknown = set(reuse) - set(paper.FIGURES)
     if unknown:
         raise ValueError(f"reuse: unknown figure names {sorted(unknown)}; valid: {list(paper.FIGURES)}")
-    data, timings, written = _compute(int(jobs), variant, out_dir, options, verbose, reuse)
-    first = {k: v[0] for k, v in timings.items()}
-    table = paper.claims(data, first, variant=variant)
+    try:
+        data, timings, written = _compute(int(jobs), variant, out_dir, options, verbose, reuse)
+        first = {k: v[0] for k, v in timings.items()}
+        with budget.lifted():
+            table = paper.claims(data, first, variant=variant)
+    except BaseException:  # Ctrl-C, a failed figure: the workers are gone, so are their .part files
+        atomic.remove_parts(out_dir)
+        raise
     written.append(write_csv(os.path.join(out_dir, "claims.csv"), paper.CLAIM_COLUMNS, table))
     wall = time.perf_counter() - t0
     rows = {"figure": [], "compute_s": [], "draw_s": []}
