@@ -164,12 +164,14 @@ def check_budget(parameter: str, value, *, seconds: float, nbytes: float, allow_
             parameter=parameter, value=value, limit=MAX_SECONDS, estimate=seconds, resource="time")
 
 
-def chunks(n: int, bytes_each: float, limit: float = CHUNK_BYTES):
-    """Slices that cut ``range(n)`` into chunks of at most ``limit`` bytes (at least one item each).
+def chunks(n: int, bytes_each: float, limit: float = None):
+    """Slices that cut ``range(n)`` into chunks of at most ``limit`` bytes (default
+    :data:`CHUNK_BYTES`; at least one item each).
 
     >>> chunks(10, 1.0, 4.0)
     [slice(0, 4, None), slice(4, 8, None), slice(8, 10, None)]
     """
+    limit = CHUNK_BYTES if limit is None else limit
     size = max(1, int(limit // max(float(bytes_each), 1.0)))
     return [slice(k, min(k + size, n)) for k in range(0, n, size)]
 
