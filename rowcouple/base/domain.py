@@ -40,6 +40,11 @@ command line ``rowcouple demo --allow-large``. The Mach number and s/c limits
 cannot be lifted (outside them the results are not accurate), nor is an acoustic
 resonance ever skipped.
 
+On top of these limits every cascade, table and sweep is held to the work budget
+of :mod:`rowcouple.base.budget` (10 s and 2 GiB by default, estimated from the
+inputs); ``allow_large=True`` lifts both, but never beyond the memory the machine
+has.
+
 Measured on the development machine (2 shared cores): the largest default
 cascade inside the domain (N = 320, R = 236, λ = 100, M = 0.8, s/c = 0.71)
 takes about 5 s of CPU and 1 GB; the peak memory is about 16 bytes per kernel
