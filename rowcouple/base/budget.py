@@ -45,6 +45,8 @@ import operator
 import os
 import threading
 
+import numpy as np
+
 from .domain import OVERRIDE_HINT, kernel_elements, quadrature_points
 from .errors import BudgetError
 
@@ -143,7 +145,8 @@ def check_budget(parameter: str, value, *, seconds: float, nbytes: float, allow_
         With ``parameter``, ``value``, ``limit``, ``estimate`` and ``resource``.
     """
     head = f"{parameter} = {value:.6g}: {what}"
-    available = memory_available()
+    # (reading the machine's free memory only for what could come near it)
+    available = memory_available() if nbytes > CHUNK_BYTES else float("inf")
     if nbytes > available:
         raise BudgetError(
             f"{head} would need about {_size(nbytes)} of memory, more than the {_size(available)} "
@@ -239,5 +242,6 @@ def check_sweep(parameter: str, n_cases: int, couple_options: dict, *, cost=swee
     factor = modes_factor(modes)
     name, value = ("modes", modes) if factor > n_cases else (parameter, n_cases)
     allow = couple_options.get("allow_large", False)
-    check_budget(name, value, seconds=seconds, nbytes=nbytes, allow_large=allow is True,
+    allow = isinstance(allow, (bool, np.bool_)) and bool(allow)  # a bad value is refused by couple
+    check_budget(name, value, seconds=seconds, nbytes=nbytes, allow_large=allow,
                  what=f"{what} ({n_cases} cases, modes = {modes})")

@@ -106,8 +106,10 @@ def linsub_table(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_
     # the work budget (rowcouple.base.budget) from the first cascade's N and R, before any
     # build; then chunks of at most CHUNK_BYTES of cascades, so memory stays bounded
     ibpas = np.atleast_1d(_checks.numeric_array("ibpa_deg", ibpa_deg))
-    if ibpas.ndim != 1 or ibpas.size == 0:
-        raise ValueError(f"ibpa_deg must be a scalar or a non-empty 1-D array, got shape {ibpas.shape}")
+    if ibpas.ndim != 1 or ibpas.size == 0:  # (the batch names a wrong shape; no IBPA, no table)
+        return tables_from_cascades(FlatPlateCascade.batch(space_chord, stagger_deg, mach, reduced_frequency,
+                                                           ibpas, n_points=n_points, kernel=kernel,
+                                                           allow_large=allow_large))
     first = FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpas[0], n_points=n_points,
                              kernel=kernel, allow_large=allow_large, _defer_build=True)
     seconds, nbytes = _budget.table_cost(ibpas.size, first.n_points, first.n_modes)
