@@ -298,7 +298,10 @@ def build_parser() -> argparse.ArgumentParser:
             "paper with this package's value and verdict) and timings.csv into DIR. "
             "Takes about 12 s of CPU: some 8 s with 2 jobs on an idle 2-core machine, "
             "1-2 minutes on a loaded laptop; one line per figure reports progress. "
-            "Existing files of these names in DIR are overwritten (the command says so)."
+            "Existing files of these names in DIR are overwritten (the command says so); each "
+            "file is written whole or not at all, and DIR/manifest.json (names, sizes, SHA-256, "
+            "command, version) last: 'rowcouple figures --check DIR' tells a complete folder "
+            "from an interrupted one. Ctrl-C stops the run and its workers (exit code 130)."
         ),
     )
     fig.add_argument("--out", default="figures", metavar="DIR",
