@@ -33,7 +33,7 @@ from rowcouple.flow.kinematics import reduce_ibpa_deg
 from rowcouple.isolated.cascade import FlatPlateCascade
 from rowcouple.isolated.linsub import linsub_table
 from rowcouple.response.forced import peak_ratio_vs_gap
-from rowcouple.response.stability import coupled_sweep
+from rowcouple.response.stability import coupled_sweep, coupled_sweeps
 
 ROTOR = (1 / 1.4, 60.0, 0.8, 1.0)  # configuration I rotor: s/c, stagger, M, lambda
 
@@ -54,6 +54,7 @@ def _refused(call, limit_s=10.0):
     (lambda: FlatPlateCascade(*ROTOR, 90.0, n_points=640), "n_points"),
     (lambda: coupled_sweep(configuration_I(), 1, 1.0, np.linspace(-170.0, 170.0, 10**5)), "betas"),
     (lambda: coupled_sweep(configuration_I(), 1, 1.0, [90.0], modes=2000), "modes"),
+    (lambda: coupled_sweeps([configuration_I(0.3)] * 40_000, 1, 1.0, [90.0]), "systems"),
     (lambda: peak_ratio_vs_gap(np.linspace(0.05, 1.0, 10**5)), "gaps"),
 ])
 def test_huge_work_is_refused_at_once_naming_parameter_estimate_and_limit(call, parameter):
@@ -104,6 +105,8 @@ def test_ordinary_work_is_inside_the_budget():
     assert budget.table_cost(2000, 24, 11)[0] < budget.MAX_SECONDS
     assert budget.sweep_cost(181)[0] < budget.MAX_SECONDS
     assert budget.sweep_cost(9, modes=2)[0] < budget.MAX_SECONDS
+    assert budget.sweep_cost(72, n_systems=51)[0] < budget.MAX_SECONDS  # notebook 06's Fig. 6 gap study
+    assert budget.gap_cost(21, modes=3)[0] < budget.MAX_SECONDS          # notebook 12's Fig. 10 at K = 3
     assert budget.cascade_cost(320, 236)[1] < budget.MAX_BYTES  # the documented largest default case
 
 

@@ -74,8 +74,11 @@ _KERNEL_SECONDS = 1.1e-7
 _IBPA_SECONDS = 5e-9
 #: Bytes kept per IBPA of a batch, per N^2 (100 kB at N = 24).
 _IBPA_BYTES = 200.0
-#: Seconds and bytes per IBPA (and system) of a coupled sweep of the one-wave model.
+#: Seconds per IBPA of a coupled sweep of the one-wave model (the rows' isolated
+#: coefficients), per further system that shares them (a gap study: one more wave
+#: system per IBPA), and bytes per IBPA and system.
 _SWEEP_SECONDS = 6e-3
+_SYSTEM_SECONDS = 5e-4
 _SWEEP_BYTES = 8e3
 #: The coupled-mode model of order K costs (2K + 1)^2.8 times more per IBPA.
 _MODES_EXPONENT = 2.8
@@ -220,28 +223,40 @@ def modes_factor(modes) -> float:
     return float(2 * max(k, 0) + 1) ** _MODES_EXPONENT
 
 
-def sweep_cost(n_cases: int, modes=None):
-    """Seconds and bytes of a coupled sweep over ``n_cases`` (IBPAs times systems)."""
-    f = modes_factor(modes)
-    return n_cases * _SWEEP_SECONDS * f, _BASE_BYTES + n_cases * _SWEEP_BYTES * f ** 0.7
+def sweep_cost(n_betas: int, modes=None, n_systems: int = 1):
+    """Seconds and bytes of a coupled sweep over ``n_betas`` IBPAs of ``n_systems`` systems.
+
+    In the one-wave model systems that differ only in their gaps share the rows'
+    isolated coefficients (the dear part), so a further system costs little; the
+    coupled-mode model solves every (system, IBPA) on its own."""
+    f, cases = modes_factor(modes), n_betas * n_systems
+    if modes is None:
+        seconds = n_betas * _SWEEP_SECONDS + n_betas * (n_systems - 1) * _SYSTEM_SECONDS
+    else:
+        seconds = cases * _SWEEP_SECONDS * f
+    return seconds, _BASE_BYTES + cases * _SWEEP_BYTES * f ** 0.7
 
 
-def gap_cost(n_gaps: int, modes=None):
+def gap_cost(n_gaps: int, modes=None, n_systems: int = 1):
     """Seconds and bytes of a forced-response study over ``n_gaps`` gaps."""
     f = modes_factor(modes)
     return n_gaps * _GAP_SECONDS * f, _BASE_BYTES + n_gaps * _SWEEP_BYTES * f ** 0.7
 
 
-def check_sweep(parameter: str, n_cases: int, couple_options: dict, *, cost=sweep_cost,
-                what: str = "the sweep") -> None:
-    """:func:`check_budget` for a sweep of ``n_cases`` with the couple options ``couple_options``
-    (their ``modes`` and ``allow_large``); the parameter named is ``"modes"`` when the
-    coupled-mode order weighs more than the number of cases, else ``parameter``."""
+def check_sweep(parameter: str, n: int, couple_options: dict, *, cost=sweep_cost,
+                what: str = "the sweep", n_systems: int = 1) -> None:
+    """:func:`check_budget` for a sweep over ``n`` values of ``parameter`` (IBPAs or gaps),
+    of ``n_systems`` systems, with the couple options ``couple_options`` (their ``modes``
+    and ``allow_large``); the parameter named is ``"modes"`` when the coupled-mode order
+    weighs more than the number of cases, ``"systems"`` when the systems do."""
     modes = couple_options.get("modes")
-    seconds, nbytes = cost(n_cases, modes)
-    factor = modes_factor(modes)
-    name, value = ("modes", modes) if factor > n_cases else (parameter, n_cases)
+    seconds, nbytes = cost(n, modes, n_systems)
+    factor, n_cases = modes_factor(modes), n * n_systems
+    if factor > n_cases:
+        name, value = "modes", modes
+    else:
+        name, value = ("systems", n_systems) if n_systems > n else (parameter, n)
     allow = couple_options.get("allow_large", False)
     allow = isinstance(allow, (bool, np.bool_)) and bool(allow)  # a bad value is refused by couple
     check_budget(name, value, seconds=seconds, nbytes=nbytes, allow_large=allow,
-                 what=f"{what} ({n_cases} cases, modes = {modes})")
+                 what=f"{what} ({n} x {n_systems} cases, modes = {modes})")

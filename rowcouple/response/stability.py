@@ -211,7 +211,7 @@ def coupled_sweeps(systems, j: int, reduced_frequency, betas, **couple_options):
 
 def _sweeps(systems, j, lam, b, couple_options):
     """:func:`coupled_sweeps` of checked inputs (:func:`_door`)."""
-    check_sweep("betas", len(b) * len(systems), couple_options, what="the coupled sweep")
+    check_sweep("betas", len(b), couple_options, n_systems=len(systems), what="the coupled sweep")
     if couple_options.get("modes") is None:
         return couple_sweeps(systems, j, lam, b, **{k: v for k, v in couple_options.items() if k != "modes"})
     return tuple(CoupledSweep.from_couplings(
