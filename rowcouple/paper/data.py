@@ -6,14 +6,14 @@ are the columns of that figure's CSV file (:mod:`rowcouple.paper.figures` writes
 ========  ======================================================  ==============
 function  what                                                    columns
 ========  ======================================================  ==============
-fig2      rotor-stator noise (from :mod:`rowcouple.response.noise`)         relative_mach, gap_over_c, solution, amplitude
+fig2      rotor-stator noise, :mod:`~rowcouple.response.noise`    relative_mach, gap_over_c, solution, amplitude
 fig3      config. I rotor, NC and AC, beta every 15 deg           beta_deg, solution, re, im
 fig4      config. I, all DC roots, cut-on beta of fig3            beta_deg, root, re, im, row
 fig5      config. I, AC and the rotor-dominated DC roots          beta_deg, solution, re, im
 fig6      least-stable root over beta vs delta/c                  delta_over_c, solution, re, im, beta_deg
 fig7      config. II stator, NC and AC, beta every 5 deg          beta_deg, solution, re, im
 fig8      config. II, all DC roots, cut-on beta of fig7           beta_deg, root, re, im, row
-fig9      stator forced response over its isolated response      frequency_ratio, solution, response_ratio
+fig9      stator forced response over its isolated response       frequency_ratio, solution, response_ratio
 fig10     peak stator response ratio vs gap, three solidities     rotor_solidity, gap_over_c, solution, peak_response_ratio
 ========  ======================================================  ==============
 
@@ -104,7 +104,7 @@ FIG2_OPTIONS = {}
 #:   that program, not a correction of the physics.
 VARIANTS = {
     "faithful": {"couple": {}, "normalisation": "own"},
-    "paper": {"couple": {"variant": "paper"}, "normalisation": "baseline"},
+    "paper": {"couple": {"reference_points": "paper"}, "normalisation": "baseline"},
 }
 DEFAULT_VARIANT = "faithful"
 #: Largest scattering order of :func:`modes_variant` offered for the figures.
@@ -152,7 +152,7 @@ def _reference_point_options(variant):
     """Only the reference-point part of a variant's couple options: the wave-field
     picture draws the paper's single wave in every variant (a coupled-mode variant
     keeps more waves than the picture shows)."""
-    return {k: v for k, v in _couple_options(variant).items() if k == "variant"}
+    return {k: v for k, v in _couple_options(variant).items() if k == "reference_points"}
 
 
 def _table(columns, rows):

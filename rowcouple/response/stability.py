@@ -90,10 +90,9 @@ import numpy as np
 from rowcouple.base.threads import one_blas_thread
 from rowcouple.base import checks as _checks
 from rowcouple.base.budget import check_sweep
-from rowcouple.coupling.system import couple
 from rowcouple.flow.kinematics import row_index
 from rowcouple.flow.rows import RowSystem
-from rowcouple.coupling.sweep import CoupledSweep, as_systems, couple_sweeps
+from rowcouple.coupling.sweep import CoupledSweep, as_systems, check_motion_classes, couple_sweeps
 
 from .eigenproblem import ConvergenceError, RowRoots, _max_iter, _single_row_gamma, _solve_tracks
 from .roots import DCRoots, SingleRowRoots, _freeze
@@ -183,7 +182,7 @@ def coupled_sweep(system: RowSystem, j: int, reduced_frequency, betas, **couple_
         IBPAs :math:`\beta_j` of row j, [deg].
     **couple_options
         Passed to :func:`rowcouple.coupling.system.couple` (``include_decaying``,
-        ``n_points``, ``variant``, ``modes``, ...).
+        ``n_points``, ``reference_points``, ``modes``, ...).
 
     Returns
     -------
@@ -212,10 +211,7 @@ def coupled_sweeps(systems, j: int, reduced_frequency, betas, **couple_options):
 def _sweeps(systems, j, lam, b, couple_options):
     """:func:`coupled_sweeps` of checked inputs (:func:`_door`)."""
     check_sweep("betas", len(b), couple_options, n_systems=len(systems), what="the coupled sweep")
-    if couple_options.get("modes") is None:
-        return couple_sweeps(systems, j, lam, b, **{k: v for k, v in couple_options.items() if k != "modes"})
-    return tuple(CoupledSweep.from_couplings(
-        s, j, lam, b, (couple(s, j, lam, ibpa_deg=float(x), **couple_options) for x in b)) for s in systems)
+    return couple_sweeps(systems, j, lam, b, **couple_options)
 
 
 def _as_sweep(system, j, lam, b, couplings):
@@ -462,6 +458,8 @@ def dc_roots_many(systems, j, reduced_frequency, betas, *, couplings=None, hyste
 def _dc(systems, j, lam_j, b, couplings, hysteresis, tol, max_iter, couple_options):
     """DC roots of checked inputs (:func:`_door`, :func:`_dc_door`), one DC iteration for all systems."""
     if couplings is None:
+        for s in systems:   # refused before the work
+            check_motion_classes(s, j, lam_j, b, couple_options.get("modes"))
         couplings = _sweeps(systems, j, lam_j, b, couple_options)
     problems = [_dc_problem(s, j, _as_sweep(s, j, lam_j, b, cs), hysteresis)
                 for s, cs in zip(systems, couplings)]
@@ -472,6 +470,7 @@ def _dc(systems, j, lam_j, b, couplings, hysteresis, tol, max_iter, couple_optio
 def _dc_problem(system, j, sweep, hysteresis):
     """The DC inputs of one system over its IBPAs (Eqs. (9)-(12)), and room for the roots."""
     n, K = len(system), len(sweep)
+    check_motion_classes(system, j, None, None, lattice=sweep[0].lattice)
     r, mu, g, nu = row_structure(system)
     omega = np.asarray(sweep.frame_frequency, float)
     lam = np.array(sweep.row_reduced_frequency, float)
@@ -568,6 +567,8 @@ def stability_sweep(system, j, reduced_frequency, betas, *, hysteresis="signed",
     """
     (system,), j, lam, b = _door([system], j, reduced_frequency, betas)
     dc_options = _dc_door(hysteresis, 1e-10, 300)   # dc_roots' defaults
+    if dc:   # refused before the work
+        check_motion_classes(system, j, lam, b, couple_options.get("modes"))
     cs = _sweeps([system], j, lam, b, couple_options)[0]
     out = {
         "NC": _single_row("NC", system, j, lam, b, cs, {}),
