@@ -28,6 +28,7 @@ import rowcouple
 from rowcouple import cli
 from rowcouple.base import budget, checks
 from rowcouple.base.errors import BudgetError, DomainError, InputTypeError
+from rowcouple.coupling.sweep import couple_sweep
 from rowcouple.flow.configurations import configuration_I
 from rowcouple.flow.kinematics import reduce_ibpa_deg
 from rowcouple.isolated.cascade import FlatPlateCascade
@@ -55,6 +56,7 @@ def _refused(call, limit_s=10.0):
     (lambda: coupled_sweep(configuration_I(), 1, 1.0, np.linspace(-170.0, 170.0, 10**5)), "betas"),
     (lambda: coupled_sweep(configuration_I(), 1, 1.0, [90.0], modes=2000), "modes"),
     (lambda: coupled_sweeps([configuration_I(0.3)] * 40_000, 1, 1.0, [90.0]), "systems"),
+    (lambda: couple_sweep(configuration_I(), 1, 1.0, np.linspace(-170.0, 170.0, 10**5)), "ibpa_deg"),
     (lambda: peak_ratio_vs_gap(np.linspace(0.05, 1.0, 10**5)), "gaps"),
 ])
 def test_huge_work_is_refused_at_once_naming_parameter_estimate_and_limit(call, parameter):

@@ -52,6 +52,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from rowcouple.base import checks as _checks
+from rowcouple.base.budget import check_sweep
 from rowcouple.base.errors import DomainError
 from rowcouple.isolated import interface as _isolated
 from rowcouple.base.threads import one_blas_thread
@@ -239,6 +240,8 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, modes
         raise ValueError(f"{name} must be a non-empty 1-d array, got shape {waves.shape}")
     include_decaying = _checks.flag("include_decaying", include_decaying)
     allow_large = _checks.flag("allow_large", allow_large)
+    check_sweep(name, waves.size, {"modes": modes, "allow_large": allow_large}, n_systems=len(systems),
+                what="the coupled sweep")
     refs = reference_points_keyword(reference_points, variant, "couple_sweeps")
     model = _isolated.FLAT_PLATE if model is None else model
     if not isinstance(model, _isolated.IsolatedRowModel):
