@@ -19,6 +19,7 @@ from rowcouple import cli
 from rowcouple.base import atomic
 from rowcouple.paper import data as paper
 from rowcouple.paper import figures
+from rowcouple.paper import verdicts
 
 
 # ------------------------------------------------------------------ atomic_write
@@ -125,7 +126,7 @@ def tiny_registry(monkeypatch):
     fake = paper.FigureSpec(spec.name, spec.title, spec.columns, lambda variant: table, "tiny", spec.draw)
     monkeypatch.setattr(paper, "FIGURES", {"fig9": fake})
     monkeypatch.setattr(paper, "COLUMNS", {"fig9": spec.columns})
-    monkeypatch.setattr(paper, "claims", lambda data, first, variant: {c: ["x"] for c in paper.CLAIM_COLUMNS})
+    monkeypatch.setattr(verdicts, "claims", lambda data, first, variant: {c: ["x"] for c in verdicts.CLAIM_COLUMNS})
     return fake
 
 

@@ -25,6 +25,7 @@ from PIL import Image
 
 from rowcouple.paper import figures
 from rowcouple.paper import data as paper
+from rowcouple.paper import verdicts
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GALLERIES = {"faithful": ROOT / "docs" / "figures", "paper": ROOT / "docs" / "figures" / "paper"}
@@ -94,7 +95,7 @@ def test_readme_gallery_is_current():
 
 def test_gallery_markdown_has_a_card_under_every_figure():
     rows = [{"figure": c.figure, "claim": c.claim, "paper": c.paper, "reproduced": f"v |x| [agrees]",
-             "variant": "faithful"} for c in paper.claim_table().values()]
+             "variant": "faithful"} for c in verdicts.claim_table().values()]
     text = figures.gallery_markdown(rows, rows)
     for name in NAMES:
         assert f"docs/figures/{name}.png" in text

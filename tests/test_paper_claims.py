@@ -18,9 +18,10 @@ import pytest
 
 from rowcouple.paper import figures
 from rowcouple.paper import data as paper
+from rowcouple.paper import verdicts
 from rowcouple.flow.configurations import configuration_I, configuration_II
 
-CLAIMS = paper.claim_table()
+CLAIMS = verdicts.claim_table()
 VARIANTS = tuple(paper.VARIANTS)
 
 
@@ -303,13 +304,13 @@ def test_every_figure_draws(fig3, fig4, fig5, fig6, fig7, fig8, fig9, fig10):
 def test_claims_table_is_complete_and_well_formed():
     """One measurement per claim, a known test, a recorded verdict per variant, and
     one reproduction card per figure of the gallery."""
-    assert set(CLAIMS) == set(paper._MEASURES)
+    assert set(CLAIMS) == set(verdicts._MEASURES)
     tests = {"within", "below", "above", "between", "set", "overlap", "crossing", "none"}
     for c in CLAIMS.values():
         assert c.test in tests, c.id
         assert set(c.verdicts) == set(VARIANTS), c.id
-        assert set(c.verdicts.values()) <= set(paper.VERDICTS), c.id
-        assert c.otherwise in paper.VERDICTS, c.id
+        assert set(c.verdicts.values()) <= set(verdicts.VERDICTS), c.id
+        assert c.otherwise in verdicts.VERDICTS, c.id
         if c.test == "within":
             assert len(c.paper_value) == len(c.tolerance) > 0, c.id
         if c.test not in ("none", "crossing", "within"):
@@ -319,7 +320,7 @@ def test_claims_table_is_complete_and_well_formed():
 
 
 def _claim(test, value, tol=(), otherwise="differs"):
-    return paper.Claim("x", "0", "c", "p", "q", tuple(value), tuple(tol), test, otherwise, "", {})
+    return verdicts.Claim("x", "0", "c", "p", "q", tuple(value), tuple(tol), test, otherwise, "", {})
 
 
 @pytest.mark.parametrize("test, value, tol, measured, verdict", [
@@ -341,7 +342,7 @@ def _claim(test, value, tol=(), otherwise="differs"):
     ("none", (), (), None, "not compared"),
 ])
 def test_judge(test, value, tol, measured, verdict):
-    assert paper.judge(_claim(test, value, tol), measured) == verdict
+    assert verdicts.judge(_claim(test, value, tol), measured) == verdict
 
 
 def test_judge_crossing_and_otherwise():
@@ -349,11 +350,11 @@ def test_judge_crossing_and_otherwise():
     0.78..0.82 is free. A failed test gives the claim's ``otherwise`` verdict."""
     x = np.round(np.arange(101) * 0.01, 2)
     c = _claim("crossing", (0.8,), (0.02,))
-    assert paper.judge(c, (x, x >= 0.79)) == "agrees"
-    assert paper.judge(c, (x, x >= 0.82)) == "agrees"       # 0.82 itself is in the free band
-    assert paper.judge(c, (x, x >= 0.84)) == "differs"
-    assert paper.judge(c, (x, x >= 0.77)) == "differs"
-    assert paper.judge(_claim("below", (0.25,), (), "partly"), 0.3) == "partly"
+    assert verdicts.judge(c, (x, x >= 0.79)) == "agrees"
+    assert verdicts.judge(c, (x, x >= 0.82)) == "agrees"       # 0.82 itself is in the free band
+    assert verdicts.judge(c, (x, x >= 0.84)) == "differs"
+    assert verdicts.judge(c, (x, x >= 0.77)) == "differs"
+    assert verdicts.judge(_claim("below", (0.25,), (), "partly"), 0.3) == "partly"
 
 
 @pytest.mark.parametrize("variant", VARIANTS)

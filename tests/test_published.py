@@ -5,7 +5,6 @@ there; nothing else writes one of those numbers down.
 """
 
 import csv
-import warnings
 from importlib import resources
 
 import pytest
@@ -79,12 +78,8 @@ def test_a_bad_name_says_which_names_exist():
         published.value("fig3.rotor_window")
 
 
-def test_the_claims_names_still_answer_from_paper_data():
+def test_the_claims_live_in_verdicts_only():
     from rowcouple.paper import data
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        assert data.claims is verdicts.claims and data.claim_table is verdicts.claim_table
-        assert data.CLAIM_COLUMNS == verdicts.CLAIM_COLUMNS and data.judge is verdicts.judge
-    with pytest.raises(AttributeError):
-        data.no_such_name
+    for name in ("claims", "claim_table", "judge", "CLAIM_COLUMNS"):
+        assert hasattr(verdicts, name) and not hasattr(data, name)

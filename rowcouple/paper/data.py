@@ -47,9 +47,7 @@ reconstruction of the published figures (:mod:`rowcouple.coupling.reference_poin
 takes ``normalisation=``.
 
 The claims of the paper's Results section, measured on these data and judged,
-are :mod:`rowcouple.paper.verdicts` (:func:`~rowcouple.paper.verdicts.claims`);
-its names are also answered here (``data.claims``, ``data.claim_table``, ...), where
-they lived before 0.2.
+are :mod:`rowcouple.paper.verdicts` (:func:`~rowcouple.paper.verdicts.claims`).
 """
 
 from __future__ import annotations
@@ -442,16 +440,3 @@ def draw_figure(name, data, ax=None, title=None):
         raise ValueError(f"name must be one of {', '.join(PAPER_FIGURES)}, got {name!r}")
     spec = FIGURES[name]
     return getattr(plotting, spec.draw)(data, ax, title=title, **spec.draw_options)
-
-
-#: Names of :mod:`rowcouple.paper.verdicts` still answered here (their home before 0.2).
-_VERDICT_NAMES = frozenset(("CLAIM_COLUMNS", "VERDICTS", "SHIFT_RESOLUTION", "Claim", "claim_table", "judge",
-                            "claims", "_MEASURES", "_NOT_COMPUTED", "_claim_rows"))
-
-
-def __getattr__(name):
-    if name in _VERDICT_NAMES:
-        from . import verdicts
-
-        return getattr(verdicts, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import data as paper
+from . import verdicts
 
 from rowcouple.pictures import plotting
 from rowcouple.base import atomic, budget
@@ -314,11 +315,11 @@ def generate(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
         data, timings, written = _compute(int(jobs), variant, out_dir, options, verbose, reuse)
         first = {k: v[0] for k, v in timings.items()}
         with budget.lifted():
-            table = paper.claims(data, first, variant=variant)
+            table = verdicts.claims(data, first, variant=variant)
     except BaseException:  # Ctrl-C, a failed figure: the workers are gone, so are their .part files
         atomic.remove_parts(out_dir)
         raise
-    written.append(write_csv(os.path.join(out_dir, "claims.csv"), paper.CLAIM_COLUMNS, table))
+    written.append(write_csv(os.path.join(out_dir, "claims.csv"), verdicts.CLAIM_COLUMNS, table))
     wall = time.perf_counter() - t0
     rows = {"figure": [], "compute_s": [], "draw_s": []}
     for name in paper.COLUMNS:
@@ -406,7 +407,7 @@ def _cell(text):
 def card(claims_rows, name):
     """One-line reproduction card of figure ``name`` from a written claims table:
     the paper's claim, this package's value, and the verdict."""
-    ids = {(c.figure, c.claim): c for c in paper.claim_table().values()}
+    ids = {(c.figure, c.claim): c for c in verdicts.claim_table().values()}
     for row in claims_rows:
         c = ids.get((row["figure"], row["claim"]))
         if c is not None and c.card == name:
