@@ -63,7 +63,8 @@ from rowcouple.flow.rows import RowSystem
 from .reference_points import reference_points_keyword
 from .scattering import one_wave_scattering, solve_wave_systems
 
-__all__ = ["CoupledSweep", "couple_sweep", "couple_sweeps", "check_motion_classes"]
+__all__ = ["CoupledSweep", "couple_sweep", "couple_sweeps", "SweepOptions", "sweep_options", "solve_sweeps",
+           "check_motion_classes"]
 
 class CoupledSweep(Sequence):
     r"""The couplings of a row system over row j's IBPAs, stacked (one wave or coupled modes): the sweep type.
@@ -229,7 +230,6 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, modes
         One per system, in the order given.
     """
     systems = as_systems(systems)
-    n = len(systems[0])
     j = row_index(systems[0], j)
     lam = _checks.positive("reduced_frequency", reduced_frequency)
     if (ibpa_deg is None) == (m is None):
@@ -238,35 +238,82 @@ def couple_sweeps(systems, j, reduced_frequency, ibpa_deg=None, *, m=None, modes
     waves = np.atleast_1d(_checks.finite_array(name, ibpa_deg if m is None else m))
     if waves.ndim != 1 or waves.size == 0:
         raise ValueError(f"{name} must be a non-empty 1-d array, got shape {waves.shape}")
-    include_decaying = _checks.flag("include_decaying", include_decaying)
-    allow_large = _checks.flag("allow_large", allow_large)
-    check_sweep(name, waves.size, {"modes": modes, "allow_large": allow_large}, n_systems=len(systems),
+    options = sweep_options(len(systems[0]), modes=modes, include_decaying=include_decaying,
+                            tangential_offsets=tangential_offsets, n_points=n_points,
+                            reference_points=reference_points, model=model, allow_large=allow_large,
+                            vortical=vortical, variant=variant, caller="couple_sweeps")
+    check_sweep(name, waves.size, {"modes": modes, "allow_large": options.allow_large}, n_systems=len(systems),
                 what="the coupled sweep")
-    refs = reference_points_keyword(reference_points, variant, "couple_sweeps")
+    return solve_sweeps(systems, j, lam, name, waves, options)
+
+
+@dataclasses.dataclass(frozen=True)
+class SweepOptions:
+    """The options of a coupled sweep, checked once (:func:`sweep_options`).
+
+    The fields are those of :func:`~rowcouple.coupling.system.couple`, normalised:
+    ``tangential_offsets`` an array with one entry per row, ``reference_points`` a
+    :class:`~rowcouple.coupling.reference_points.ReferencePoints`, ``model`` an
+    :class:`~rowcouple.isolated.interface.IsolatedRowModel`.
+    """
+
+    modes: object
+    include_decaying: bool
+    tangential_offsets: np.ndarray
+    n_points: object
+    reference_points: object
+    model: object
+    allow_large: bool
+    vortical: str
+
+
+def sweep_options(n_rows, *, modes=None, include_decaying=False, tangential_offsets=None, n_points=None,
+                  reference_points=None, model=None, allow_large=False, vortical="all", variant=None,
+                  caller="couple_sweeps") -> SweepOptions:
+    """Check the options of a sweep of a system of ``n_rows`` rows once, at a public function.
+
+    A layer above that sweeps (the flutter solvers) calls this at its own door and
+    then :func:`solve_sweeps`, so that nothing is checked twice on one call.
+    """
+    y0 = np.zeros(n_rows) if tangential_offsets is None else _checks.finite_array(
+        "tangential_offsets", tangential_offsets)
+    if y0.shape != (n_rows,):
+        raise ValueError(f"tangential_offsets must have one entry per row ({n_rows}), got shape {y0.shape}")
     model = _isolated.FLAT_PLATE if model is None else model
     if not isinstance(model, _isolated.IsolatedRowModel):
         raise ValueError(f"model must implement rowcouple.isolated.interface.IsolatedRowModel, got {model!r}")
-    y0 = np.zeros(n) if tangential_offsets is None else _checks.finite_array(
-        "tangential_offsets", tangential_offsets)
-    if y0.shape != (n,):
-        raise ValueError(f"tangential_offsets must have one entry per row ({n}), got shape {y0.shape}")
-    if modes is not None:
-        # the coupled-mode model: one couple() per IBPA, stacked
-        options = dict(modes=modes, include_decaying=include_decaying, tangential_offsets=y0, n_points=n_points,
-                       reference_points=refs, model=model, allow_large=allow_large, vortical=vortical)
-        given = (lambda x: {"ibpa_deg": float(x)}) if m is None else (lambda x: {"m": float(x)})
-        betas = waves if m is None else np.degrees(waves * systems[0][j].spacing)
-        return tuple(CoupledSweep.from_couplings(s, j, lam, betas, (couple(s, j, lam, **given(x), **options)
-                                                                    for x in waves)) for s in systems)
+    return SweepOptions(modes=modes, include_decaying=_checks.flag("include_decaying", include_decaying),
+                        tangential_offsets=y0, n_points=n_points,
+                        reference_points=reference_points_keyword(reference_points, variant, caller),
+                        model=model, allow_large=_checks.flag("allow_large", allow_large), vortical=vortical)
 
+
+def solve_sweeps(systems, j, lam, given, waves, options: SweepOptions):
+    """:func:`couple_sweeps` of checked inputs: no input is checked again here.
+
+    ``systems`` a list of RowSystem (:func:`as_systems`), ``j`` a checked row index,
+    ``lam`` the checked reduced frequency, ``given`` ``"ibpa_deg"`` or ``"m"`` (what
+    ``waves``, a non-empty 1-d float array, holds), ``options`` from :func:`sweep_options`.
+    """
+    o = options
+    if o.modes is not None:
+        # the coupled-mode model: one couple() per IBPA, stacked
+        kw = dict(modes=o.modes, include_decaying=o.include_decaying, tangential_offsets=o.tangential_offsets,
+                  n_points=o.n_points, reference_points=o.reference_points, model=o.model,
+                  allow_large=o.allow_large, vortical=o.vortical)
+        one = (lambda x: {"ibpa_deg": float(x)}) if given == "ibpa_deg" else (lambda x: {"m": float(x)})
+        betas = waves if given == "ibpa_deg" else np.degrees(waves * systems[0][j].spacing)
+        return tuple(CoupledSweep.from_couplings(s, j, lam, betas, (couple(s, j, lam, **one(x), **kw)
+                                                                    for x in waves)) for s in systems)
     groups = {}
     for i, s in enumerate(systems):
         groups.setdefault(signature(s), []).append(i)
     out = [None] * len(systems)
     for members in groups.values():
         group = [systems[i] for i in members]
-        for i, sw in zip(members, _solve_group(group, j, lam, name, waves, include_decaying, y0, n_points,
-                                               refs, model, allow_large)):
+        for i, sw in zip(members, _solve_group(group, j, lam, given, waves, o.include_decaying,
+                                               o.tangential_offsets, o.n_points, o.reference_points, o.model,
+                                               o.allow_large)):
             out[i] = sw
     return tuple(out)
 

@@ -92,7 +92,7 @@ from rowcouple.base import checks as _checks
 from rowcouple.base.budget import check_sweep
 from rowcouple.flow.kinematics import row_index
 from rowcouple.flow.rows import RowSystem
-from rowcouple.coupling.sweep import CoupledSweep, as_systems, check_motion_classes, couple_sweeps
+from rowcouple.coupling.sweep import CoupledSweep, as_systems, check_motion_classes, solve_sweeps, sweep_options
 
 from .eigenproblem import ConvergenceError, RowRoots, _max_iter, _single_row_gamma, _solve_tracks
 from .roots import DCRoots, SingleRowRoots, _freeze
@@ -210,8 +210,9 @@ def coupled_sweeps(systems, j: int, reduced_frequency, betas, **couple_options):
 
 def _sweeps(systems, j, lam, b, couple_options):
     """:func:`coupled_sweeps` of checked inputs (:func:`_door`)."""
+    options = sweep_options(len(systems[0]), **couple_options)
     check_sweep("betas", len(b), couple_options, n_systems=len(systems), what="the coupled sweep")
-    return couple_sweeps(systems, j, lam, b, **couple_options)
+    return solve_sweeps(systems, j, lam, "ibpa_deg", b, options)
 
 
 def _as_sweep(system, j, lam, b, couplings):
