@@ -155,3 +155,13 @@ def test_the_figures_are_those_of_the_flat_layout(variant, figure_run):
                     assert _last_digit_apart(a, b), (name, w, g)
                     flips.append((a, b))
         assert len(flips) <= 2, (name, flips)
+
+
+def test_no_module_is_over_600_lines():
+    """A module holds one idea, small enough to read in one sitting (docs/architecture.md)."""
+    long = {}
+    for path in sorted(pathlib.Path(rowcouple.__file__).parent.rglob("*.py")):
+        lines = len(path.read_text().splitlines())
+        if lines > 600:
+            long[str(path.relative_to(ROOT))] = lines
+    assert not long, long
