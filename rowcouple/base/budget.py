@@ -52,7 +52,7 @@ from .errors import BudgetError
 
 __all__ = ["MAX_SECONDS", "MAX_BYTES", "CHUNK_BYTES", "check_budget", "memory_available", "lifted",
            "budget_active", "chunks", "cascade_cost", "ibpa_cost", "table_cost", "modes_factor",
-           "sweep_cost", "gap_cost", "check_sweep"]
+           "sweep_cost", "gap_cost", "check_sweep", "check_cascade_budget"]
 
 #: Default time budget of one public call, [s].
 MAX_SECONDS = 10.0
@@ -260,3 +260,17 @@ def check_sweep(parameter: str, n: int, couple_options: dict, *, cost=sweep_cost
     allow = isinstance(allow, (bool, np.bool_)) and bool(allow)  # a bad value is refused by couple
     check_budget(name, value, seconds=seconds, nbytes=nbytes, allow_large=allow,
                  what=f"{what} ({n} x {n_systems} cases, modes = {modes})")
+
+
+def check_cascade_budget(space_chord, mach, reduced_frequency, n_points, n_modes, *, allow_large=False):
+    """Hold one isolated cascade to the work budget (after :func:`rowcouple.base.domain.check_cascade`).
+
+    The parameter named is ``n_modes`` when the modal kernel outweighs the collocation
+    tensors, else ``n_points``.
+    """
+    seconds, nbytes = cascade_cost(n_points, n_modes)
+    tensor_only, _ = cascade_cost(n_points, 0)
+    name, value = ("n_modes", n_modes) if seconds > 2 * tensor_only else ("n_points", n_points)
+    inputs = f"mach = {mach:.6g}, reduced_frequency = {reduced_frequency:.6g}, space_chord = {space_chord:.6g}"
+    check_budget(name, value, seconds=seconds, nbytes=nbytes, allow_large=allow_large,
+                 what=f"the cascade of {inputs} (n_points = {n_points}, n_modes = {n_modes})")

@@ -130,7 +130,10 @@ def check_cascade(space_chord, mach, reduced_frequency, n_points, n_modes, *, al
     """Refuse an isolated-cascade computation outside the supported domain.
 
     The arguments are already validated numbers (s/c > 0, 0 <= M < 1, λ >= 0,
-    integers N and R). Raises :class:`~rowcouple.base.errors.DomainError`.
+    integers N and R). Raises :class:`~rowcouple.base.errors.DomainError`. With
+    ``allow_large`` only the Mach number and s/c are held here; the cascade's time and
+    memory are held to the work budget either way
+    (:func:`rowcouple.base.budget.check_cascade_budget`).
     """
     check_mach(mach)
     if not MIN_SPACE_CHORD <= space_chord <= MAX_SPACE_CHORD:
@@ -140,10 +143,7 @@ def check_cascade(space_chord, mach, reduced_frequency, n_points, n_modes, *, al
                 else "exceeds the supported maximum",
                 f"s/c must lie in [{MIN_SPACE_CHORD:g}, {MAX_SPACE_CHORD:g}] (closer blades "
                 "overflow the modal kernel; wider ones need ever more modes)")
-    inputs = (f"mach = {mach:.6g}, reduced_frequency = {reduced_frequency:.6g}, "
-              f"space_chord = {space_chord:.6g}")
     if allow_large:
-        _check_cascade_budget(n_points, n_modes, allow_large, inputs)
         return
     if reduced_frequency > MAX_REDUCED_FREQUENCY:
         _refuse("reduced_frequency", reduced_frequency, MAX_REDUCED_FREQUENCY,
@@ -165,16 +165,3 @@ def check_cascade(space_chord, mach, reduced_frequency, n_points, n_modes, *, al
             f"than the supported {MAX_KERNEL_ELEMENTS:.3g}: lower the reduced frequency, Mach "
             f"number or s/c{_OVERRIDE}",
             parameter="n_points", value=work, limit=MAX_KERNEL_ELEMENTS)
-    _check_cascade_budget(n_points, n_modes, allow_large, inputs)
-
-
-def _check_cascade_budget(n_points, n_modes, allow_large, inputs):
-    """The time and memory budget of one cascade (:mod:`rowcouple.base.budget`); the
-    parameter named is n_modes when the modal kernel outweighs the collocation tensors."""
-    from . import budget  # budget leans on this module's kernel size
-
-    seconds, nbytes = budget.cascade_cost(n_points, n_modes)
-    tensor_only, _ = budget.cascade_cost(n_points, 0)
-    name, value = ("n_modes", n_modes) if seconds > 2 * tensor_only else ("n_points", n_points)
-    budget.check_budget(name, value, seconds=seconds, nbytes=nbytes, allow_large=allow_large,
-                        what=f"the cascade of {inputs} (n_points = {n_points}, n_modes = {n_modes})")

@@ -74,7 +74,7 @@ import scipy.linalg
 import scipy.special
 
 from rowcouple.base import checks as _checks
-from rowcouple.base import domain
+from rowcouple.base import budget, domain
 from rowcouple.base.errors import ResonanceError
 from rowcouple.flow.kinematics import RESONANCE_TOL_DEG as _RESONANCE_TOL_DEG
 from rowcouple.flow.kinematics import reduce_ibpa, reduce_ibpa_deg, resonance
@@ -296,8 +296,11 @@ class FlatPlateCascade:
             n_modes = 8 + int(np.ceil(4.0 * lam * s * (1 + M) / (2 * np.pi * (1 - M * M))))
         self.n_modes = _whole("n_modes", n_modes, 0)
         self.kernel_method = _kernel_method(kernel)
+        allow_large = _checks.flag("allow_large", allow_large)
         domain.check_cascade(self.space_chord, self.mach, self.reduced_frequency, self.n_points,
-                             self.n_modes, allow_large=_checks.flag("allow_large", allow_large))
+                             self.n_modes, allow_large=allow_large)
+        budget.check_cascade_budget(self.space_chord, self.mach, self.reduced_frequency, self.n_points,
+                                    self.n_modes, allow_large=allow_large)
         self._check_resonance()
         self._setup_modes()
         if not _defer_build:
