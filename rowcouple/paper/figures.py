@@ -372,12 +372,12 @@ def check(out_dir):
 def summary(run, claims_path=None, width=100):
     """The claims in a few readable lines: counts per verdict, then every claim that
     is not reproduced (figure, claim, the paper's value), each cut to ``width``."""
-    verdicts = list(run.claims["verdict"])
-    counts = {v: verdicts.count(v) for v in paper.VERDICTS if v in verdicts}
+    seen = list(run.claims["verdict"])
+    counts = {v: seen.count(v) for v in verdicts.VERDICTS if v in seen}
     head = ", ".join(f"{n} {v}" for v, n in counts.items())
-    lines = [f"claims of the paper ({run.variant} model): {head} (of {len(verdicts)})"]
+    lines = [f"claims of the paper ({run.variant} model): {head} (of {len(seen)})"]
     for fig, claim, pap, verdict in zip(run.claims["figure"], run.claims["claim"], run.claims["paper"],
-                                        verdicts):
+                                        seen):
         if verdict in ("differs", "partly"):
             line = f"  {verdict:8s} Fig. {fig:5s} {claim} (paper: {pap})"
             lines.append(line if len(line) <= width else line[:width - 3] + "...")
