@@ -1,4 +1,4 @@
-"""Write the otter-grader master notebooks of the assignments from this one script.
+"""Write the otter-grader master notebooks of the assignments, and build their autograders.
 
 The masters (``NN_*/NN_*.ipynb``) are generated, not edited by hand: change the
 cells below and run ``python3 assignments/make_masters.py``. Each master follows
@@ -7,19 +7,35 @@ question raw ``# BEGIN/END QUESTION``, ``SOLUTION`` and ``TESTS`` cells.
 ``otter assign`` turns a master into the student notebook (solutions replaced by
 ``...``, hidden tests removed) and the autograder zip (all tests).
 
-Every test is exception based: a function whose arguments otter looks up in the
-student's notebook. Hidden tests (first line ``# HIDDEN``) recompute the reference
-with the package from the student's own drawn parameters, and check physics
-(residuals of the governing equation, limits, invariances), not only values.
-Messages come from :func:`rowcouple.teaching.feedback.check` and never show the answer.
+Points are never earned in the student's process. The public tests (what
+``grader.check`` runs for the student) are feedback: format, sign conventions,
+limits, with messages from :func:`rowcouple.teaching.feedback.check`. Every point is
+given by the assignment's sealed grader (``assignments/sealed/aN_grade.py``): the
+answers leave the kernel as plain values and the grader, in a fresh process,
+compares each with the reference computed from the parameters drawn for the
+notebook's ``STUDENT_ID`` (:mod:`rowcouple.teaching.sealed`). Each question's one
+hidden test in the notebook fails on purpose: an autograder without the sealed
+grader gives no points.
+
+``python3 assignments/make_masters.py --build DIST`` runs ``otter assign`` on every
+master and completes each autograder zip for a clean machine: the package as a
+wheel, pinned requirements, Python 3.11, the sealed grader and its SHA-256 in
+``otter_config.json`` (docs/teaching.md, "Grading").
 """
 
+import argparse
+import hashlib
+import json
 import pathlib
+import subprocess
+import sys
 import textwrap
+import zipfile
 
 import nbformat
 
 HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parent
 
 
 def raw(text):
@@ -63,8 +79,17 @@ def _with_imports(test):
     return "\n".join(lines[:at + 1] + ["    " + imp for imp in TEST_IMPORTS] + lines[at + 1:])
 
 
+def _sealed_test(name):
+    return f"""
+    # HIDDEN
+    def test_{name}_sealed():
+        raise AssertionError("{name} is graded outside the notebook, by the sealed grader")
+    test_{name}_sealed()
+    """
+
+
 def question(name, points, prompt, solution, tests, manual=False):
-    """Cells of one question: prompt, solution block, tests block."""
+    """Cells of one question: prompt, solution block, public tests and the sealed marker."""
     cells = [raw(f"""
         # BEGIN QUESTION
         name: {name}
@@ -77,6 +102,7 @@ def question(name, points, prompt, solution, tests, manual=False):
     if tests:
         cells.append(raw("# BEGIN TESTS"))
         cells += [code(_with_imports(t)) for t in tests]
+        cells.append(code(textwrap.dedent(_sealed_test(name)).strip()))
         cells.append(raw("# END TESTS"))
     cells.append(raw("# END QUESTION"))
     return cells
@@ -158,25 +184,6 @@ A1 += question("q1", 2, r"""
         assert P is not Ellipsis and P is not None, "inertia returns nothing yet"
         assert np.isfinite(float(P)) and float(P) > 0, "P must be a positive number: inertia is positive"
     test_q1_public(inertia, lam, r, mu)
-    """, """
-    # HIDDEN
-    def test_q1_scaling(inertia):
-        from rowcouple.response.structure import inertia_parameter
-        lam = np.array([0.5, 1.0, 2.0]); r = np.array([0.3, 0.4, 0.5]); mu = np.array([100.0, 200.0, 50.0])
-        check("P for three blades", inertia(lam, r, mu), inertia_parameter(lam, r, mu), rtol=1e-9)
-        p = inertia(1.0, 0.4, 200.0)
-        assert abs(inertia(2.0, 0.4, 200.0) / p - 4) < 1e-9, "P must grow as the square of the reduced frequency"
-        assert abs(inertia(1.0, 0.8, 200.0) / p - 4) < 1e-9, "P must grow as the square of the radius of gyration"
-        assert abs(inertia(1.0, 0.4, 400.0) / p - 2) < 1e-9, "P must be proportional to the mass ratio"
-    test_q1_scaling(inertia)
-    """, """
-    # HIDDEN
-    def test_q1_student_case(P, params, STUDENT_ID):
-        from rowcouple.response.structure import inertia_parameter
-        assert params == draw_parameters(STUDENT_ID, 1), "params must be the ones drawn for your STUDENT_ID"
-        check("P", P, inertia_parameter(params["reduced_frequency"], params["radius_of_gyration"],
-                                       params["mass_ratio"]), rtol=1e-9)
-    test_q1_student_case(P, params, STUDENT_ID)
     """])
 
 A1 += question("q2", 2, r"""
@@ -196,32 +203,12 @@ A1 += question("q2", 2, r"""
         assert abs(complex(gam) - 1) < 1e-12, ("with no aerodynamic moment and no damping the blade "
                                               "vibrates at its natural frequency: what is gamma then?")
     test_q2_public(gamma_from)
-    """, """
-    # HIDDEN
-    def test_q2_residual(gamma_from):
-        from rowcouple.response.structure import structural_coefficient
-        rng = np.random.default_rng(3)
-        C = rng.normal(size=5) + 1j * rng.normal(size=5)
-        for P_, g_ in ((2.0, 0.0), (7.5, 0.01)):
-            gam = np.asarray(gamma_from(C, P_, g_))
-            # S(gamma) + C = 0 is the equation solved; S through the package, written as P [1 - (1 + 2ig) gamma]
-            S = structural_coefficient(gam, 1.0, 1.0, 16 * P_ / np.pi, g_)
-            assert np.max(np.abs(S + C)) < 1e-10, "gamma_from does not make S + C vanish (Eq. (24))"
-    test_q2_residual(gamma_from)
-    """, """
-    # HIDDEN
-    def test_q2_student_case(gamma, C_hat, params):
-        from rowcouple.response.structure import single_row_gamma
-        ref = single_row_gamma(C_hat, params["reduced_frequency"], params["radius_of_gyration"],
-                               params["mass_ratio"], params["damping"])
-        check("gamma", gamma, ref, rtol=1e-9)
-    test_q2_student_case(gamma, C_hat, params)
     """])
 
 A1 += question("q3", 2, r"""
     **Question 3 (stability).** Compute `roots`, the array $i\omega/\omega_u$ for every
     interblade phase angle in `betas` (Eq. (13)), and `unstable`, a boolean array that is
-    `True` where the row flutters. Which branch of the square root makes the imaginary part
+    `True` where the row flutters (some of your angles do, some do not). Which branch of the square root makes the imaginary part
     of the root the (positive) frequency ratio?
     """, """
     # BEGIN SOLUTION
@@ -235,23 +222,14 @@ A1 += question("q3", 2, r"""
         assert np.all(np.imag(roots) > 0), ("the imaginary part of i omega/omega_u is the frequency ratio, "
                                             "it must be positive: use the principal square root")
     test_q3_public(roots, unstable, betas)
-    """, """
-    # HIDDEN
-    def test_q3_physics(roots, unstable, gamma, C_hat, params):
-        from rowcouple.response.structure import isolated_roots
-        ref = isolated_roots(C_hat, params["reduced_frequency"], params["radius_of_gyration"],
-                             params["mass_ratio"], params["damping"])
-        check("roots", roots, ref.root, rtol=1e-9)
-        # the root squared is -1/gamma: (i omega/omega_u)^2 = -omega^2/omega_u^2
-        assert np.allclose(np.asarray(roots) ** 2 * gamma, -1.0), "roots**2 * gamma must equal -1"
-        check("unstable", np.asarray(unstable, dtype=bool), ~ref.stable)
-    test_q3_physics(roots, unstable, gamma, C_hat, params)
     """])
 
 A1 += question("q4", 2, r"""
-    **Question 4 (a first-order estimate).** The mass ratio is large, so $|\hat C/P| \ll 1$
-    and $g \ll 1$. Expand $i/\sqrt{\gamma}$ to first order in $\hat C/P$ and $g$ and write
+    **Question 4 (a first-order estimate).** Your blade is heavy: $|\hat C/P| \le 0.03$ at
+    every angle of `betas`, and $g \ll 1$ (your draw makes sure of both). Expand $i/\sqrt{\gamma}$ to first order in $\hat C/P$ and $g$ and write
     `damping_estimate(C, P, g)` returning the estimate of $\mathrm{Re}(i\omega/\omega_u)$.
+    Store `estimate`, your estimate at every angle of `betas`. For your case it lies within
+    5 % of the largest $|\mathrm{Re}(i\omega/\omega_u)|$ of the exact roots of Question 3.
     From it: which sign of $\mathrm{Im}\,\hat C$ destabilises the row?
     """, """
     def damping_estimate(C, P, g):
@@ -266,21 +244,6 @@ A1 += question("q4", 2, r"""
         assert abs(float(np.real(e))) < 1e-14, "with no aerodynamics and no damping the root is neutral"
         assert float(np.real(damping_estimate(0.0, 5.0, 0.01))) < 0, "structural damping must stabilise"
     test_q4_public(damping_estimate)
-    """, """
-    # HIDDEN
-    def test_q4_first_order(damping_estimate):
-        from rowcouple.response.structure import isolated_roots
-        rng = np.random.default_rng(11)
-        C = 0.3 * (rng.normal(size=6) + 1j * rng.normal(size=6))
-        for P_ in (50.0, 500.0):
-            lam_, r_ = 1.0, 0.4
-            mu_ = P_ * 16 / (np.pi * lam_**2 * r_**2)
-            exact = isolated_roots(C, lam_, r_, mu_, 0.004).root.real
-            est = np.real(np.asarray(damping_estimate(C, P_, 0.004)))
-            small = np.abs(C) / P_ + 0.004
-            assert np.all(np.abs(est - exact) < 2 * small**2), ("the estimate must agree with the exact root "
-                                                                "to second order in C/P and g")
-    test_q4_first_order(damping_estimate)
     """])
 
 A1 += question("q5", 4, r"""
@@ -341,21 +304,6 @@ A2 += question("q1", 2, r"""
         assert b1 < b2, "give the lower bound first"
         assert b2 - b1 > 5.0, "the window is far too narrow: are the angles in degrees?"
     test_q1_public(beta_window)
-    """, """
-    # HIDDEN
-    def test_q1_edges_are_resonances(beta_window, params, STUDENT_ID):
-        assert params == draw_parameters(STUDENT_ID, 2), "params must be the ones drawn for your STUDENT_ID"
-        from rowcouple.flow.modes import acoustic_discriminant
-        from rowcouple.isolated.linsub import resonant_ibpa_deg
-        M, xi = params["mach"], np.radians(params["stagger_deg"])
-        s = 1.0 / params["solidity"]; omega = params["reduced_frequency"] * M
-        for b in map(float, beta_window):
-            m = np.radians(b) / s
-            d = acoustic_discriminant(omega, m, M * np.cos(xi), M * np.sin(xi))
-            assert abs(d) < 1e-9 * (omega**2 + m**2), "at each bound the axial wavenumber must be a double root"
-        check("beta_window", np.array(beta_window, float),
-              np.array(resonant_ibpa_deg(s, params["stagger_deg"], M, params["reduced_frequency"])), rtol=1e-9)
-    test_q1_edges_are_resonances(beta_window, params, STUDENT_ID)
     """])
 
 A2 += question("q2", 2, r"""
@@ -375,17 +323,6 @@ A2 += question("q2", 2, r"""
         assert out is not Ellipsis and out is not None, "cut_on returns nothing yet"
         assert np.asarray(out).dtype == bool, "cut_on must return True/False values"
     test_q2_public(cut_on)
-    """, """
-    # HIDDEN
-    def test_q2_against_dispersion(cut_on, params):
-        from rowcouple.flow.modes import acoustic_discriminant
-        M, xi = params["mach"], np.radians(params["stagger_deg"])
-        s = 1.0 / params["solidity"]; omega = params["reduced_frequency"] * M
-        b = np.linspace(-179.0, 180.0, 181)
-        d = acoustic_discriminant(omega, np.radians(b) / s, M * np.cos(xi), M * np.sin(xi))
-        keep = np.abs(d) > 1e-6
-        check("cut_on over a sweep of beta", np.asarray(cut_on(b[keep]), bool), d[keep] > 0)
-    test_q2_against_dispersion(cut_on, params)
     """])
 
 A2 += question("q3", 2, r"""
@@ -418,26 +355,6 @@ A2 += question("q3", 2, r"""
         assert -180.0 < float(beta_stator_deg) <= 180.0, "reduce the stator's phase into (-180, 180] degrees"
         assert float(r_stator) == int(r_stator), "the mode index is an integer"
     test_q3_public(omega_stator, lam_stator, beta_stator_deg, r_stator)
-    """, """
-    # HIDDEN
-    def test_q3_frames(omega_stator, lam_stator, beta_stator_deg, r_stator, params, beta_window):
-        from rowcouple.flow.kinematics import row_frequency, reduce_ibpa_deg
-        M, xi = params["mach"], np.radians(params["stagger_deg"])
-        s_r, s_s = 1 / params["solidity"], 1 / params["stator_solidity"]
-        m = np.radians(0.5 * (beta_window[0] + beta_window[1])) / s_r
-        U_r = -M * np.sin(xi)
-        ref = float(row_frequency(params["reduced_frequency"] * M, m, U_r, 0.0))
-        check("omega_stator", omega_stator, ref, rtol=1e-9)
-        # back to the rotor frame must give the rotor's own frequency (Eq. (10) both ways)
-        back = float(row_frequency(omega_stator, m, 0.0, U_r))
-        assert abs(back - params["reduced_frequency"] * M) < 1e-9, "Eq. (10) applied back must return the rotor frequency"
-        check("lam_stator", lam_stator, ref / (M * np.cos(xi)), rtol=1e-9)
-        # the blade-to-blade phase: exp(i beta) is what the blades see
-        assert abs(np.exp(1j * np.radians(beta_stator_deg)) - np.exp(1j * m * s_s)) < 1e-9, \\
-            "exp(i beta_stator) must equal exp(i m s_stator)"
-        b, r = reduce_ibpa_deg(np.degrees(m * s_s))
-        assert int(r_stator) == int(r), "m s = beta + 2 pi r (Eq. (15)): the mode index is wrong"
-    test_q3_frames(omega_stator, lam_stator, beta_stator_deg, r_stator, params, beta_window)
     """])
 
 A2 += question("q4", 2, r"""
@@ -464,21 +381,6 @@ A2 += question("q4", 2, r"""
                                        "(check the sign of U_s - U_r in Eq. (10))")
         assert isinstance(response_cut_on, (bool, np.bool_)), "response_cut_on is True or False"
     test_q4_public(omega_wake, m_response, response_cut_on)
-    """, """
-    # HIDDEN
-    def test_q4_physics(omega_wake, m_response, response_cut_on, params):
-        from rowcouple.flow.modes import acoustic_discriminant
-        M, xi = params["mach"], np.radians(params["stagger_deg"])
-        s_r, s_s = 1 / params["solidity"], 1 / params["stator_solidity"]
-        m_g = 2 * np.pi / s_r
-        check("omega_wake", omega_wake, m_g * M * np.sin(xi), rtol=1e-9)
-        # same blade-to-blade phase in the stator: (m_g - m_response) s_s is a multiple of 2 pi
-        n = (m_g - m_response) * s_s / (2 * np.pi)
-        assert abs(n - round(n)) < 1e-9, "m_response must give the stator the same blade phase as m_g"
-        assert abs(m_response * s_s) <= np.pi + 1e-9, "the r = 0 mode has |m s| <= pi"
-        d = acoustic_discriminant(omega_wake, m_response, M * np.cos(xi), 0.0)
-        assert bool(response_cut_on) == bool(d > 0), "cut on or not: compare the frequency with the cut-off frequency"
-    test_q4_physics(omega_wake, m_response, response_cut_on, params)
     """])
 
 A2 += question("q5", 4, r"""
@@ -537,17 +439,6 @@ A3 += question("q1", 2, r"""
         assert float(k_down) < 0 < float(k_up), ("with exp(i(omega t + k x)) a wave running towards +x has "
                                                  "a negative k: check the signs")
     test_q1_public(k_down, k_up, k_vort)
-    """, """
-    # HIDDEN
-    def test_q1_dispersion(k_down, k_up, k_vort, omega, M_x, M_y, params, STUDENT_ID):
-        assert params == draw_parameters(STUDENT_ID, 3), "params must be the ones drawn for your STUDENT_ID"
-        for name, k in (("k_down", k_down), ("k_up", k_up)):
-            res = (omega + M_x * k) ** 2 - k**2
-            assert abs(res) < 1e-9 * omega**2, f"{name} does not satisfy the convected wave equation"
-        assert abs(omega + M_x * k_vort) < 1e-9 * omega, "the vorticity wave must be frozen in the flow"
-        ref = noise.interaction_wavenumbers(params["mach"])
-        check("(k_down, k_up, k_vort)", np.array([k_down, k_up, k_vort], float), np.array(ref), rtol=1e-9)
-    test_q1_dispersion(k_down, k_up, k_vort, omega, M_x, M_y, params, STUDENT_ID)
     """])
 
 A3 += question("q2", 2, r"""
@@ -564,14 +455,6 @@ A3 += question("q2", 2, r"""
         assert period is not Ellipsis, "period is not computed yet"
         assert 0 < float(period) < 10, "the period is a positive length of the order of a chord"
     test_q2_public(period)
-    """, """
-    # HIDDEN
-    def test_q2_round_trip(period, params):
-        kd, ku, _ = noise.interaction_wavenumbers(params["mach"])
-        # round-trip phase (ku - kd) * period must be one full turn
-        assert abs(abs((ku - kd) * period) - 2 * np.pi) < 1e-9, "the round-trip phase over one period must be 2 pi"
-        check("period", period, noise.gap_period(params["mach"])["acoustic"], rtol=1e-9)
-    test_q2_round_trip(period, params)
     """])
 
 A3 += question("q3", 2, r"""
@@ -588,15 +471,6 @@ A3 += question("q3", 2, r"""
         assert ratio is not Ellipsis, "ratio is not computed yet"
         assert np.isreal(ratio) and float(ratio) > 0, "a ratio of moduli is a positive real number"
     test_q3_public(ratio)
-    """, """
-    # HIDDEN
-    def test_q3_reference(ratio, params):
-        M, gap = params["mach"], params["gap"]
-        iso = noise.downstream_amplitude(M, gap, coupled=False)
-        assert abs(noise.downstream_amplitude(M, gap + 0.37, coupled=False) - iso) < 1e-9 * abs(iso), \\
-            "internal check: the isolated stator must not depend on the gap"
-        check("ratio", ratio, abs(noise.downstream_amplitude(M, gap, coupled=True)) / abs(iso), rtol=1e-6)
-    test_q3_reference(ratio, params)
     """])
 
 A3 += question("q4", 2, r"""
@@ -621,22 +495,12 @@ A3 += question("q4", 2, r"""
         assert abs(float(a) - 1) < 1e-12, "over no distance there is no decay"
         assert 0 < float(attenuation(0.5)) < 1, "a cut-off mode decays: the factor lies between 0 and 1"
     test_q4_public(attenuation)
-    """, """
-    # HIDDEN
-    def test_q4_exponential(attenuation, params, stator):
-        g = np.array([0.1, 0.4, 0.9])
-        a = np.array([float(attenuation(x)) for x in g])
-        # exponential decay: a(g1 + g2) = a(g1) a(g2)
-        assert abs(float(attenuation(0.5)) - a[0] * float(attenuation(0.4))) < 1e-9, "the decay must be exponential"
-        ref = [noise.evanescent_attenuation(params["mach"], x, 2 * np.pi / stator.spacing) for x in g]
-        check("attenuation", a, np.array(ref), rtol=1e-9)
-    test_q4_exponential(attenuation, params, stator)
     """])
 
 A3 += question("q5", 4, r"""
     **Question 5 (written).** (a) Explain why the coupled amplitude oscillates with the gap and
     what sets its period. (b) Why do the decaying modes barely matter once the gap exceeds a
-    fraction of a chord (use your `attenuation`)? (c) Where would the single-mode model of this
+    fraction of a chord (use your `attenuation`: over your gap it is at most 0.2)? (c) Where would the single-mode model of this
     course be expected to fail (think of resonance, and of the other harmonics that the rotor
     scatters)?
     """, r"""
@@ -657,50 +521,49 @@ A4 = [config("a4_flutter_project"), md(r"""
     Configuration I (stator, rotor, stator) with your own axial position $\delta$ of the rotor
     (the abscissa of Fig. 6). You compare the isolated rotor (NC, Eq. (24)) with the rotor coupled
     aerodynamically to rigid stators (AC, Eq. (23)) over the interblade phase angles, and write a
-    short report. The package does the wave system; the physics and the interpretation are yours.
+    short report. The package does the wave system (the moment coefficients); the roots, the
+    physics and the interpretation are yours.
     """), code(SETUP.format(n=4)), code("""
     from rowcouple.response import stability
     from rowcouple.flow.configurations import I_ROTOR, configuration_I
 
     system = configuration_I(delta=params["delta"])
     ROTOR = I_ROTOR   # the rotor's row index in configuration I (stator 1, rotor, stator 2)
+    rotor = system[ROTOR]
     lam = 1.0
     betas = np.arange(-60.0, 181.0, 30.0)   # IBPAs of the rotor, [deg]
+    # the package's wave system: the rotor's moment coefficients over betas
+    couplings = stability.coupled_sweep(system, ROTOR, lam, betas)
+    C_nc = np.asarray(couplings.C_isolated[:, ROTOR])     # the rotor alone (NC), hat C
+    C_ac = np.asarray(couplings.C[:, ROTOR, ROTOR])       # with the rigid stators (AC), C_jj
     """)]
 
 A4 += question("q1", 2, r"""
-    **Question 1.** Compute the NC and AC roots of the rotor over `betas` at reduced frequency
-    `lam` (functions of `rowcouple.response.stability`), and store the root arrays $i\omega/\omega_u$ as
-    `nc_root` and `ac_root`.
+    **Question 1.** The NC equation (24) and the AC equation (23) have the same form as
+    assignment 1's, with $\hat C$ or $C_{jj}$. Write `row_roots(C, lam, r, mu, g)` that returns
+    the roots $i\omega/\omega_u$ (principal square root) for an array of coefficients `C`, at
+    reduced frequency `lam`, radius of gyration `r`, mass ratio `mu` and damping `g`; then store
+    `nc_root` and `ac_root`, the rotor's roots over `betas` from `C_nc` and `C_ac` (the rotor's
+    structure: `rotor.radius_of_gyration`, `rotor.mass_ratio`, `rotor.damping`).
     """, """
-    # BEGIN SOLUTION
-    couplings = stability.coupled_sweep(system, ROTOR, lam, betas)
-    nc = stability.nc_roots(system, ROTOR, lam, betas, couplings=couplings)
-    ac = stability.ac_roots(system, ROTOR, lam, betas, couplings=couplings)
-    nc_root, ac_root = np.asarray(nc.root), np.asarray(ac.root)
-    # END SOLUTION
+    def row_roots(C, lam, r, mu, g):
+        # BEGIN SOLUTION
+        P = np.pi / 16.0 * lam**2 * r**2 * mu
+        gamma = (1.0 + np.asarray(C) / P) / (1.0 + 2j * g)
+        return 1j / np.sqrt(gamma)
+        # END SOLUTION
+    nc_root = row_roots(C_nc, lam, rotor.radius_of_gyration, rotor.mass_ratio, rotor.damping)
+    ac_root = row_roots(C_ac, lam, rotor.radius_of_gyration, rotor.mass_ratio, rotor.damping)
     """, ["""
-    def test_q1_public(nc_root, ac_root, betas):
+    def test_q1_public(row_roots, nc_root, ac_root, betas):
         assert nc_root is not Ellipsis and ac_root is not Ellipsis, "nc_root and ac_root are not computed yet"
         assert np.shape(nc_root) == np.shape(betas) == np.shape(ac_root), "one root per interblade phase angle"
         assert np.iscomplexobj(nc_root), "the roots i omega / omega_u are complex"
-    test_q1_public(nc_root, ac_root, betas)
-    """, """
-    # HIDDEN
-    def test_q1_physics(nc_root, ac_root, system, betas, params, STUDENT_ID):
-        from rowcouple.flow.configurations import configuration_I
-        assert params == draw_parameters(STUDENT_ID, 4), "params must be the ones drawn for your STUDENT_ID"
-        assert system == configuration_I(delta=params["delta"]), "system must be configuration I at your delta"
-        from rowcouple.flow.kinematics import wave_kinematics
-        cut = np.array([bool(np.ravel(wave_kinematics(system, 1, 1.0, b).cut_on[1])[0]) for b in betas])
-        # outside the cut-on window no wave reaches the neighbours: AC must equal NC
-        assert (~cut).any() and np.allclose(np.asarray(ac_root)[~cut], np.asarray(nc_root)[~cut], rtol=1e-9, atol=1e-12), \\
-            "where the acoustic mode is cut off, AC and NC must coincide"
-        assert np.all(np.real(nc_root) < 0), "the isolated rotor is stable at every beta here"
-        cs = stability.coupled_sweep(system, 1, 1.0, betas)
-        check("nc_root", nc_root, stability.nc_roots(system, 1, 1.0, betas, couplings=cs).root, rtol=1e-8)
-        check("ac_root", ac_root, stability.ac_roots(system, 1, 1.0, betas, couplings=cs).root, rtol=1e-8)
-    test_q1_physics(nc_root, ac_root, system, betas, params, STUDENT_ID)
+        r0 = complex(np.ravel(row_roots(np.array([0.0 + 0.0j]), 1.0, 0.4, 200.0, 0.0))[0])
+        assert abs(r0 - 1j) < 1e-12, ("with no aerodynamic moment and no damping the blade vibrates at "
+                                      "its natural frequency: the root is i")
+        assert np.all(np.imag(nc_root) > 0), "use the principal square root: Im(root) is the frequency ratio"
+    test_q1_public(row_roots, nc_root, ac_root, betas)
     """])
 
 A4 += question("q2", 2, r"""
@@ -717,25 +580,22 @@ A4 += question("q2", 2, r"""
     def test_q2_public(least_stable_beta, ac_minus_nc, betas):
         assert least_stable_beta is not Ellipsis and ac_minus_nc is not Ellipsis, "not computed yet"
         assert float(least_stable_beta) in set(map(float, betas)), "least_stable_beta must be one of betas"
+        assert np.shape(ac_minus_nc) == np.shape(betas), "one change per interblade phase angle"
     test_q2_public(least_stable_beta, ac_minus_nc, betas)
-    """, """
-    # HIDDEN
-    def test_q2_consistent(least_stable_beta, ac_minus_nc, ac_root, nc_root, betas):
-        check("ac_minus_nc", np.asarray(ac_minus_nc, float), np.real(ac_root) - np.real(nc_root), rtol=1e-9, atol=1e-14)
-        assert float(least_stable_beta) == float(betas[np.argmax(np.real(ac_root))]), \\
-            "least_stable_beta is not where Re(root) of AC is largest"
-    test_q2_consistent(least_stable_beta, ac_minus_nc, ac_root, nc_root, betas)
     """])
 
 A4 += question("q3", 2, r"""
     **Question 3.** Plot $\mathrm{Re}$ and $\mathrm{Im}$ of both root sets against $\beta$ and
-    shade the cut-on window. Store `window` = the tuple of the rotor's resonant IBPAs (degrees).
+    shade the cut-on window. Store `window` = the tuple of the rotor's resonant IBPAs (degrees,
+    lower first), from Eq. (14) as in assignment 2 (the rotor's relative Mach number
+    `rotor.mach`, stagger `rotor.stagger_deg`, spacing `rotor.spacing` in chords `rotor.chord`).
     """, """
     import matplotlib.pyplot as plt
-    from rowcouple.isolated.linsub import resonant_ibpa_deg
-    rotor = system[ROTOR]
     # BEGIN SOLUTION
-    window = resonant_ibpa_deg(rotor.spacing / rotor.chord, rotor.stagger_deg, rotor.mach, lam)
+    M_r, xi_r, s_r = rotor.mach, np.radians(rotor.stagger_deg), rotor.spacing / rotor.chord
+    root = np.sqrt(1.0 - M_r**2 * np.cos(xi_r) ** 2)
+    window = tuple(float(np.degrees((M_r * np.sin(xi_r) + sgn * root) * M_r * lam * s_r / (1.0 - M_r**2)))
+                   for sgn in (-1.0, 1.0))
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.5))
     for a, part in zip(ax, (np.real, np.imag)):
         a.plot(betas, part(nc_root), "o-", label="NC")
@@ -750,16 +610,6 @@ A4 += question("q3", 2, r"""
         assert window is not Ellipsis, "window is not computed yet"
         assert len(window) == 2 and float(window[0]) < float(window[1]), "two angles, lower first"
     test_q3_public(window)
-    """, """
-    # HIDDEN
-    def test_q3_window(window, system):
-        from rowcouple.flow.modes import acoustic_discriminant
-        rotor = system[1]
-        for b in map(float, window):
-            m = np.radians(b) / rotor.spacing
-            d = acoustic_discriminant(rotor.mach * 1.0 / rotor.chord, m, rotor.mach_axial, rotor.mach_tangential_relative)
-            assert abs(d) < 1e-9 * (1 + m * m), "each end of the window is where the axial wavenumber is a double root"
-    test_q3_window(window, system)
     """])
 
 A4 += question("q4", 10, r"""
@@ -792,6 +642,107 @@ ASSIGNMENTS = [
     ("04_flutter_project", "a4_flutter_project", A4),
 ]
 
+# ============================================================== the autograders
+# What the autograder installs besides otter: the package's dependencies, pinned to the
+# versions this build was tested with (importlib.metadata of the building interpreter).
+PINNED = ["numpy", "scipy", "matplotlib", "threadpoolctl", "contourpy", "cycler", "fonttools",
+          "kiwisolver", "packaging", "pillow", "pyparsing", "python-dateutil", "six", "otter-grader"]
+PYTHON = "3.11"
+PLUGIN = "rowcouple.teaching.otter_plugin.SealedGrader"
+
+
+def template_cells(cells):
+    """Sources of the code cells the student receives as they are (outside every question)."""
+    out, inside = [], False
+    for c in cells:
+        src = c.source.strip()
+        if c.cell_type == "raw" and src.startswith("# BEGIN QUESTION"):
+            inside = True
+        elif c.cell_type == "raw" and src == "# END QUESTION":
+            inside = False
+        elif c.cell_type == "code" and not inside and "STUDENT_ID =" not in src:
+            out.append(src)
+    return out
+
+
+def grader_source(folder, cells):
+    """The sealed grader of one assignment, as shipped: its module and the template cells."""
+    n = int(folder[:2])
+    text = (HERE / "sealed" / f"a{n}_grade.py").read_text()
+    return text + f"\n\nTEMPLATE_CELLS = {template_cells(cells)!r}\n"
+
+
+def requirements():
+    from importlib.metadata import version
+    return "".join(f"{name}=={version(name)}\n" for name in PINNED)
+
+
+def build_wheel(outdir):
+    outdir = pathlib.Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q",
+                    "-w", str(outdir), str(ROOT)], check=True)
+    return max(outdir.glob("rowcouple-*.whl"), key=lambda p: p.stat().st_mtime)
+
+
+SETUP_TAIL = """
+# rowcouple: pinned dependencies, then the package from its wheel (no index needed for it)
+mamba run -n otter-env pip install -r /autograder/source/requirements.txt
+mamba run -n otter-env pip install --no-deps /autograder/source/wheels/*.whl
+"""
+
+
+def seal_zip(zip_path, folder, cells, wheel):
+    """Complete otter's autograder zip: wheel, pinned requirements, Python, the sealed grader."""
+    zip_path = pathlib.Path(zip_path)
+    grader = grader_source(folder, cells).encode()
+    n = int(folder[:2])
+    with zipfile.ZipFile(zip_path) as z:
+        entries = {i.filename: z.read(i) for i in z.infolist()}
+    cfg = json.loads(entries["otter_config.json"])
+    cfg["plugins"] = [{PLUGIN: {"grader": f"sealed/a{n}_grade.py",
+                                "sha256": hashlib.sha256(grader).hexdigest()}}]
+    entries["otter_config.json"] = json.dumps(cfg, indent=2).encode()
+    env = entries["environment.yml"].decode()
+    import re
+    entries["environment.yml"] = re.sub(r"python=3\.\d+", f"python={PYTHON}", env).encode()
+    entries["setup.sh"] = entries["setup.sh"] + SETUP_TAIL.encode()
+    entries["requirements.txt"] = requirements().encode()
+    entries[f"wheels/{wheel.name}"] = wheel.read_bytes()
+    entries[f"sealed/a{n}_grade.py"] = grader
+    tmp = zip_path.with_suffix(".tmp")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        for name, data in entries.items():
+            info = zipfile.ZipInfo(name, date_time=(2020, 1, 1, 0, 0, 0))
+            info.external_attr = (0o755 if name in ("run_autograder", "setup.sh") else 0o644) << 16
+            z.writestr(info, data, zipfile.ZIP_DEFLATED)
+    tmp.replace(zip_path)
+    return zip_path
+
+
+def build(dist, wheel=None, only=None):
+    """``otter assign`` every master into ``dist/<folder>`` and seal its autograder zip."""
+    dist = pathlib.Path(dist).resolve()
+    wheel = pathlib.Path(wheel) if wheel else build_wheel(dist / "wheel")
+    done = []
+    for folder, name, cells in ASSIGNMENTS:
+        if only and folder not in only:
+            continue
+        master = write(folder, name, cells)
+        out = dist / folder
+        subprocess.run([sys.executable, "-m", "otter", "assign", str(master), str(out)],
+                       cwd=master.parent, check=True, capture_output=True)
+        done.append(seal_zip(next((out / "autograder").glob("*.zip")), folder, cells, wheel))
+    return done
+
+
 if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--build", metavar="DIST", help="also assign every master and seal its autograder zip")
+    ap.add_argument("--wheel", help="the rowcouple wheel to ship (default: built from this checkout)")
+    args = ap.parse_args()
     for folder, name, cells in ASSIGNMENTS:
         print(write(folder, name, cells))
+    if args.build:
+        for z in build(args.build, args.wheel):
+            print(z)
