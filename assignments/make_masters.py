@@ -643,10 +643,10 @@ ASSIGNMENTS = [
 ]
 
 # ============================================================== the autograders
-# What the autograder installs besides otter: the package's dependencies, pinned to the
-# versions this build was tested with (importlib.metadata of the building interpreter).
-PINNED = ["numpy", "scipy", "matplotlib", "threadpoolctl", "contourpy", "cycler", "fonttools",
-          "kiwisolver", "packaging", "pillow", "pyparsing", "python-dateutil", "six", "otter-grader"]
+# What the autograder installs: the package's dependencies and otter's (with its grading
+# extra), every one pinned to the version this build was made and tested with: the
+# dependency closure, read from the building interpreter's installed metadata.
+ROOTS = ["numpy", "scipy", "matplotlib", "threadpoolctl", "otter-grader[grading]"]
 PYTHON = "3.11"
 PLUGIN = "rowcouple.teaching.otter_plugin.SealedGrader"
 
@@ -673,8 +673,27 @@ def grader_source(folder, cells):
 
 
 def requirements():
-    from importlib.metadata import version
-    return "".join(f"{name}=={version(name)}\n" for name in PINNED)
+    """Pinned ``name==version`` lines of the closure of :data:`ROOTS` (markers evaluated here)."""
+    from importlib.metadata import PackageNotFoundError, distribution
+    from packaging.requirements import Requirement
+    from packaging.utils import canonicalize_name
+    pins, todo = {}, [(Requirement(r), "") for r in ROOTS]
+    while todo:
+        req, extra = todo.pop()
+        if req.marker is not None and not req.marker.evaluate({"extra": extra}):
+            continue
+        name = canonicalize_name(req.name)
+        first = name not in pins
+        try:
+            dist = distribution(req.name)
+        except PackageNotFoundError:
+            continue
+        pins[name] = dist.version
+        for ex in req.extras | ({""} if first else set()):
+            for sub in dist.requires or ():
+                todo.append((Requirement(sub), ex))
+    lines = [f"{n}=={v}" for n, v in sorted(pins.items())]
+    return "\n".join(lines).replace("otter-grader==", "otter-grader[grading]==") + "\n"
 
 
 def build_wheel(outdir):
