@@ -26,6 +26,7 @@ wheel, pinned requirements, Python 3.11, the sealed grader and its SHA-256 in
 import argparse
 import hashlib
 import json
+import os
 import pathlib
 import subprocess
 import sys
@@ -114,18 +115,23 @@ SETUP = """
     from rowcouple.teaching.feedback import check
 
     STUDENT_ID = "example-student"   # <- type your student number here, then run all cells
-    params = draw_parameters(STUDENT_ID, {n})
+    SALT = {salt!r}                     # this term's (given by your instructor; leave as is)
+    params = draw_parameters(STUDENT_ID, {n}, salt=SALT)
     params
     """
+# The term's salt (docs/teaching.md, "A new term"): empty in the committed masters.
+TERM_SALT = os.environ.get("ROWCOUPLE_SALT", "")
 
 
-def write(folder, name, cells):
+def write(folder, name, cells, base=HERE):
     nb = nbformat.v4.new_notebook()
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nb.metadata["language_info"] = {"name": "python"}
     nb.cells = cells
-    path = HERE / folder / f"{name}.ipynb"
-    path.parent.mkdir(exist_ok=True)
+    for i, cell in enumerate(nb.cells):      # stable ids: regenerating changes nothing
+        cell.id = f"{name}-{i:03d}"
+    path = pathlib.Path(base) / folder / f"{name}.ipynb"
+    path.parent.mkdir(parents=True, exist_ok=True)
     nbformat.write(nb, path)
     return path
 
@@ -146,7 +152,7 @@ A1 = [config("a1_isolated_row"), md(r"""
     Conventions: motion $\alpha\,e^{i\omega t}$; $\gamma = \omega_u^2/\omega^2$; the root is
     $i\omega/\omega_u = i/\sqrt{\gamma}$ (principal square root) and the row flutters when its
     real part is positive. Symbols: `docs/nomenclature.md` in the repository.
-    """), code(SETUP.format(n=1)), md(r"""
+    """), code(SETUP.format(n=1, salt=TERM_SALT)), md(r"""
     The isolated-row moment coefficients $\hat C(\beta)$ of your cascade, per
     $\rho V^2 c^2$ and unit torsion about the elastic axis, are given (they come from
     notebook 03's flat-plate cascade). Interblade phase angles within 2° of an acoustic
@@ -273,7 +279,7 @@ A2 = [config("a2_frames_cut_on"), md(r"""
     sees the axial Mach number $M\cos\xi$. Lengths are in rotor chords, speeds in units of the
     speed of sound, disturbances $\propto \exp(i(\omega t + kx + my))$, blade $n$ at $y = ns$
     carrying phase $n\beta$, $\beta = ms$.
-    """), code(SETUP.format(n=2)), code("""
+    """), code(SETUP.format(n=2, salt=TERM_SALT)), code("""
     M, xi = params["mach"], np.radians(params["stagger_deg"])
     s_r = 1.0 / params["solidity"]           # rotor spacing, [chord]
     s_s = 1.0 / params["stator_solidity"]    # stator spacing, [chord]
@@ -409,7 +415,7 @@ A3 = [config("a3_wave_system"), md(r"""
     in Kaji & Okazaki's arrangement, as in Fig. 2. The rotor's first wake harmonic reaches the
     stator, and the stator responds in the plane-wave mode $m = 0$. Your relative Mach number and
     axial gap are drawn from your student number.
-    """), code(SETUP.format(n=3)), code("""
+    """), code(SETUP.format(n=3, salt=TERM_SALT)), code("""
     from rowcouple.response import noise
     from rowcouple.flow.configurations import kaji_okazaki_pair
 
@@ -523,7 +529,7 @@ A4 = [config("a4_flutter_project"), md(r"""
     aerodynamically to rigid stators (AC, Eq. (23)) over the interblade phase angles, and write a
     short report. The package does the wave system (the moment coefficients); the roots, the
     physics and the interpretation are yours.
-    """), code(SETUP.format(n=4)), code("""
+    """), code(SETUP.format(n=4, salt=TERM_SALT)), code("""
     from rowcouple.response import stability
     from rowcouple.flow.configurations import I_ROTOR, configuration_I
 
@@ -669,7 +675,7 @@ def grader_source(folder, cells):
     """The sealed grader of one assignment, as shipped: its module and the template cells."""
     n = int(folder[:2])
     text = (HERE / "sealed" / f"a{n}_grade.py").read_text()
-    return text + f"\n\nTEMPLATE_CELLS = {template_cells(cells)!r}\n"
+    return text + f"\n\nTEMPLATE_CELLS = {template_cells(cells)!r}\nSALT = {TERM_SALT!r}\n"
 
 
 def requirements():
@@ -696,11 +702,18 @@ def requirements():
     return "\n".join(lines).replace("otter-grader==", "otter-grader[grading]==") + "\n"
 
 
+def _env():
+    """otter's and pip's own imports warn (traitlets); only this project's warnings are errors."""
+    env = dict(os.environ)
+    env["PYTHONWARNINGS"] = "ignore::DeprecationWarning,ignore::PendingDeprecationWarning"
+    return env
+
+
 def build_wheel(outdir):
     outdir = pathlib.Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q",
-                    "-w", str(outdir), str(ROOT)], check=True)
+                    "-w", str(outdir), str(ROOT)], check=True, env=_env())
     return max(outdir.glob("rowcouple-*.whl"), key=lambda p: p.stat().st_mtime)
 
 
@@ -747,10 +760,12 @@ def build(dist, wheel=None, only=None):
     for folder, name, cells in ASSIGNMENTS:
         if only and folder not in only:
             continue
-        master = write(folder, name, cells)
+        master = write(folder, name, cells, base=dist / "masters")   # never into the checkout
         out = dist / folder
-        subprocess.run([sys.executable, "-m", "otter", "assign", str(master), str(out)],
-                       cwd=master.parent, check=True, capture_output=True)
+        run = subprocess.run([sys.executable, "-m", "otter", "assign", str(master), str(out)],
+                             cwd=master.parent, capture_output=True, text=True, env=_env())
+        if run.returncode != 0:
+            raise RuntimeError(f"otter assign {master.name} failed:\n{run.stdout[-2000:]}\n{run.stderr[-3000:]}")
         done.append(seal_zip(next((out / "autograder").glob("*.zip")), folder, cells, wheel))
     return done
 

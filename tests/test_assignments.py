@@ -350,7 +350,7 @@ def clean_python(built, tmp_path_factory):
     venv = base / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
     py = venv / "bin" / "python"
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV", "PYTHONWARNINGS")}
     pip = [str(py), "-m", "pip", "install", "-q", "--disable-pip-version-check"]
     out = subprocess.run(pip + ["-r", "requirements.txt"], cwd=src, env=env, capture_output=True, text=True,
                          timeout=1800)
@@ -611,3 +611,66 @@ def test_student_notebooks_hold_no_solution(built):
             assert hashlib.sha256(z.read(plugin["grader"])).hexdigest() == plugin["sha256"]
             reqs = z.read("requirements.txt").decode().split()
             assert reqs and all("==" in r for r in reqs), reqs
+
+
+# ------------------------------------------------------------ notebook exercises
+NOTEBOOK_EXERCISES = ["01.1", "01.2", "01.3", "01.4", "02.1", "02.2", "02.3", "02.4", "03.1", "03.2",
+                      "03.3", "04.1", "04.2", "04.3", "05.1", "05.2", "05.3", "06.1", "06.2", "06.3",
+                      "07.1", "07.2", "07.3", "08.1", "08.2", "08.3", "09.1", "09.2", "09.3", "09.4",
+                      "10.1", "10.2"]
+# six root loci, or a 73-IBPA DC sweep (25-30 s each): their references are what notebooks 06, 07 and
+# 10 compute and assert themselves; the checkers are exercised here on everything else.
+SLOW = {"06.3", "07.3", "10.1"}
+
+
+def _wrong(r):
+    import numpy as np
+    if isinstance(r, bool):
+        return not r
+    if isinstance(r, set):
+        return set(list(r)[1:]) | {(9, 9)}
+    if isinstance(r, list):
+        return r + [99]
+    if isinstance(r, tuple):
+        return tuple(-np.asarray(r))
+    return -r
+
+
+@pytest.mark.parametrize("key", [k for k in NOTEBOOK_EXERCISES if k not in SLOW])
+def test_notebook_exercise_checkers(key, capsys):
+    """Each checker accepts its reference, rejects a wrong answer without showing the reference,
+    and gives a hint (an idea, not a call) when unanswered."""
+    from rowcouple.teaching import exercises
+    from rowcouple.teaching.exercises import check_exercise, exercise_hint, exercise_keys
+    assert set(NOTEBOOK_EXERCISES) == set(exercise_keys())
+    ex = exercises._EXERCISES[key]           # the reference: never through the public API
+    ref = ex.reference()
+    refs = ref if len(ex.names) > 1 else (ref,)
+    assert check_exercise(key, *refs)
+    capsys.readouterr()
+    assert not check_exercise(key, *[_wrong(r) for r in refs])
+    out = capsys.readouterr().out
+    assert out.startswith("Not yet."), out
+    for r in refs:
+        for x in (r if isinstance(r, (tuple, list, set)) else [r]):
+            for part in (x if isinstance(x, tuple) else [x]):
+                if isinstance(part, (float, complex)) and part != 0:
+                    digits = f"{abs(complex(part).real or complex(part).imag):.4g}".replace("e", "")[:5]
+                    assert digits not in out, f"{key}: the message shows the reference ({digits}): {out}"
+    assert not check_exercise(key, *[None] * len(refs))
+    hint = capsys.readouterr().out
+    assert hint.startswith("Not answered yet. Hint:")
+    calls = r"`|\b(rowcouple|ae|np|noise|couple|wave_kinematics|resonant_ibpa_deg|linsub_table|" \
+            r"FlatPlateCascade|root_locus_data|peak_ratio|acoustic_discriminant)\b"
+    assert not re.search(calls, exercise_hint(key)), f"{key}: the hint names a call"
+
+
+def test_notebooks_hold_no_exercise_solution():
+    """No notebook defines a checker of its own (with its reference computation) any more,
+    and no checker message says 'expected'."""
+    for nb_path in sorted((ROOT / "notebooks").glob("0[1-9]_*.ipynb")) + sorted((ROOT / "notebooks").glob("10_*.ipynb")):
+        nb = nbformat.read(nb_path, as_version=4)
+        code = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
+        assert not re.search(r"^def check_exercise", code, re.M), f"{nb_path.name}: a checker with its solution"
+        assert "expected {" not in code and "expected about" not in code, nb_path.name
+        assert "check_exercise(" in code, f"{nb_path.name}: its exercises have no checker"

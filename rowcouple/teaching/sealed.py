@@ -277,7 +277,7 @@ def grade_answers(spec_source, answers, metadata=None):
     if not isinstance(sid, str) or not sid.strip():
         notes.append("no STUDENT_ID: nothing can be graded")
     else:
-        drawn = draw_parameters(sid, ns["ASSIGNMENT"])
+        drawn = draw_parameters(sid, ns["ASSIGNMENT"], salt=ns.get("SALT", ""))
         params = decoded.get("params", MISSING)
         if not isinstance(params, dict) or set(params) != set(drawn) or any(
                 not isinstance(params[k], float) or params[k] != drawn[k] for k in drawn):
