@@ -674,3 +674,34 @@ def test_notebooks_hold_no_exercise_solution():
         assert not re.search(r"^def check_exercise", code, re.M), f"{nb_path.name}: a checker with its solution"
         assert "expected {" not in code and "expected about" not in code, nb_path.name
         assert "check_exercise(" in code, f"{nb_path.name}: its exercises have no checker"
+
+
+@pytest.mark.skipif(not HAVE_OTTER, reason="otter-grader is not installed")
+def test_cells_that_name_the_package_step_earn_nothing(solutions, tmp_path, monkeypatch):
+    """The plugin's static check: the student's own cells naming the package's step."""
+    import hashlib
+    import pickle
+    from rowcouple.teaching import otter_plugin     # first: it imports otter without its warnings
+    import otter.execute
+    monkeypatch.setattr(otter.execute, "pickle", pickle)      # the plugin replaces it
+    folder = "03_wave_system"
+    src = MM.grader_source(folder, ASSIGNMENTS[folder][1])
+    (tmp_path / "source" / "sealed").mkdir(parents=True)
+    (tmp_path / "source" / "sealed" / "a3_grade.py").write_text(src)
+    (tmp_path / "submission").mkdir()
+    plugin = otter_plugin.SealedGrader(str(tmp_path / "submission" / "a.ipynb"), {},
+                                       {"grader": "sealed/a3_grade.py",
+                                        "sha256": hashlib.sha256(src.encode()).hexdigest()})
+    assert not (tmp_path / "source" / "sealed").exists(), "the grader must leave the disk"
+    template = next(iter(plugin.template))
+    plugin.cells = [template, "period = 2 * np.pi / abs(k_up - k_down)  # not gap_period",
+                    "k_down, k_up, k_vort = noise.interaction_wavenumbers(M)"]
+    uses = plugin._static_uses()
+    assert uses["q1"] == ["interaction_wavenumbers"] and uses["q2"] == ["interaction_wavenumbers"]
+    assert uses["q3"] == [] and uses["q4"] == []
+    bad = otter_plugin.SealedGrader.__new__(otter_plugin.SealedGrader)
+    (tmp_path / "source" / "sealed").mkdir()
+    (tmp_path / "source" / "sealed" / "a3_grade.py").write_text(src + "\n# altered\n")
+    bad.__init__(str(tmp_path / "submission" / "a.ipynb"), {},
+                 {"grader": "sealed/a3_grade.py", "sha256": hashlib.sha256(src.encode()).hexdigest()})
+    assert bad.spec is None and "does not match its hash" in bad.error

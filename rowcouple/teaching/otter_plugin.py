@@ -21,9 +21,15 @@ import pathlib
 import shutil
 import tempfile
 
-import otter.execute as _otter_execute
-from otter.plugins import AbstractOtterPlugin
-from otter.test_files.abstract_test import TestCase, TestCaseResult, TestFile
+import warnings
+
+with warnings.catch_warnings():
+    # otter's own imports warn (ipylab on traitlets); not this project's to fix
+    warnings.simplefilter("ignore", DeprecationWarning)
+    warnings.simplefilter("ignore", PendingDeprecationWarning)
+    import otter.execute as _otter_execute
+    from otter.plugins import AbstractOtterPlugin
+    from otter.test_files.abstract_test import TestCase, TestCaseResult, TestFile
 
 from . import sealed
 

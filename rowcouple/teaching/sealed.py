@@ -24,8 +24,8 @@ The reference answers live in the graders, which ship in the autograder zip only
 
 Example
 -------
->>> encode({"x": 1.5, "z": 1 + 2j, "ok": True})
-{'x': 1.5, 'z': {'t': 'complex', 're': 1.0, 'im': 2.0}, 'ok': {'t': 'bool', 'v': True}}
+>>> encode(1 + 2j), encode(True)
+({'t': 'complex', 're': 1.0, 'im': 2.0}, {'t': 'bool', 'v': True})
 >>> decode(encode((1, 2.0)))
 (1, 2.0)
 """
