@@ -68,7 +68,7 @@ def config(name):
 
 # A test file does not see the notebook's imports, only the names passed as arguments.
 TEST_IMPORTS = ("import numpy as np",
-                "from rowcouple.response import noise, stability",
+                "from rowcouple.response import noise, noise_waves, stability",
                 "from rowcouple.teaching.draws import draw_parameters",
                 "from rowcouple.teaching.feedback import check")
 
@@ -416,12 +416,12 @@ A3 = [config("a3_wave_system"), md(r"""
     stator, and the stator responds in the plane-wave mode $m = 0$. Your relative Mach number and
     axial gap are drawn from your student number.
     """), code(SETUP.format(n=3, salt=TERM_SALT)), code("""
-    from rowcouple.response import noise
+    from rowcouple.response import noise, noise_waves
     from rowcouple.flow.configurations import kaji_okazaki_pair
 
     M, gap = params["mach"], params["gap"]
     stator = kaji_okazaki_pair(M, gap)[1]
-    omega = noise.wake_harmonic(M).stator_frequency     # [a/c], in the stator's frame
+    omega = noise_waves.wake_harmonic(M).stator_frequency     # [a/c], in the stator's frame
     M_x, M_y = stator.mach_axial, stator.mach_tangential_relative
     """)]
 

@@ -7,8 +7,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from rowcouple.response import structure as ae
-from rowcouple.response import stability as st
+from rowcouple.response import eigenproblem as eig, structure as ae
+from rowcouple.response import roots, stability as st
 from rowcouple.flow.configurations import I_ROTOR, II_STATOR, configuration_I, configuration_II
 
 LAM = 1.0
@@ -49,13 +49,13 @@ def _own_roots(cs, system, hysteresis="signed"):
         c = cs.C_isolated[l]
         if lam[l] < 0 and hysteresis == "signed":
             # the conjugate problem is at positive frequency with damping +g
-            gam = np.conj(ae.single_row_gamma(np.conj(c), -lam[l], row.radius_gyration,
-                                              row.mass_ratio, row.damping))
+            gam = np.conj(eig.single_row_gamma(np.conj(c), -lam[l], row.radius_gyration,
+                                               row.mass_ratio, row.damping))
         elif lam[l] < 0:
             gam = (1.0 + c / ae.inertia_parameter(lam[l], row.radius_gyration, row.mass_ratio)) \
                 / (1.0 + 2j * row.damping)
         else:
-            gam = ae.single_row_gamma(c, lam[l], row.radius_gyration, row.mass_ratio, row.damping)
+            gam = eig.single_row_gamma(c, lam[l], row.radius_gyration, row.mass_ratio, row.damping)
         out.append(complex(st.reference_frame_root(gam, omega[l] / omega[j] - 1.0)))
     return np.array(out)
 
@@ -79,7 +79,7 @@ def test_nc_and_ac_use_isolated_and_self_coefficients(config_I_sweep):
     np.testing.assert_array_equal(ac.coefficient, [c.C[ROTOR, ROTOR] for c in cs])
     assert nc.cut_on.all() and ac.solution == "AC"
     row = system[ROTOR]
-    ref = ae.isolated_roots(nc.coefficient, LAM, row.radius_gyration, row.mass_ratio, row.damping)
+    ref = eig.isolated_roots(nc.coefficient, LAM, row.radius_gyration, row.mass_ratio, row.damping)
     np.testing.assert_allclose(nc.root, ref.root, rtol=0, atol=1e-15)
 
 
@@ -259,8 +259,8 @@ def test_every_least_stable_returns_the_root_and_its_ibpa(config_I_sweep):
     assert root == per[k] and beta == betas[k]
     assert dc.least_stable()[0].real >= root.real
     # no root dominated by a row that does not exist in any mode shape
-    none = st.DCRoots(**{**{f: getattr(dc, f) for f in dc.__dataclass_fields__},
-                         "solved": np.zeros_like(dc.solved)})
+    none = roots.DCRoots(**{**{f: getattr(dc, f) for f in dc.__dataclass_fields__},
+                            "solved": np.zeros_like(dc.solved)})
     root, beta = none.least_stable()
     assert np.isnan(root.real) and np.isnan(beta)
     data = root_locus_data("I", coupling="DC", beta_step=30.0)
@@ -273,17 +273,69 @@ def test_tables_are_the_figure_columns(config_I_sweep):
     system, betas, cs, dc = config_I_sweep
     ac = st.ac_roots(system, ROTOR, LAM, betas, couplings=cs)
     t = ac.table()
-    assert tuple(t) == st.ROOT_COLUMNS and set(t["solution"]) == {"AC"}
+    assert tuple(t) == roots.ROOT_COLUMNS and set(t["solution"]) == {"AC"}
     np.testing.assert_array_equal(t["re"] + 1j * t["im"], ac.root)
     part = ac.table(ac.cut_on)
     assert len(part["re"]) == int(ac.cut_on.sum())
     d = dc.table()
-    assert tuple(d) == st.DC_COLUMNS
+    assert tuple(d) == roots.DC_COLUMNS
     keep = dc.solved & dc.cut_on
     assert len(d["re"]) == int(keep.sum()) * dc.n_rows
     k = np.flatnonzero(keep)[0]
     np.testing.assert_array_equal(d["re"][:dc.n_rows], dc.root[k].real)
     np.testing.assert_array_equal(d["row"][:dc.n_rows], dc.dominant_row[k])
     assert len(dc.table(cut_on_only=False)["re"]) == int(dc.solved.sum()) * dc.n_rows
-    both = st.concat_tables(st.nc_roots(system, ROTOR, LAM, betas, couplings=cs).table(), t)
+    both = roots.concat_tables(st.nc_roots(system, ROTOR, LAM, betas, couplings=cs).table(), t)
     assert list(both["solution"]) == ["NC"] * len(betas) + ["AC"] * len(betas)
+
+
+# ------------------------------------------------- inputs checked once, at the door
+def test_the_row_index_is_checked_once_in_the_response_layer(config_I_sweep, monkeypatch):
+    """dc_roots, nc_roots, ac_roots and stability_sweep check j once and hand it inward
+    (before the split of the response layer one dc_roots call checked it four times:
+    twice in stability, once in the DC solver, once more in the coupling's door)."""
+    system, betas, cs, _ = config_I_sweep
+    calls = []
+    real = st.row_index
+
+    def counting(*args, **kwargs):
+        calls.append(args[1])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(st, "row_index", counting)
+    for run in (lambda: st.dc_roots(system, ROTOR, LAM, betas, couplings=cs),
+                lambda: st.nc_roots(system, ROTOR, LAM, betas, couplings=cs),
+                lambda: st.ac_roots(system, ROTOR, LAM, betas, couplings=cs),
+                lambda: st.stability_sweep(system, ROTOR, LAM, betas[:2]),
+                lambda: st.dc_roots_many([system, system], ROTOR, LAM, betas[:2])):
+        calls.clear()
+        run()
+        assert calls == [ROTOR]
+
+
+def test_the_checked_dc_path_equals_the_public_solver(config_I_sweep):
+    """The sweep's DC roots, solved through the private checked path, are bit for bit those
+    of the public dynamic_coupling_roots_batch on the same inputs (no result changed)."""
+    system, betas, cs, dc = config_I_sweep
+    r, mu, g, nu = st.row_structure(system)
+    omega = np.asarray(cs.frame_frequency, float)
+    shift = omega / omega[:, ROTOR:ROTOR + 1] - 1.0
+    shift[:, ROTOR] = 0.0
+    lam = np.array(cs.row_reduced_frequency, float)
+    coeffs = st.signed_hysteresis(np.array(cs.C, complex), lam, r, mu, g)[0]
+    ok = dc.solved
+    public = eig.dynamic_coupling_roots_batch(coeffs[ok], lam[ok], r, mu, g, reference_row=ROTOR,
+                                              frequency_shift=shift[ok], natural_frequency=nu, max_iter=300)
+    np.testing.assert_array_equal(public.gamma, dc.gamma[ok])
+    np.testing.assert_array_equal(public.eigenvector, dc.eigenvector[ok])
+    np.testing.assert_array_equal(public.root, dc.root[ok])
+
+
+def test_the_checked_single_row_path_equals_the_public_formula(config_I_sweep):
+    system, betas, cs, _ = config_I_sweep
+    row = system[ROTOR]
+    for solution, coef in (("NC", cs.C_isolated[:, ROTOR]), ("AC", cs.C[:, ROTOR, ROTOR])):
+        got = (st.nc_roots if solution == "NC" else st.ac_roots)(system, ROTOR, LAM, betas, couplings=cs)
+        want = eig.isolated_roots(coef, LAM, row.radius_of_gyration, row.mass_ratio, row.damping)
+        np.testing.assert_array_equal(got.root, want.root)
+        np.testing.assert_array_equal(got.gamma, want.gamma)

@@ -6,7 +6,8 @@ drawn for the exported STUDENT_ID and compares, with the tolerance stated per qu
 """
 import numpy as np
 
-from rowcouple.response.structure import inertia_parameter, isolated_roots, single_row_gamma
+from rowcouple.response.eigenproblem import isolated_roots, single_row_gamma
+from rowcouple.response.structure import inertia_parameter
 from rowcouple.teaching.draws import _a1_case
 
 ASSIGNMENT = 1

@@ -4,7 +4,7 @@ import numpy as np
 from rowcouple.flow.configurations import I_ROTOR, configuration_I
 from rowcouple.isolated.linsub import resonant_ibpa_deg
 from rowcouple.response import stability
-from rowcouple.response.structure import single_row_gamma
+from rowcouple.response.eigenproblem import single_row_gamma
 
 ASSIGNMENT = 4
 BETAS = np.arange(-60.0, 181.0, 30.0)

@@ -144,7 +144,8 @@ def _a1_case(p):
 
 def premises_1(p, case=None) -> dict:
     """Assignment 1's premises: ``{premise: holds}``."""
-    from rowcouple.response.structure import inertia_parameter, isolated_roots
+    from rowcouple.response.eigenproblem import isolated_roots
+    from rowcouple.response.structure import inertia_parameter
     betas, C = case if case is not None else _a1_case(p)
     P = inertia_parameter(p["reduced_frequency"], p["radius_of_gyration"], p["mass_ratio"])
     re = isolated_roots(C, p["reduced_frequency"], p["radius_of_gyration"], p["mass_ratio"], p["damping"]).root.real
@@ -204,14 +205,14 @@ def premises_2(p) -> dict:
 # ------------------------------------------------------------------ assignment 3
 def _kaji_okazaki_resonant(mach, margin_deg=3.0):
     """True when ``mach`` lies within ``margin_deg`` of an acoustic resonance of Fig. 2's case."""
-    from rowcouple.response.noise import is_resonant
+    from rowcouple.response.noise_waves import is_resonant
     return bool(is_resonant(mach, tol_deg=margin_deg))
 
 
 def premises_3(p) -> dict:
     from rowcouple.flow.configurations import kaji_okazaki_pair
     from rowcouple.flow.modes import acoustic_discriminant
-    from rowcouple.response import noise
+    from rowcouple.response import noise_waves as noise
     M, gap = p["mach"], p["gap"]
     stator = kaji_okazaki_pair(M, gap)[1]
     omega = noise.wake_harmonic(M).stator_frequency
