@@ -67,6 +67,8 @@ class SealedResult(TestFile):
         raise NotImplementedError
 
     def summary(self, public_only=False):
+        if public_only:       # what Gradescope shows before grades are published: no verdict
+            return f"{self.name}: graded outside the notebook (results when grades are published)"
         return f"{self.name}: {self._score:g} / {self.possible:g}\n" + self.test_case_results[0].message
 
 
