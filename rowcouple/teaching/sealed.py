@@ -339,8 +339,19 @@ def run_fresh(spec_source, answers, metadata=None, path=None, timeout=900):
 
 
 def _clean_path():
-    return [p for p in sys.path if p and pathlib.Path(p).is_absolute()
-            and "autograder" not in pathlib.Path(p).name]
+    """The interpreter's own library folders (under its prefixes) and where rowcouple and
+    numpy were found: never the working folder, where a submission could leave a package."""
+    import os
+    import rowcouple
+    roots = {str(pathlib.Path(x).resolve()) for x in (sys.prefix, sys.base_prefix)}
+    extra = [str(pathlib.Path(m.__file__).resolve().parents[1]) for m in (rowcouple, np)]
+    cwd = str(pathlib.Path(os.getcwd()).resolve())
+    out = []
+    for p in sys.path:
+        r = str(pathlib.Path(p).resolve()) if p else cwd
+        if r != cwd and (any(r == x or r.startswith(x + os.sep) for x in roots) or r in extra) and r not in out:
+            out.append(r)
+    return out + [x for x in extra if x not in out]
 
 
 # ------------------------------------------------------------------ fingerprint
