@@ -80,6 +80,7 @@ from rowcouple.flow.rows import RowSystem
 from rowcouple.response.roots import DC_COLUMNS, ROOT_COLUMNS
 from rowcouple.response.stability import ac_roots, coupled_sweep, dc_roots, nc_roots
 from rowcouple.coupling.sweep import CoupledSweep
+from rowcouple.coupling.reference_points import reference_points_keyword
 
 __all__ = [
     "CONFIGURATIONS",
@@ -379,7 +380,7 @@ class ForcedData:
 
 
 def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", frequency_ratio=None,
-                         variant="faithful"):
+                         reference_points=None, variant=None):
     r"""Configuration-II stator response ratio over :math:`\omega_2/\omega_{u2}` (Fig. 9).
 
     Parameters
@@ -391,8 +392,10 @@ def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", fr
     coupling : {"AC", "DC", "AC+DC"}
     frequency_ratio : array_like, optional
         :math:`\omega_2/\omega_{u2}` (default 0.95..1.05, 401 values, as Fig. 9).
-    variant : str or rowcouple.coupling.reference_points.Variant
+    reference_points : str or rowcouple.coupling.reference_points.ReferencePoints
         Coupling bookkeeping passed to :func:`rowcouple.coupling.system.couple`.
+    variant : str or ReferencePoints
+        The old name of ``reference_points`` (deprecated).
 
     Returns
     -------
@@ -400,13 +403,14 @@ def forced_response_data(upstream_gap=0.5, rotor_solidity=1.5, coupling="AC", fr
     """
     coupling = _choice("coupling", coupling, FORCED_COUPLINGS)
     x = FORCED_RATIOS if frequency_ratio is None else np.asarray(frequency_ratio, float)
+    refs = reference_points_keyword(reference_points, variant, "forced_response_data")
     system = configuration_II(_slider(upstream_gap), _slider(rotor_solidity))
-    fr = _forced.forced_response(system, x, variant=variant)
+    fr = _forced.forced_response(system, x, reference_points=refs)
     names = ("AC", "DC") if coupling == "AC+DC" else (coupling,)
     series = {"AC": fr.ratio_ac, "DC": fr.ratio_dc}
     table = {"frequency_ratio": np.concatenate([x] * len(names)),
              "solution": np.array([n for n in names for _ in x], dtype=object),
              "response_ratio": np.concatenate([series[n] for n in names])}
-    pk = _forced.peak_ratio(system, excitation=fr.excitation, dc="DC" in names, variant=variant)
+    pk = _forced.peak_ratio(system, excitation=fr.excitation, dc="DC" in names, reference_points=refs)
     peak = {n: float(pk[n]) for n in names}
     return ForcedData(system, table, peak, fr.excitation)
