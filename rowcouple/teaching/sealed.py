@@ -342,9 +342,9 @@ def _clean_path():
     """The interpreter's own library folders (under its prefixes) and where rowcouple and
     numpy were found: never the working folder, where a submission could leave a package."""
     import os
-    import rowcouple
     roots = {str(pathlib.Path(x).resolve()) for x in (sys.prefix, sys.base_prefix)}
-    extra = [str(pathlib.Path(m.__file__).resolve().parents[1]) for m in (rowcouple, np)]
+    # the folder holding the rowcouple package (this file is rowcouple/teaching/sealed.py), numpy's
+    extra = [str(pathlib.Path(__file__).resolve().parents[2]), str(pathlib.Path(np.__file__).resolve().parents[1])]
     cwd = str(pathlib.Path(os.getcwd()).resolve())
     out = []
     for p in sys.path:
