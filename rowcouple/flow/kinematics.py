@@ -153,7 +153,7 @@ def reduce_ibpa_deg(beta_deg):
     >>> red.tolist(), r.tolist()
     ([55.0, 180.0, 180.0], [1, 0, -1])
     """
-    return _reduce_phase(_checks.finite_array("ibpa_deg", beta_deg), 180.0)
+    return _reduce_phase(_checks.phase_array("ibpa_deg", beta_deg), 180.0)
 
 
 def reduce_ibpa(beta_rad):
@@ -164,7 +164,7 @@ def reduce_ibpa(beta_rad):
     >>> reduce_ibpa(3 * np.pi) == np.pi
     True
     """
-    red, _ = _reduce_phase(_checks.finite_array("ibpa", beta_rad), np.pi)
+    red, _ = _reduce_phase(_checks.phase_array("ibpa", beta_rad, np.pi), np.pi)
     return float(red) if red.ndim == 0 else red
 
 
@@ -344,10 +344,17 @@ def wave_kinematics(system: RowSystem, j: int, reduced_frequency_j, ibpa_deg_j=N
     ref = system[j]
     if m is None:
         # the one reducer (Eq. (15)): beta and beta + 360 deg are the same wave
-        beta_j, _ = _reduce_phase(_checks.finite_array("ibpa_deg_j", ibpa_deg_j), 180.0)
+        beta_j, _ = _reduce_phase(_checks.phase_array("ibpa_deg_j", ibpa_deg_j), 180.0)
         m = np.radians(beta_j) / ref.spacing
     else:
         m = _checks.finite_array("m", m)
+        # each row's phase m s must stay reducible (rowcouple.base.checks.phase_array)
+        limit = _checks.MAX_PHASE_TURNS * 2.0 * np.pi / max(row.spacing for row in system)
+        if m.size and float(np.max(np.abs(m))) > limit:
+            worst = float(np.max(np.abs(m)))
+            raise DomainError(f"m = {worst:.6g} exceeds the supported magnitude {limit:.6g} [1/chord]: "
+                              f"its phase across a blade pitch would exceed {_checks.MAX_PHASE_TURNS:g} turns",
+                              parameter="m", value=worst, limit=limit)
     lam_j = _checks.finite_array("reduced_frequency_j", reduced_frequency_j)
     m, lam_j = np.broadcast_arrays(m, lam_j)
     m = m.copy()

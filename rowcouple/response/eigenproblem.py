@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rowcouple.base import checks as _checks
+from rowcouple.base.errors import PicklableError
 
 from .structure import (_broadcast, _complex_array, _coupling_matrix, _frame, _inertia, _root, _row_gammas,
                         _structure)
@@ -58,7 +59,7 @@ def _freeze(a):
 
 
 # ----------------------------------------------------------------------- results
-class ConvergenceError(RuntimeError):
+class ConvergenceError(PicklableError, RuntimeError):
     """A dynamic-coupling root did not converge in the frequency-ratio iteration.
 
     Attributes

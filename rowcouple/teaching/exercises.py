@@ -11,17 +11,24 @@ from __future__ import annotations
 
 import numpy as np
 
+from rowcouple.flow.configurations import (II_ROTOR_1, II_ROTOR_3, II_STATOR, I_ROTOR, I_STATOR_1,
+    I_STATOR_2, PAIR_STATOR, configuration_I, configuration_II, kaji_okazaki_pair)
+from rowcouple.flow.kinematics import wave_kinematics
+from rowcouple.coupling.system import couple
+from rowcouple.isolated.linsub import linsub_table, resonant_ibpa_deg
+from rowcouple.response.forced import forced_response, peak_ratio, single_row_peak, wake_excitation
+from rowcouple.response.stability import dc_roots, stability_sweep
+from rowcouple.flow.modes import acoustic_discriminant
+
+from rowcouple.response import forced, noise, noise_waves
+
 from .feedback import diagnose
 
-__all__ = ["check_exercise", "exercise_keys", "exercise_hint", "exercise_reference", "check_scan_row",
-           "check_trailing_edge_phases"]
+__all__ = ["check_exercise", "exercise_keys", "exercise_hint", "check_scan_row", "check_trailing_edge_phases"]
 
-# ------------------------------------------------------------ notebook exercises
-# Each exercise of notebooks 01-05 and 10 has a checker here. The checker computes
-# the reference itself with the package, so the student notebook holds neither the
-# solution nor the reference computation (worked solutions: docs/solutions/).
-# A hint gives the idea, not the call; a failed check says what kind of error it is
-# (units, sign, magnitude, shape) and never prints the reference.
+# No public function returns an answer: the references are private (_reference), for
+# the package's own tests; the worked solutions are in docs/solutions/. Every exercise
+# asks about a case that no cell of its notebook computes (tests/test_notebook_exercises.py).
 
 class _Exercise:
     def __init__(self, hint, reference, names, rtol=1e-6, atol=1e-12, kind="number", done=""):
@@ -48,8 +55,8 @@ def exercise_hint(key):
     return _EXERCISES[key].hint
 
 
-def exercise_reference(key):
-    """The reference answer(s), as a tuple (for tests and for the solutions pages)."""
+def _reference(key):
+    """The reference answer(s), as a tuple (private: for the package's tests only)."""
     ex = _EXERCISES[key]
     ref = ex.reference()
     return ref if len(ex.names) > 1 else (ref,)
@@ -82,10 +89,6 @@ def _compare(ex, name, value, ref):
         if abs(float(value) - np.degrees(float(ref))) < 1e-3 * abs(np.degrees(float(ref))) + 1e-9:
             return f"{name}: degrees were given, radians are expected"
         return f"{name}: wrong: check which factor exp(+-i m y) carries the shift"
-    if ex.kind == "bools":
-        if not isinstance(value, (bool, np.bool_)):
-            return f"{name}: True or False is expected"
-        return None if bool(value) == bool(ref) else f"{name}: wrong: is the ratio above or below 1 there?"
     if ex.kind == "list":
         try:
             got = sorted(int(v) for v in value)
@@ -113,7 +116,7 @@ def check_exercise(key, *answers):
     if any(a is None or a is Ellipsis for a in answers):
         print(f"Not answered yet. Hint: {ex.hint}")
         return False
-    refs = exercise_reference(key)
+    refs = _reference(key)
     for name, value, ref in zip(ex.names, answers, refs):
         if ex.kind in ("number", "pair") and isinstance(ref, tuple):
             msg = diagnose(np.asarray(value, dtype=complex) if np.ndim(value) else value, np.asarray(ref),
@@ -171,7 +174,7 @@ _SYN_OFF = np.array([[0.0, 0.04 + 0.02j, 0.01 - 0.01j],
 
 
 @_exercise("01.4", "the determinant changes through products of off-diagonal entries; compare the shift "
-           "of the rotor's root for the two values of epsilon on a log scale.", ["coupling_exponent"],
+           "of the rotor's root for the two values of the factor on a log scale.", ["coupling_exponent"],
            rtol=0.0, atol=0.1, done="The shift is of second order in the coupling.")
 def _ex_01_4():
     eig = _eig()
@@ -185,11 +188,11 @@ def _ex_01_4():
 
 
 @_exercise("02.1", "replacing m by -m in the dispersion relation reflects the window about beta = 0: "
-           "what happens to the lower and the upper end?", ["mirrored_window"], rtol=0.0, atol=0.051,
+           "what happens to the lower and the upper end? The window at reduced frequency 0.7 follows from "
+           "Eq. (14) as in Section 5.", ["mirrored_window"], rtol=0.0, atol=0.051,
            kind="pair", done="A sign convention becomes a physical statement once numbers are compared.")
 def _ex_02_1():
-    from rowcouple.isolated.linsub import resonant_ibpa_deg
-    b1, b2 = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)
+    b1, b2 = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 0.7)
     return (round(-b2, 1), round(-b1, 1))
 
 
@@ -197,7 +200,6 @@ def _ex_02_1():
            "you know at reduced frequency 1.", ["lam_onset"], rtol=5e-3,
            done="Far below the forcing frequency 16.32: at forced response the coupling mode propagates.")
 def _ex_02_2():
-    from rowcouple.isolated.linsub import resonant_ibpa_deg
     return 55.4 / resonant_ibpa_deg(1 / 1.3, 0.0, 0.4, 1.0)[1]
 
 
@@ -205,9 +207,7 @@ def _ex_02_2():
            "and Eq. (10) shifts the frequency by m times the difference of frame speeds; the stator's blade "
            "phase is m s_stator.", ["omega_stator_1", "ibpa_stator_1"], rtol=1e-3)
 def _ex_02_3():
-    from rowcouple.flow.configurations import I_ROTOR, I_STATOR_1, configuration_I
-    from rowcouple.flow.kinematics import wave_kinematics
-    k = wave_kinematics(configuration_I(), I_ROTOR, 1.0, ibpa_deg_j=90.0)
+    k = wave_kinematics(configuration_I(), I_ROTOR, 1.2, ibpa_deg_j=45.0)
     return (float(np.ravel(k.omega[I_STATOR_1])[0]), float(np.ravel(k.ibpa_deg[I_STATOR_1])[0]))
 
 
@@ -215,8 +215,6 @@ def _ex_02_3():
            "of the modes 2 m_g - 2 pi r'/s_stator and keep those inside the window.", ["cut_on_r_prime"],
            kind="list", done="Several propagating modes, where the paper's model keeps one.")
 def _ex_02_4():
-    from rowcouple.flow.configurations import II_ROTOR_1, II_STATOR, configuration_II
-    from rowcouple.flow.kinematics import wave_kinematics
     sysII = configuration_II()
     rotor, stator = sysII[II_ROTOR_1], sysII[II_STATOR]
     m_g = 2 * np.pi / rotor.spacing
@@ -230,8 +228,7 @@ def _ex_02_4():
            "degrees.", ["my_window"], rtol=1e-5, kind="pair",
            done="Just inside the window the r = 0 mode propagates, just outside it decays.")
 def _ex_03_1():
-    from rowcouple.isolated.linsub import resonant_ibpa_deg
-    return tuple(resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0))
+    return tuple(resonant_ibpa_deg(1 / 1.2, 45.0, 0.7, 1.0))
 
 
 @_exercise("03.2", "at zero frequency the pitch upwash equals the plunge upwash and the shed wake vanishes; "
@@ -239,7 +236,6 @@ def _ex_03_1():
            ["steady_gap"], rtol=0.1,
            done="The table is continuous at zero frequency; torsion equals bending and the wake vanishes there.")
 def _ex_03_2():
-    from rowcouple.isolated.linsub import linsub_table
     g = (1 / 1.4, 60.0, 0.8)
     T0, T1 = linsub_table(*g, 0.0, 90.0), linsub_table(*g, 1e-3, 90.0)
     return float(np.max(np.abs(T1[:3, :3] - T0[:3, :3])) / np.max(np.abs(T0[:3, :3])))
@@ -253,15 +249,13 @@ def _ex_03_3():
     return complex(FlatPlateCascade(0.05, 0.0, 0.0, 0.0, 0.0).response("plunge").lift)
 
 
-def _rotor_stator_60():
+def _rotor_stator_120():
     import dataclasses as _dc
-    from rowcouple.flow.configurations import I_ROTOR, I_STATOR_2, configuration_I
-    from rowcouple.flow.kinematics import wave_kinematics
     from rowcouple.flow.rows import RowSystem
     sysI = configuration_I()
     rotor, stator_2 = sysI[I_ROTOR], sysI[I_STATOR_2]
     pair = RowSystem.of(rotor, _dc.replace(stator_2, le_x=rotor.te_x + 0.9))
-    k = wave_kinematics(pair, 0, 1.0, ibpa_deg_j=60.0)
+    k = wave_kinematics(pair, 0, 1.0, ibpa_deg_j=120.0)
     return tuple(float(np.real(np.ravel(v)[0])) for v in (k.k_down, k.k_up, k.k_vort))
 
 
@@ -269,7 +263,7 @@ def _rotor_stator_60():
            "period is one full turn of that phase.", ["gap_periods"], rtol=1e-3, kind="pair",
            done="The Fourier analysis of Section 6.2 finds both periods.")
 def _ex_04_1():
-    kd, ku, kv = _rotor_stator_60()
+    kd, ku, kv = _rotor_stator_120()
     return (2 * np.pi / abs(ku - kd), 2 * np.pi / abs(ku - kv))
 
 
@@ -277,8 +271,6 @@ def _ex_04_1():
            "feels row j's motion only if a wave can get from j to k.", ["zero_entries"], kind="set",
            done="C_31 is not zero: stator 1's wake passes through the rotor and reaches stator 2.")
 def _ex_04_2():
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
-    from rowcouple.coupling.system import couple
     C = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=-60.0).C
     return {(k + 1, j + 1) for k in range(3) for j in range(3) if C[k, j] == 0}
 
@@ -287,8 +279,6 @@ def _ex_04_2():
            "exp(+-i m y), with m = beta_2 / s_rotor.", ["clock_factors"], rtol=1e-6, kind="pair",
            done="The two factors are inverse to each other; a row's own coefficient is unchanged.")
 def _ex_04_3():
-    from rowcouple.flow.configurations import I_ROTOR, I_STATOR_2, configuration_I
-    from rowcouple.coupling.system import couple
     base = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0)
     moved = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0, tangential_offsets=[0.0, 0.0, 0.25])
     r, s2 = I_ROTOR, I_STATOR_2
@@ -299,8 +289,6 @@ def _ex_04_3():
            "Section 3 to the new frequency and keep the modes where it is positive.", ["cut_on_second"],
            kind="list", done="At the second harmonic the pair already exchanges more than one propagating mode.")
 def _ex_05_1():
-    from rowcouple.flow.configurations import PAIR_STATOR, kaji_okazaki_pair
-    from rowcouple.flow.modes import acoustic_discriminant
     st = kaji_okazaki_pair(0.5, 0.5)[PAIR_STATOR]
     rp = np.arange(-6, 7)
     R2 = acoustic_discriminant(2 * 2 * np.pi * 0.5, 2 * np.pi * rp, st.mach_axial, st.mach_tangential_relative)
@@ -308,38 +296,40 @@ def _ex_05_1():
 
 
 @_exercise("05.2", "the period is 2 pi over the difference of the two acoustic axial wavenumbers of the "
-           "plane wave; Section 4 gives both in closed form.", ["L_a_03"], rtol=1e-3,
+           "plane wave; Section 4 gives both in closed form.", ["L_a_045"], rtol=1e-3,
            done="The frequency grows with M while the upstream wave slows, so the wavelengths shrink.")
 def _ex_05_2():
-    from rowcouple.response import noise_waves
-    return noise_waves.gap_period(0.3)["acoustic"]
+    return noise_waves.gap_period(0.45)["acoustic"]
 
 
-@_exercise("05.3", "set the discriminant of the mode to zero and solve for the Mach number.", ["M_r2"],
-           rtol=1e-4)
+@_exercise("05.3", "set the discriminant of the mode, at twice the frequency, to zero and solve for the "
+           "Mach number (one unknown, one equation).", ["M_r3_second"], rtol=1e-4,
+           done="Every harmonic has its own ladder of resonances.")
 def _ex_05_3():
-    from rowcouple.response import noise_waves
-    return noise_waves.mode_cut_on_mach(-2)
+    import scipy.optimize
+
+    def R2(M):
+        st = kaji_okazaki_pair(M, 0.5)[PAIR_STATOR]
+        return float(acoustic_discriminant(4 * np.pi * M, -6 * np.pi, st.mach_axial, st.mach_tangential_relative))
+    return float(scipy.optimize.brentq(R2, 0.6, 0.75, xtol=1e-12))
 
 
-@_exercise("10.1", "move the Mach slider up one step at a time and watch the rightmost AC root; the answer "
-           "is the first grid value at which it crosses the neutral line.", ["flutter_mach_10"], rtol=1e-9,
-           done="Compare the cut-on window at that Mach number with the one at M = 0.8.")
+@_exercise("10.1", "step the solidity slider through its values and watch the rightmost AC root and the "
+           "dashed lines of the cut-on window.", ["flutter_solidity", "flutter_beta"], rtol=1e-9,
+           done="That IBPA sits just inside the window's upper end: a root next to a resonance.")
 def _ex_10_1():
     from rowcouple.pictures.widgets import root_locus_data
-    for M in (0.6, 0.65, 0.7, 0.75, 0.8, 0.85):
-        root, _ = root_locus_data("I", 0.1, 1.4, M, "AC").least_stable()
-        if root.real > 0:
-            return M
-    return float("nan")
+    worst = max((root_locus_data("I", 0.1, s, 0.8, "AC").least_stable()[::-1] + (s,)
+                 for s in np.round(np.arange(1.2, 1.6001, 0.05), 2)), key=lambda t: t[1].real)
+    return (float(worst[2]), float(worst[0]))
 
 
-@_exercise("10.2", "read the peak response ratio off the forced-response explorer at the two gaps and "
-           "compare each with 1.", ["ratio_above_1_at_gap_0", "ratio_above_1_at_gap_1"], kind="bools")
+@_exercise("10.2", "read the AC peak response ratio off the forced-response explorer at each end of the "
+           "gap range and subtract.", ["ratio_change"], rtol=0.0, atol=2e-4,
+           done="Compare the size of the change with the spread of the paper's Fig. 10.")
 def _ex_10_2():
-    from rowcouple.response.forced import peak_ratio
-    from rowcouple.flow.configurations import configuration_II
-    return tuple(bool(peak_ratio(configuration_II(upstream_gap=g))["AC"] > 1.0) for g in (0.0, 1.0))
+    r = [float(peak_ratio(configuration_II(upstream_gap=g))["AC"]) for g in (0.0, 1.0)]
+    return r[1] - r[0]
 
 
 # notebooks 06-09 ------------------------------------------------------------------
@@ -348,8 +338,6 @@ def _ex_10_2():
            done="The first-order formula drops the change of Re(C), which shifts the frequency and, at "
                 "second order, the damping.")
 def _ex_06_1():
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
-    from rowcouple.coupling.system import couple
     cs = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=60.0)
     rotor = configuration_I()[I_ROTOR]
     P2 = float(_ae().inertia_parameter(1.0, rotor.radius_of_gyration, rotor.mass_ratio))
@@ -360,30 +348,24 @@ def _ex_06_1():
            "the ratio is one over one plus the relative frequency shift d_l.", ["my_stator_ratio_45"],
            rtol=0.0, atol=2e-3, done="A faster rotor raises d_l, so the stator group moves down.")
 def _ex_06_2():
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
     rotor = configuration_I()[I_ROTOR]
     m45 = np.radians(45.0) / rotor.spacing
     return float(1.0 / (1.0 + m45 * (0.0 - rotor.blade_mach) / (1.0 * rotor.relative_speed)))
 
 
-@_exercise("06.3", "raise the Mach number one slider step at a time and watch the least stable AC root; "
-           "note the IBPA where it first crosses the neutral line.", ["my_flutter_mach", "my_flutter_beta"],
-           rtol=1e-9, done="The cut-on window has widened: the coupling that stabilises at M = 0.8 "
-                           "destabilises here.")
+@_exercise("06.3", "solve the AC problem of the faster rotor over the 15 deg grid and take the root with "
+           "the largest real part.", ["my_flutter_re"], rtol=1e-3,
+           done="The cut-on window has widened: the coupling that stabilises at M = 0.8 "
+                "destabilises here.")
 def _ex_06_3():
     from rowcouple.pictures.widgets import root_locus_data
-    for M in (0.6, 0.65, 0.7, 0.75, 0.8, 0.85):
-        root, b = root_locus_data("I", 0.1, 1.4, M, "AC").least_stable()
-        if root.real > 0:
-            return (M, float(b))
-    return (float("nan"), float("nan"))
+    return float(root_locus_data("I", 0.1, 1.4, 0.85, "AC").least_stable()[0].real)
 
 
 @_exercise("07.1", "the rotors' frame frequency is the stator's plus m times the difference of frame speeds "
            "(Eq. (10)); set it to zero and convert m to the stator's blade phase.", ["beta_frozen"], rtol=1e-3,
            done="Both the frozen-pattern IBPA and the window grow in proportion to the frequency.")
 def _ex_07_1():
-    from rowcouple.flow.configurations import II_ROTOR_1, II_STATOR, configuration_II
     system = configuration_II()
     rotor, stator = system[II_ROTOR_1], system[II_STATOR]
     omega_s = 2.0 * stator.relative_speed / stator.chord
@@ -395,8 +377,6 @@ def _ex_07_1():
            "their structural terms do; solve the DC problem at 15 deg and pick the stator-dominated root.",
            ["stator_re_detuned"], rtol=0.0, atol=2e-4, done="Detuning helps the stator, not the rotors.")
 def _ex_07_2():
-    from rowcouple.flow.configurations import II_ROTOR_1, II_ROTOR_3, II_STATOR, configuration_II
-    from rowcouple.response.stability import dc_roots
     detuned = (configuration_II().replace_row(II_ROTOR_1, natural_frequency_ratio=1.5)
                .replace_row(II_ROTOR_3, natural_frequency_ratio=1.5))
     res = dc_roots(detuned, II_STATOR, 1.0, [15.0])
@@ -404,14 +384,15 @@ def _ex_07_2():
     return float(st[0].real)
 
 
-@_exercise("07.3", "only rows at negative frame frequency can change; match every root of one solution "
-           "to the nearest root of the other, IBPA by IBPA, and take the largest distance.", ["formal_shift"],
+@_exercise("07.3", "only rows at negative frame frequency can change, and the damping does not change the "
+           "aerodynamic coefficients; match every root of one solution to the nearest root of the other, "
+           "IBPA by IBPA, and take the largest distance.", ["formal_shift_g01"],
            rtol=0.05, done="The shift is about 2g: the sign flips the structural damping term.")
 def _ex_07_3():
-    from rowcouple.flow.configurations import II_STATOR, configuration_II
     from rowcouple.paper import data as paper
-    from rowcouple.response.stability import dc_roots, stability_sweep
     system = configuration_II()
+    for row in range(len(system)):
+        system = system.replace_row(row, damping=0.01)
     sweep = stability_sweep(system, II_STATOR, paper.LAMBDA, paper.FIG7_BETAS)
     beta, dc = sweep["NC"].beta_deg, sweep["DC"]
     formal = dc_roots(system, II_STATOR, paper.LAMBDA, beta, couplings=sweep["couplings"], hysteresis="formal")
@@ -420,20 +401,16 @@ def _ex_07_3():
 
 
 def _stator_II():
-    from rowcouple.flow.configurations import configuration_II
-    from rowcouple.response.forced import wake_excitation
     system = configuration_II()
     exc = wake_excitation(system)
     return system, exc
 
 
 @_exercise("08.1", "away from resonance the structure dominates the response, so the ratio is set by the "
-           "gust coefficients alone (Section 6).", ["far_ratio_155"], rtol=0.0, atol=1e-3,
+           "gust coefficients alone (Section 6).", ["far_ratio_140"], rtol=0.0, atol=1e-3,
            done="The gust coefficient alone sets the ratio far from resonance.")
 def _ex_08_1():
-    from rowcouple.flow.configurations import configuration_II
-    from rowcouple.response.forced import forced_response
-    return float(forced_response(configuration_II(0.5, 1.55), [0.3]).ratio_ac[0])
+    return float(forced_response(configuration_II(0.5, 1.40), [0.3]).ratio_ac[0])
 
 
 @_exercise("08.2", "the peak of a single-row response depends on Im(C) through the aerodynamic damping; "
@@ -442,8 +419,6 @@ def _ex_08_1():
            done="The reflections would have to make the stator aerodynamically unstable.")
 def _ex_08_2():
     import scipy.optimize
-    from rowcouple.response.forced import single_row_peak
-    from rowcouple.flow.configurations import II_STATOR
     system, exc = _stator_II()
     j = II_STATOR
     cs, st = exc.coupled, system[j]
@@ -460,14 +435,10 @@ def _ex_08_2():
            "rotors add aerodynamic damping.", ["peak_ratio_low_g"], rtol=0.0, atol=1e-3,
            done="Further from the paper's 1.45 than with g = 0.005.")
 def _ex_08_3():
-    from rowcouple.flow.configurations import II_STATOR, configuration_II
-    from rowcouple.response.forced import peak_ratio
     return float(peak_ratio(configuration_II().replace_row(II_STATOR, damping=0.001))["AC"])
 
 
 def _k_down_rotor_I(beta):
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
-    from rowcouple.flow.kinematics import wave_kinematics
     return complex(np.ravel(wave_kinematics(configuration_I(), I_ROTOR, 1.0, ibpa_deg_j=beta).k_down)[0])
 
 
@@ -483,7 +454,6 @@ def _ex_09_1():
                                      "undiminished.")
 def _ex_09_2():
     import scipy.optimize
-    from rowcouple.isolated.linsub import resonant_ibpa_deg
     upper = resonant_ibpa_deg(1 / 1.4, 60.0, 0.8, 1.0)[1]
     f = lambda b: float(np.exp(-0.9 * abs(_k_down_rotor_I(b).imag))) - 0.5
     return float(scipy.optimize.brentq(f, upper + 1e-6, 180.0, xtol=1e-10))
@@ -494,8 +464,6 @@ def _ex_09_2():
            ["clocking_phase"], kind="angle", atol=1e-6,
            done="C_22 collects the phase once on the way out and once, reversed, on the way back.")
 def _ex_09_3():
-    from rowcouple.flow.configurations import I_ROTOR, I_STATOR_1, configuration_I
-    from rowcouple.coupling.system import couple
     base = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0)
     shifted = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0, tangential_offsets=[0.25, 0.0, 0.0])
     return float(np.angle(shifted.C[I_STATOR_1, I_ROTOR] / base.C[I_STATOR_1, I_ROTOR]))
@@ -505,8 +473,6 @@ def _ex_09_3():
            "Re(root) = 0 for Im(C) with Re(C) held.", ["im_c_neutral"], rtol=0.0, atol=2e-3)
 def _ex_09_4():
     import scipy.optimize
-    from rowcouple.flow.configurations import I_ROTOR, configuration_I
-    from rowcouple.coupling.system import couple
     rotor = configuration_I()[I_ROTOR]
     c22 = couple(configuration_I(), I_ROTOR, 1.0, ibpa_deg=90.0).C[I_ROTOR, I_ROTOR]
     ae, eig = _ae(), _eig()
@@ -515,36 +481,50 @@ def _ex_09_4():
     return float(scipy.optimize.brentq(root, -1.0, 1.0, xtol=1e-12))
 
 
+@_exercise("13.1", "both coefficients are those of a single aerofoil in the same stream: they depend on the "
+           "Mach number and the reduced frequency only.", ["my_singularity"], rtol=1e-6, kind="pair")
+def _ex_13_1():
+    B = np.sqrt(1 - 0.6**2)
+    return (B / (2 * np.pi), 3.0 / (2 * np.pi * B))
+
+
+@_exercise("13.2", "evaluate the cascade factor first, then the lift relative to the inlet flow.",
+           ["weinig_lift_08"], rtol=1e-6, done="Between the isolated aerofoil and the full turning -s.")
+def _ex_13_2():
+    q = (1.6 / np.pi) * np.tanh(np.pi / 1.6)
+    return float(-np.pi * q / (1 + np.pi * q / 1.6))
+
+
+@_exercise("12.1", "keep one scattering order and the decaying waves, and compute the peak ratio at that gap "
+           "alone.", ["peak_ratio_k1_035"], rtol=1e-4, done="Compare it with the one-mode value on the curve.")
+def _ex_12_1():
+    return float(forced.peak_ratio_vs_gap([0.35], 1.55, modes=1, include_decaying=True)["AC"][0])
+
+
+@_exercise("12.2", "sum the energy flux of every downstream wave of the coupled-mode solution and divide by the "
+           "flux of the one-mode wave.", ["flux_ratio_065"], rtol=1e-4, done="About twice: half the sound is "
+           "in the mode the paper drops.")
+def _ex_12_2():
+    one = noise.downstream_modes(0.65, noise.DEFAULT_GAP)
+    many = noise.downstream_modes(0.65, noise.DEFAULT_GAP, modes=1, include_decaying=True)
+    return float(sum(w["flux"] for w in many) / one[0]["flux"])
+
+
 # ---------------------------------------------------------------------------
 # Notebook 11 (why the published figures differ): checkers that compute the scan
 # themselves and say what differs, never the expected values.
 from rowcouple.paper import reconstruction as _rc  # noqa: E402  (after the light helpers above)
-from rowcouple.flow.configurations import I_ROTOR, configuration_I  # noqa: E402
-from rowcouple.flow.kinematics import wave_kinematics  # noqa: E402
 from rowcouple.coupling.reference_points import resolve_reference_points  # noqa: E402
 
 
 def check_scan_row(reference_points, fig3_unstable, fig6_unstable_to, grid=_rc.COARSE, slots=None):
-    """Exercise 1 of notebook 11: one row of the reference-point scan, repeated by hand.
+    """Exercise 1 of notebook 11: one row of the reference-point scan, repeated by hand; returns a message.
 
-    Parameters
-    ----------
-    reference_points : ReferencePoints
-        The assignment the student built (:mod:`rowcouple.coupling.reference_points`).
-    fig3_unstable : sequence of float or None
-        The unstable AC IBPAs of the configuration-I rotor on the 15° grid, [deg]
-        (an empty list if there are none).
-    fig6_unstable_to : float or None
-        The largest delta/c of the run of unstable gaps starting at 0 on the coarse
-        grid (delta every 0.1, beta every 5°), or ``float("nan")`` if the rotor is stable at
-        delta = 0, [chord].
-    grid : rowcouple.paper.reconstruction.ScanGrid
-    slots : sequence of str, optional
-        The trailing-edge slots the exercise asks for (any assignment if None).
-
-    Returns
-    -------
-    str
+    ``reference_points`` is the student's ReferencePoints; ``fig3_unstable`` the unstable AC IBPAs of the
+    configuration-I rotor on the 15° grid [deg] (empty if none); ``fig6_unstable_to`` the largest
+    delta/c of the run of unstable gaps from 0 on the coarse grid (delta every 0.1, beta every
+    5°), or ``float("nan")`` if the rotor is stable at delta = 0; ``slots``: the trailing-edge
+    slots the exercise asks for (any if None).
     """
     if reference_points is None or fig3_unstable is None or fig6_unstable_to is None:
         return ("Not answered yet. Build the ReferencePoints, pass it as reference_points= to the AC roots over the "
@@ -586,18 +566,9 @@ def check_scan_row(reference_points, fig3_unstable, fig6_unstable_to, grid=_rc.C
 
 
 def check_trailing_edge_phases(tangential_deg, axial_deg, beta_deg=90.0):
-    """Exercise 2 of notebook 11: the two parts of the trailing-edge phase of the rotor's A+.
+    """Exercise 2 of notebook 11: the two parts of the trailing-edge phase of the rotor's A+ at ``beta_deg``.
 
-    Parameters
-    ----------
-    tangential_deg : float or None
-        :math:`m\\,c\\sin\\xi` for the configuration-I rotor at ``beta_deg``, [deg].
-    axial_deg : float or None
-        :math:`k^+ c\\cos\\xi` at the same IBPA, [deg].
-
-    Returns
-    -------
-    str
+    ``tangential_deg`` is :math:`m\\,c\\sin\\xi`, ``axial_deg`` :math:`k^+ c\\cos\\xi` [deg]; returns a message.
     """
     if tangential_deg is None or axial_deg is None:
         return ("Not answered yet. The trailing edge sits c cos(xi) downstream and c sin(xi) along y of the "
