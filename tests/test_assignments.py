@@ -618,7 +618,7 @@ def test_student_notebooks_hold_no_solution(built):
 NOTEBOOK_EXERCISES = ["01.1", "01.2", "01.3", "01.4", "02.1", "02.2", "02.3", "02.4", "03.1", "03.2",
                       "03.3", "04.1", "04.2", "04.3", "05.1", "05.2", "05.3", "06.1", "06.2", "06.3",
                       "07.1", "07.2", "07.3", "08.1", "08.2", "08.3", "09.1", "09.2", "09.3", "09.4",
-                      "10.1", "10.2"]
+                      "10.1", "10.2", "12.1", "12.2", "13.1", "13.2"]
 # the three references that solve many root loci or a 73-IBPA DC sweep (a few seconds together); the
 # checkers are exercised here on everything else, and tests/test_notebook_exercises.py computes all.
 SLOW = {"06.3", "07.3", "10.1"}
