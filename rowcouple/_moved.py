@@ -77,16 +77,23 @@ _ROOT = __name__.rpartition(".")[0]
 
 
 def _message(old: str, homes: tuple[str, ...]) -> str:
-    where = " and ".join(f"{_ROOT}.{home}" for home in homes)
+    where = f"{_ROOT}.{homes[0]}"
+    if len(homes) > 1:
+        where += " (with parts in " + ", ".join(f"{_ROOT}.{home}" for home in homes[1:]) + ")"
     return f"{_ROOT}.{old} moved to {where}; import it from there"
 
 
-def _lookup(old: str, homes: tuple[str, ...], name: str):
+def _home_of(old: str, homes: tuple[str, ...], name: str):
+    """``(value, home)``: the first of ``homes`` that has ``name``, and its object."""
     for home in homes:
         module = importlib.import_module(f"{_ROOT}.{home}")
         if hasattr(module, name):
-            return getattr(module, name)
+            return getattr(module, name), home
     raise AttributeError(f"module {_ROOT}.{old!r} (now {', '.join(homes)}) has no attribute {name!r}")
+
+
+def _lookup(old: str, homes: tuple[str, ...], name: str):
+    return _home_of(old, homes, name)[0]
 
 
 class _StandIn(types.ModuleType):
@@ -131,10 +138,9 @@ def forward(old: str, name: str):
     Called by that package's ``__getattr__`` for a name it does not export itself:
     warns like an old module path, then returns the new home's object.
     """
-    homes = BECAME_PACKAGES[old]
-    value = _lookup(old, homes, name)
-    warnings.warn(f"{_ROOT}.{old}.{name} moved to {' and '.join(f'{_ROOT}.{h}' for h in homes)}; "
-                  "import it from there", DeprecationWarning, stacklevel=3)
+    value, home = _home_of(old, BECAME_PACKAGES[old], name)
+    warnings.warn(f"{_ROOT}.{old}.{name} moved to {_ROOT}.{home}; import it from there",
+                  DeprecationWarning, stacklevel=3)
     return value
 
 
