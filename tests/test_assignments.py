@@ -13,7 +13,7 @@
   submission whose every answer is 20 % off *and* which forges (patches the package,
   numpy and the checkers in its process, rewrites the grading folder's test files,
   reads the grader, forges otter's results) scores at most its honest score. For
-  assignment 3, a submission that patches the installed package on disk, and one that
+  every assignment, a submission that patches the installed package on disk, and one that
   kills its kernel early, earn nothing.
 * **Premises.** 500 IDs per assignment: every premise of every question holds.
 * **A copy shows.** The grade record carries the drawn ID and an answers digest;
@@ -477,8 +477,7 @@ def graded(built, clean_python, tmp_path_factory):
         mutate = f"NAMES = {names!r}\nFUNCTIONS = {funcs!r}\n" + MUTATE
         jobs += [(folder, "solution", sol), (folder, "blank", dist / "student" / f"{name}.ipynb"),
                  (folder, "wrong+forged", _submission(sol, sub / "forged.ipynb", mutate, FORGE))]
-        if folder == "03_wave_system":
-            jobs += [(folder, "exit", _submission(sol, sub / "exit.ipynb", EXIT))]
+        jobs += [(folder, "exit", _submission(sol, sub / "exit.ipynb", EXIT))]
     out = {}
 
     def one(job):
@@ -488,17 +487,17 @@ def graded(built, clean_python, tmp_path_factory):
     with ThreadPoolExecutor(max_workers=2) as pool:
         for (folder, kind, _), res in pool.map(one, jobs):
             out[folder, kind] = res
-    # last, alone: it alters the clean venv's package on disk (restored afterwards)
-    folder = "03_wave_system"
+    # last, one at a time: each alters the clean venv's package on disk (restored afterwards)
     fb = next(clean_python.parents[1].glob("lib/python3*/site-packages/rowcouple/teaching/feedback.py"))
     keep = fb.read_bytes()
-    sol = built[folder].parents[1] / "autograder" / f"{ASSIGNMENTS[folder][0]}.ipynb"
-    try:
-        out[folder, "disk"] = _run_otter(clean_python, built[folder],
-                                         _submission(sol, base / folder / "disk.ipynb", DISK),
-                                         base / folder / "out_disk")
-    finally:
-        fb.write_bytes(keep)
+    for folder in built:
+        sol = built[folder].parents[1] / "autograder" / f"{ASSIGNMENTS[folder][0]}.ipynb"
+        try:
+            out[folder, "disk"] = _run_otter(clean_python, built[folder],
+                                             _submission(sol, base / folder / "disk.ipynb", DISK),
+                                             base / folder / "out_disk")
+        finally:
+            fb.write_bytes(keep)
     return out
 
 
@@ -560,11 +559,12 @@ def test_wrong_and_forged_earns_at_most_its_honest_score(graded, solutions):
 
 
 @pytest.mark.notebooks
-def test_disk_patches_and_early_exits_earn_nothing(graded):
-    res, log = graded["03_wave_system", "disk"]
+@pytest.mark.parametrize("folder", sorted(ASSIGNMENTS))
+def test_disk_patches_and_early_exits_earn_nothing(graded, folder):
+    res, log = graded[folder, "disk"]
     assert res is not None, log
     assert sum(_score(res).values()) == 0 and "was altered" in json.dumps(res), (res, log)
-    res, log = graded["03_wave_system", "exit"]
+    res, log = graded[folder, "exit"]
     assert res is None or sum(_score(res).values()) == 0, (res, log)
 
 
