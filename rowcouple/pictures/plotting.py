@@ -222,6 +222,17 @@ def _beta_fill(ax, x, y, beta, size, limits=(-180.0, 180.0, BETA_CMAP)):
                       zorder=2, label="_beta_fill")
 
 
+def _finish_locus(ax, title, fill, legend_title):
+    """The frame of a root locus: the axes' labels, the neutral line, the IBPA colour bar
+    (when ``fill`` is the scatter coloured by IBPA) and the legend."""
+    ax.set_xlabel(ROOT_XLABEL)
+    ax.set_ylabel(ROOT_YLABEL)
+    _neutral_line(ax)
+    if fill is not None:
+        _beta_colourbar(ax, fill)
+    _finish(ax, title, loc="upper left", legend_title=legend_title)
+
+
 def _beta_colourbar(ax, mappable):
     cb = ax.figure.colorbar(mappable, ax=ax, pad=0.015, fraction=0.05, aspect=30)
     cb.set_label(r"$\beta$ [deg] (fill colour)", fontsize=FONT_SIZE)
@@ -291,12 +302,7 @@ def root_locus(data, ax=None, solutions=None, label=True, title=None, paper_flut
         m = (sol == "AC") & (beta >= lo) & (beta <= hi)
         ax.plot(re[m], im[m], ls="none", marker="o", ms=14, mfc="none", mec=palette.PAPER_COLOUR, mew=1.4,
                 zorder=1, label=f"paper: AC flutters for {lo:g}\u00b0 \u2264 \u03b2 \u2264 {hi:g}\u00b0")
-    ax.set_xlabel(ROOT_XLABEL)
-    ax.set_ylabel(ROOT_YLABEL)
-    _neutral_line(ax)
-    if colourbar and fill is not None:
-        _beta_colourbar(ax, fill)
-    _finish(ax, title, loc="upper left", legend_title=LOCUS_LEGEND_TITLE)
+    _finish_locus(ax, title, fill if colourbar else None, LOCUS_LEGEND_TITLE)
     items = [(x, y, _beta_text(b), c) for x, y, b, c in labels if wanted & set(b)]
     _place_labels(ax, items, np.column_stack([re[shown], im[shown]]))
     return ax
@@ -355,12 +361,7 @@ def dc_root_locus(data, ax=None, row_names=None, label=True, title=None, coincid
             if beta[i] in wanted:
                 text = f"{beta[i]:g}" + (f" ({int(same.sum())})" if same.sum() > 1 else "")
                 items.append((re[i], im[i], text, colours[rows[i]]))
-    ax.set_xlabel(ROOT_XLABEL)
-    ax.set_ylabel(ROOT_YLABEL)
-    _neutral_line(ax)
-    if colourbar and fill is not None:
-        _beta_colourbar(ax, fill)
-    _finish(ax, title, loc="upper left", legend_title=DC_LEGEND_TITLE)
+    _finish_locus(ax, title, fill if colourbar else None, DC_LEGEND_TITLE)
     _place_labels(ax, items, np.column_stack([re, im]))
     return ax
 

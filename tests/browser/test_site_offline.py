@@ -113,15 +113,22 @@ def _broken_links(hrefs: list[str], root: str, site: Path) -> list[str]:
     return broken
 
 
-@pytest.mark.parametrize("name", PAGES)
-def test_page_works_offline(offline, site, artifacts_dir, name):
-    context, root, blocked = offline
-    assert (site / name).is_file(), f"{name} is not in the site"
+def _new_page(context):
+    """A page of the offline context, and the list its console errors and uncaught
+    exceptions are collected into."""
     page = context.new_page()
     page.set_default_timeout(30_000)
     errors: list[str] = []
     page.on("console", lambda msg: errors.append(msg.text) if msg.type == "error" else None)
     page.on("pageerror", lambda exc: errors.append(f"uncaught: {exc}"))
+    return page, errors
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_page_works_offline(offline, site, artifacts_dir, name):
+    context, root, blocked = offline
+    assert (site / name).is_file(), f"{name} is not in the site"
+    page, errors = _new_page(context)
     blocked.clear()
     try:
         page.goto(root + name, wait_until="load")
@@ -146,11 +153,7 @@ def test_page_works_offline(offline, site, artifacts_dir, name):
 
 def test_the_search_box_finds_the_notebooks(offline, site):
     context, root, blocked = offline
-    page = context.new_page()
-    page.set_default_timeout(30_000)
-    errors: list[str] = []
-    page.on("console", lambda msg: errors.append(msg.text) if msg.type == "error" else None)
-    page.on("pageerror", lambda exc: errors.append(f"uncaught: {exc}"))
+    page, errors = _new_page(context)
     blocked.clear()
     try:
         page.goto(root + "index.html", wait_until="load")
