@@ -35,8 +35,8 @@ import numpy as np
 
 from rowcouple.isolated import interface as _isolated
 
-__all__ = ["RowScattering", "reference_phase", "wave_conversions", "isolated_tables", "one_wave_scattering",
-           "mode_scattering", "solve_wave_systems"]
+__all__ = ["RowScattering", "LocalModes", "reference_phase", "wave_conversions", "isolated_tables",
+           "one_wave_scattering", "local_modes", "mode_scattering", "row_scattering", "solve_wave_systems"]
 
 # rows of the local coefficient table (moment, up wave, down wave, wake) feeding the
 # outgoing (A+, A-, G) slots: scattered downstream wave, scattered upstream wave, shed wake
@@ -218,45 +218,53 @@ def one_wave_scattering(rows, le, y0, lam_rows, m, k_down, k_up, k_vort, acousti
     return scatter, motion, gust, moment_in, iso_C, iso_CG
 
 
-def mode_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, classes, refs, model, n_points,
-                    log_scale_in=None, log_scale_out=None, allow_large=False) -> RowScattering:
-    r"""One row's scattering of W coupled waves (the generalisation of :func:`one_wave_scattering`).
+@dataclass(frozen=True)
+class LocalModes:
+    r"""One row's answer to W coupled waves in its own normalisation: no position enters.
 
-    ``m``, ``k_*`` and ``acoustic`` are arrays over the W kept waves; ``classes``
-    groups the waves this row turns into each other (same frame frequency λ,
-    wavenumbers a multiple of :math:`2\pi/s_l` apart; excitation's class first)
-    and ``lam`` is the row's reduced frequency of each class. For each class one
-    isolated response (:mod:`rowcouple.isolated.interface`) gives
-    :math:`\mathsf L_{r'r}` for every incoming mode r and outgoing mode r′ in the
-    class, and the scattering matrix (the formula of :func:`one_wave_scattering`
-    with :math:`\mathsf L` a block) is block diagonal over classes, in slot-major
-    order (entry ``w W + i``). Waves of other classes do not mix: the row is
-    steady and periodic in its own frame. The sources and the moment are those
-    of the excitation's class (the row's own frame frequency and IBPA of the
-    excitation wave). Cut-off acoustic waves enter only where ``acoustic`` is
-    true (the vorticity wave always does).
+    ``block[o, p, i, q]``: local outgoing slot o (down wave, up wave, wake) of wave p per
+    local incoming slot i (incident down-running, up-running, gust) of wave q, zero
+    between waves of different classes; ``motion``, ``gust`` (3, W): local outgoing per
+    unit torsion / gust in the excitation's class; ``class_gust`` (n_classes, 3, W): per
+    unit gust in each class; ``moment`` (3, W): moment per unit local incoming slot
+    (excitation's class only); ``moment_motion``, ``moment_gust``: the isolated
+    coefficients; ``classes`` as :meth:`~rowcouple.flow.lattice.Lattice.row_classes`.
+    The gap and clocking of the row enter only through :func:`wave_conversions`
+    (:func:`mode_scattering`), so one :class:`LocalModes` serves every position.
+    """
 
-    ``log_scale_in`` and ``log_scale_out`` (shape (3, W), default zero) state
-    the scaled amplitudes the matrices act on (:func:`wave_conversions`,
-    :func:`solve_wave_systems`); a decaying wave's :math:`e^{|\mathrm{Im}\,k|\,x}`
-    never appears on its own.
+    block: np.ndarray
+    motion: np.ndarray
+    gust: np.ndarray
+    class_gust: np.ndarray
+    moment: np.ndarray
+    moment_motion: complex
+    moment_gust: complex
+    classes: tuple
+
+
+def local_modes(row, lam, m, asked, classes, model, n_points, allow_large=False) -> LocalModes:
+    r"""The :class:`LocalModes` of ``row`` for the kept waves ``m`` (W,) grouped in ``classes``.
+
+    For each class one isolated response (:mod:`rowcouple.isolated.interface`, cached)
+    gives :math:`\mathsf L_{r'r}` for every incoming mode r and outgoing mode r′ in the
+    class; ``lam`` is the row's reduced frequency of each class. The isolated row is
+    asked only for the modes whose acoustic slots are kept somewhere (``asked``, (W,)
+    bool: in any of the positions the blocks will serve; the gust and the wake are the
+    same for every mode); if none, for the least-decaying one. A slot that a position
+    drops is zeroed there by its conversions (:func:`mode_scattering`).
     """
     W = m.size
-    a = np.where(np.atleast_1d(acoustic), 1.0, 0.0) * np.ones(W)
-    ls_in = np.zeros((3, W)) if log_scale_in is None else np.asarray(log_scale_in, float)
-    ls_out = np.zeros((3, W)) if log_scale_out is None else np.asarray(log_scale_out, float)
-    to_local, out = wave_conversions(row, row.le_x, y0, m, k_down, k_up, k_vort, refs, a, ls_in.T, ls_out.T)
-    to_local, out = to_local.T, out.T                                                   # (3, W)
-    scatter = np.zeros((3, W, 3, W), complex)
+    a = np.where(np.atleast_1d(asked), 1.0, 0.0) * np.ones(W)
+    block = np.zeros((3, W, 3, W), complex)
     motion = np.zeros((3, W), complex)
     gust = np.zeros((3, W), complex)
-    moment_in = np.zeros((3, W), complex)
+    moment_loc = np.zeros((3, W), complex)
     class_gust = np.zeros((len(classes), 3, W), complex)
+    moment_motion = moment_gust = 0j
     for c, idx in enumerate(classes):
         idx = np.asarray(idx)
         p = len(idx)
-        # the isolated row is asked only for the modes whose acoustic slots are kept (the
-        # gust and the wake are the same for every mode); if none, for the least-decaying one
         ac = np.nonzero(a[idx])[0]
         ask = ac if ac.size else np.array([int(np.argmin(np.abs(m[idx])))])
         phases = tuple(float(x) for x in m[idx[ask]] * row.spacing)
@@ -273,26 +281,81 @@ def mode_scattering(row, lam, m, k_down, k_up, k_vort, y0, acoustic, classes, re
         cols_down = 2 + 2 * np.arange(p)
         # local outgoing per excitation column: (3, p_out, n_col)
         loc = np.stack([full[0], full[1], np.broadcast_to(full[2], (p, n_col))])
-        glob = out[:, idx, None] * loc                                                  # (3, p, n_col)
-        block = np.stack([glob[:, :, cols_down] * to_local[0, idx],
-                          glob[:, :, cols_down + 1] * to_local[1, idx],
-                          glob[:, :, 1:2] * to_local[2, idx]], axis=2)                  # (3, p, 3, p)
-        scatter[:, idx[:, None], :, idx[None, :]] = np.moveaxis(block, (0, 2), (2, 3))
-        class_gust[c][:, idx] = glob[:, :, 1]
+        part = np.stack([loc[:, :, cols_down], loc[:, :, cols_down + 1],
+                         np.broadcast_to(loc[:, :, 1:2], (3, p, p))], axis=2)               # (3, p, 3, p)
+        block[:, idx[:, None], :, idx[None, :]] = np.moveaxis(part, (0, 2), (2, 3))
+        class_gust[c][:, idx] = loc[:, :, 1]
         if c == 0:
-            motion[:, idx] = glob[:, :, 0]
-            gust[:, idx] = glob[:, :, 1]
-            moment_in[:, idx] = np.stack([moment[cols_down] * to_local[0, idx],
-                                          moment[cols_down + 1] * to_local[1, idx],
-                                          moment[1] * to_local[2, idx]])
+            motion[:, idx] = loc[:, :, 0]
+            gust[:, idx] = loc[:, :, 1]
+            moment_loc[:, idx] = np.stack([moment[cols_down], moment[cols_down + 1],
+                                           np.broadcast_to(moment[1], (p,))])
             moment_motion, moment_gust = complex(moment[0]), complex(moment[1])
+    for x in (block, motion, gust, class_gust, moment_loc):
+        x.setflags(write=False)
+    return LocalModes(block, motion, gust, class_gust, moment_loc, moment_motion, moment_gust,
+                      tuple(tuple(int(i) for i in c) for c in classes))
+
+
+def mode_scattering(row, local: LocalModes, x_le, y0, m, k_down, k_up, k_vort, acoustic, refs,
+                    log_scale_in=None, log_scale_out=None):
+    r"""One row's scattering of W coupled waves at G positions (the generalisation of
+    :func:`one_wave_scattering`).
+
+    ``local`` is the row's :class:`LocalModes` (:func:`local_modes`): block diagonal over
+    the classes of waves the row turns into each other (same frame frequency λ,
+    wavenumbers a multiple of :math:`2\pi/s_l` apart; the excitation's class first),
+    in slot-major order (entry ``w W + i``). Waves of other classes do not mix: the row
+    is steady and periodic in its own frame. The sources and the moment are those of the
+    excitation's class (the row's own frame frequency and IBPA of the excitation
+    wave). Cut-off acoustic waves enter only where ``acoustic`` is true (the vorticity
+    wave always does). With :math:`\ell` the conversions of :func:`wave_conversions`
+    the global matrices are :math:`\ell_\mathrm{out}\mathsf L\,\ell_\mathrm{in}` plus
+    the transmitted incident waves, as for one wave.
+
+    ``x_le`` (G,) are the leading-edge positions of the row's reference blade and
+    ``acoustic`` (W,) or (G, W) the kept acoustic slots at each;
+    ``log_scale_in`` and ``log_scale_out`` (shape (G, 3, W), default zero) state the
+    scaled amplitudes the matrices act on (:func:`wave_conversions`,
+    :func:`solve_wave_systems`); a decaying wave's :math:`e^{|\mathrm{Im}\,k|\,x}` never
+    appears on its own.
+
+    Returns
+    -------
+    scatter : (G, 3W, 3W); motion, gust, moment_in : (G, 3W); class_gust : (G, n_classes, 3W)
+    to_local, out : (G, 3, W)
+        The conversions (:func:`rowcouple.coupling.convected.remainder_couplings` needs them).
+    """
+    W = m.size
+    x_le = np.atleast_1d(np.asarray(x_le, float))
+    G = x_le.size
+    a = np.where(acoustic, 1.0, 0.0) * np.ones((G, W))
+    ls_in = np.zeros((G, 3, W)) if log_scale_in is None else np.asarray(log_scale_in, float)
+    ls_out = np.zeros((G, 3, W)) if log_scale_out is None else np.asarray(log_scale_out, float)
+    to_local, out = wave_conversions(row, x_le[:, None], y0, m, k_down, k_up, k_vort, refs, a,
+                                     np.swapaxes(ls_in, 1, 2), np.swapaxes(ls_out, 1, 2))
+    to_local, out = np.swapaxes(to_local, 1, 2), np.swapaxes(out, 1, 2)                 # (G, 3, W)
+    scatter = (out[:, :, :, None, None] * local.block[None]) * to_local[:, None, None, :, :]
+    motion = out * local.motion[None]
+    gust = out * local.gust[None]
+    class_gust = out[:, None] * local.class_gust[None]
+    moment_in = local.moment[None] * to_local
     # the incident wave itself is transmitted: d_out/d_in in the scaled amplitudes
-    kept = np.concatenate([a, a, np.ones(W)])
-    through = kept * np.exp(np.where(kept > 0, (ls_out - ls_in).reshape(-1), 0.0))
-    scatter = scatter.reshape(3 * W, 3 * W) + np.diag(through)
-    return RowScattering(scatter, motion.reshape(-1), gust.reshape(-1), moment_in.reshape(-1),
-                         moment_motion, moment_gust, tuple(tuple(int(i) for i in c) for c in classes),
-                         class_gust.reshape(len(classes), 3 * W), to_local, out)
+    kept = np.concatenate([a, a, np.ones((G, W))], axis=1)
+    diff = (ls_out - ls_in).reshape(G, 3 * W)
+    through = kept * np.exp(np.where(kept > 0, diff, 0.0))
+    scatter = scatter.reshape(G, 3 * W, 3 * W)
+    idx = np.arange(3 * W)
+    scatter[:, idx, idx] += through
+    return (scatter, motion.reshape(G, -1), gust.reshape(G, -1), moment_in.reshape(G, -1),
+            class_gust.reshape(G, len(local.classes), 3 * W), to_local, out)
+
+
+def row_scattering(local: LocalModes, parts, g=0) -> RowScattering:
+    """The :class:`RowScattering` of position g of :func:`mode_scattering`'s ``parts``."""
+    scatter, motion, gust, moment_in, class_gust, to_local, out = parts
+    return RowScattering(scatter[g], motion[g], gust[g], moment_in[g], local.moment_motion, local.moment_gust,
+                         local.classes, class_gust[g], to_local[g], out[g])
 
 
 def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()):
@@ -323,6 +386,10 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()
     other systems go to one batched LAPACK call, which gives each system exactly
     the factorisation it gets alone.
 
+    With several waves (W > 1) the system is solved by elimination instead
+    (:func:`_solve_by_elimination`): only the upstream-running waves are unknowns, a
+    :math:`(n-1)W` system in place of :math:`3nW` (27 times fewer operations for three rows).
+
     ``extra`` adds couplings that skip the gap structure: each ``(a, b, P, p_src,
     m_row, m_src)`` makes row b = a + 1 send, besides its own outgoing waves,
     ``P x_a + p_src`` (row a's incoming waves and the sources) and adds
@@ -346,6 +413,8 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()
     """
     B, n, N = motion.shape
     W = N // 3
+    if W > 1:
+        return _solve_by_elimination(scatter, motion, gust, moment_in, iso_C, iso_CG, extra)
     T = np.zeros((B, n * N, n * N), complex)
     src = np.zeros((B, n * N, 2 * n), complex)
     down_slots = np.r_[0:W, 2 * W:3 * W]
@@ -374,6 +443,15 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()
     if (~lower).any():
         x[~lower] = np.linalg.solve(A[~lower], src[~lower])
     inc = x.reshape(B, n, N, 2 * n)
+    return _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra, inc)
+
+
+def _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra, inc):
+    """C, CG and the waves leaving the system from the solved incoming waves ``inc`` (B, n, 3W, 2n)."""
+    B, n, N = motion.shape
+    W = N // 3
+    down_slots = np.r_[0:W, 2 * W:3 * W]
+    up_slots = np.arange(W, 2 * W)
     moments = np.einsum("bls,blsc->blc", moment_in, inc)
     for a, b, _, _, m_row, m_src in extra:
         moments[:, b] += np.einsum("bs,bsc->bc", m_row, inc[:, a]) + m_src
@@ -390,6 +468,82 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()
         if b == n - 1:
             down += np.einsum("bos,bsc->boc", P[:, down_slots], inc[:, a]) + p_src[:, down_slots]
     return C, CG, inc, up, down.reshape(B, 2, W, 2 * n)
+
+
+def _solve_by_elimination(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()):
+    r""":func:`solve_wave_systems` for W > 1: the downstream-running waves eliminated first.
+
+    Let :math:`u_l` be the upstream-running waves (A-) reaching row l from row l + 1
+    (l = 0 .. n-2) and :math:`d_l` the downstream-running ones (A+, G) reaching row l
+    from row l - 1 (:math:`d_0 = 0`: nothing enters from upstream; :math:`u_{n-1} = 0`).
+    The downstream equations run one way only,
+
+    .. math:: d_{l+1} = S_l^{DD} d_l + S_l^{DU} u_l + e_l^D\;(+\ \text{remainder terms from row } l-1),
+
+    so by forward recursion :math:`d_l = F_l u + f_l` exactly (no solve: the
+    downstream block of :math:`I - T` is unit lower triangular), and the upstream
+    equations :math:`u_{l-1} = S_l^{UD} d_l + S_l^{UU} u_l + e_l^U` become
+
+    .. math:: \Big(I - \big[S_l^{UD}F_l + S_l^{UU}E_l\big]_l\Big)\,u = \big[S_l^{UD}f_l + e_l^U\big]_l,
+
+    :math:`E_l` the selection of :math:`u_l`: one :math:`(n-1)W` system per batch entry
+    (LAPACK with partial pivoting), where the full system has 3nW unknowns. The
+    remainder terms (``extra``, :mod:`rowcouple.coupling.convected`) enter the same
+    recursion. Same returns as :func:`solve_wave_systems`.
+    """
+    B, n, N = motion.shape
+    W = N // 3
+    D = np.r_[0:W, 2 * W:3 * W]
+    U = np.arange(W, 2 * W)
+    nu = (n - 1) * W
+    src = np.zeros((B, n, N, 2 * n), complex)           # every row's own sources, by column
+    for l in range(n):
+        src[:, l, :, l] = motion[:, l]
+        src[:, l, :, n + l] = gust[:, l]
+    by_b = {}
+    for a, b, P, p_src, _, _ in extra:
+        by_b.setdefault(b, []).append((a, P, p_src))
+    F = [np.zeros((B, 2 * W, nu), complex)]              # d_l = F_l u + f_l
+    f = [np.zeros((B, 2 * W, 2 * n), complex)]
+
+    def upstream(l):                                     # x_l^U = E_l u
+        E = np.zeros((B, W, nu), complex)
+        if l < n - 1:
+            E[:, :, l * W:(l + 1) * W] = np.eye(W)
+        return E
+
+    Es = [upstream(l) for l in range(n)]
+
+    def acting(Sm, rows_sel, l):
+        """(F, f) of rows_sel of Sm (B, N, N) acting on row l's incoming waves."""
+        return (np.matmul(Sm[:, rows_sel][:, :, D], F[l]) + np.matmul(Sm[:, rows_sel][:, :, U], Es[l]),
+                np.matmul(Sm[:, rows_sel][:, :, D], f[l]))
+
+    for l in range(n - 1):
+        Fl, fl = acting(scatter[:, l], D, l)
+        fl = fl + src[:, l][:, D]
+        for a, P, p_src in by_b.get(l, ()):
+            Fa, fa = acting(P, D, a)
+            Fl, fl = Fl + Fa, fl + fa + p_src[:, D]
+        F.append(Fl)
+        f.append(fl)
+    M = np.zeros((B, nu, nu), complex)
+    r = np.zeros((B, nu, 2 * n), complex)
+    for l in range(1, n):
+        Ml, rl = acting(scatter[:, l], U, l)
+        rl = rl + src[:, l][:, U]
+        for a, P, p_src in by_b.get(l, ()):
+            Ma, ra = acting(P, U, a)
+            Ml, rl = Ml + Ma, rl + ra + p_src[:, U]
+        M[:, (l - 1) * W:l * W] = Ml
+        r[:, (l - 1) * W:l * W] = rl
+    u = np.linalg.solve(np.eye(nu) - M, r) if nu else r
+    inc = np.zeros((B, n, N, 2 * n), complex)
+    for l in range(n):
+        inc[:, l][:, D] = np.matmul(F[l], u) + f[l]
+        if l < n - 1:
+            inc[:, l, W:2 * W] = u[:, l * W:(l + 1) * W]
+    return _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra, inc)
 
 
 def _forward_substitution(A, b):

@@ -23,8 +23,10 @@ call (:func:`rowcouple.coupling.scattering.solve_wave_systems`: batched LAPACK
 gives each system exactly the factorisation it gets alone; the systems with no
 acoustic wave kept are unit lower triangular and go through forward
 substitution). Input is validated once, at the entry point. With ``modes=``
-(the coupled-mode model) every IBPA is one :func:`~rowcouple.coupling.system.couple`,
-stacked into the same :class:`CoupledSweep`.
+(the coupled-mode model) each IBPA is one batch of all the positions
+(:func:`rowcouple.coupling.mode_batch.solve_positions`: the isolated rows once, the
+positions by elimination, in chunks of bounded memory), stacked into the same
+:class:`CoupledSweep`.
 
 The result, :class:`CoupledSweep`, is a sequence of
 :class:`~rowcouple.coupling.system.CoupledSystem` (one per IBPA, built on access) that
@@ -56,7 +58,9 @@ from rowcouple.base.budget import check_sweep
 from rowcouple.base.errors import DomainError
 from rowcouple.isolated import interface as _isolated
 from rowcouple.base.threads import one_blas_thread
-from .system import CoupledSystem, couple, one_wave_system
+from .system import CoupledSystem, couple, kept_waves, one_wave_system
+from .mode_batch import solve_positions
+from rowcouple.base import progress
 from rowcouple.flow.kinematics import WaveKinematics, check_wave, row_index, wave_kinematics
 from rowcouple.flow.lattice import build_lattice
 from rowcouple.flow.rows import RowSystem
@@ -297,14 +301,7 @@ def solve_sweeps(systems, j, lam, given, waves, options: SweepOptions):
     """
     o = options
     if o.modes is not None:
-        # the coupled-mode model: one couple() per IBPA, stacked
-        kw = dict(modes=o.modes, include_decaying=o.include_decaying, tangential_offsets=o.tangential_offsets,
-                  n_points=o.n_points, reference_points=o.reference_points, model=o.model,
-                  allow_large=o.allow_large, vortical=o.vortical)
-        one = (lambda x: {"ibpa_deg": float(x)}) if given == "ibpa_deg" else (lambda x: {"m": float(x)})
-        betas = waves if given == "ibpa_deg" else np.degrees(waves * systems[0][j].spacing)
-        return tuple(CoupledSweep.from_couplings(s, j, lam, betas, (couple(s, j, lam, **one(x), **kw)
-                                                                    for x in waves)) for s in systems)
+        return _solve_mode_sweeps(systems, j, lam, given, waves, o)
     groups = {}
     for i, s in enumerate(systems):
         groups.setdefault(signature(s), []).append(i)
@@ -315,6 +312,62 @@ def solve_sweeps(systems, j, lam, given, waves, options: SweepOptions):
                                                o.tangential_offsets, o.n_points, o.reference_points, o.model,
                                                o.allow_large)):
             out[i] = sw
+    return tuple(out)
+
+
+def _solve_mode_sweeps(systems, j, lam, given, waves, o):
+    """The coupled-mode sweeps: per excitation wave, every system of one signature in one
+    batch (:func:`rowcouple.coupling.mode_batch.solve_positions`), the isolated rows shared.
+
+    Only the stacked arrays are kept; an item (``sweep[k]``, a whole
+    :class:`~rowcouple.coupling.system.CoupledSystem` with its row matrices) is solved again
+    when asked for, by :func:`~rowcouple.coupling.system.couple`, which gives the same
+    numbers. Progress is reported per wave (:mod:`rowcouple.base.progress`).
+    """
+    n = len(systems[0])
+    K = len(waves)
+    kw = dict(modes=o.modes, include_decaying=o.include_decaying, tangential_offsets=o.tangential_offsets,
+              n_points=o.n_points, reference_points=o.reference_points, model=o.model,
+              allow_large=o.allow_large, vortical=o.vortical)
+    one = (lambda x: {"ibpa_deg": float(x)}) if given == "ibpa_deg" else (lambda x: {"m": float(x)})
+    betas = waves if given == "ibpa_deg" else np.degrees(waves * systems[0][j].spacing)
+    groups = {}
+    for i, s in enumerate(systems):
+        groups.setdefault(signature(s), []).append(i)
+    G = len(systems)
+    C = np.empty((G, K, n, n), complex)
+    CG = np.empty((G, K, n, n), complex)
+    iso_C = np.empty((G, K, n), complex)
+    iso_CG = np.empty((G, K, n), complex)
+    omega = np.empty((G, K, n))
+    lam_rows = np.empty((G, K, n))
+    cut_rows = np.empty((G, K, n), bool)
+    done = 0
+    for members in groups.values():
+        group = [systems[i] for i in members]
+        for k, x in enumerate(waves):
+            w = one(x)
+            kin, lattice, kins, lam_w, cut, kd, ku, kv = kept_waves(group[0], j, lam, w.get("ibpa_deg"),
+                                                                    w.get("m"), o.modes, o.allow_large)
+            res = solve_positions(group, lattice, lam_w, kd, ku, kv, cut, y0=o.tangential_offsets,
+                                  include_decaying=o.include_decaying, refs=o.reference_points, model=o.model,
+                                  n_points=o.n_points, allow_large=o.allow_large, vortical=o.vortical)
+            C[members, k] = res["C"]
+            CG[members, k] = res["CG"]
+            iso_C[members, k] = res["iso_C"]
+            iso_CG[members, k] = res["iso_CG"]
+            omega[members, k] = np.asarray(kin.omega).reshape(n)
+            lam_rows[members, k] = np.asarray(kin.reduced_frequency).real.reshape(n)
+            cut_rows[members, k] = np.asarray(kin.cut_on).reshape(n)
+            done += 1
+            progress.step("coupled-mode waves", done, K * len(groups))
+    out = []
+    for g, s in enumerate(systems):
+        def item(k, s=s):
+            return couple(s, j, lam, **one(waves[k]), **kw)
+
+        out.append(CoupledSweep(s, j, lam, betas, C[g], CG[g], iso_C[g], iso_CG[g], omega[g], lam_rows[g],
+                                cut_rows[g], item))
     return tuple(out)
 
 

@@ -99,7 +99,6 @@ import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from rowcouple.base import checks as _checks
 from rowcouple.isolated import interface as _isolated
@@ -108,20 +107,14 @@ from rowcouple.flow.kinematics import check_wave, wave_kinematics
 from rowcouple.flow.lattice import Lattice, build_lattice
 from rowcouple.flow.rows import RowSystem
 from .reference_points import reference_points_keyword
-from .convected import VORTICAL, remainder_couplings, remainder_terms, summed_pairs
-from .scattering import RowScattering, mode_scattering, one_wave_scattering, solve_wave_systems
+from .convected import VORTICAL, summed_pairs
+from .mode_batch import MAX_DECAY_RATE, NEGLIGIBLE_DECAY, kept_acoustic, solve_positions
+from .scattering import RowScattering, one_wave_scattering, solve_wave_systems
 
-__all__ = ["isolated_row_coefficients", "CoupledSystem", "RowScattering", "couple"]
+__all__ = ["isolated_row_coefficients", "CoupledSystem", "RowScattering", "couple", "kept_waves", "mode_system"]
 
 #: Relative size below which a kept wave's frame reduced frequency counts as exactly zero, [-].
 ZERO_FRAME_FREQUENCY = 1e-12
-
-#: A kept cut-off wave whose amplitude falls by more than exp(-NEGLIGIBLE_DECAY) over
-#: the narrowest gap (4e-18 of what left the row) has its acoustic slots dropped, [-].
-NEGLIGIBLE_DECAY = 40.0
-#: Largest decay rate |Im k| of a kept cut-off wave, [1/c_ref]: beyond it the isolated
-#: row's outgoing amplitudes, referred to the leading edge, overflow (rows that touch).
-MAX_DECAY_RATE = 200.0
 
 def isolated_row_coefficients(space_chord, stagger_deg, mach, reduced_frequency, m_times_s,
                               elastic_axis, n_points=None, *, allow_large=False):
@@ -327,6 +320,43 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     if model is not None and not isinstance(model, _isolated.IsolatedRowModel):
         raise ValueError(f"model must implement rowcouple.isolated.interface.IsolatedRowModel, got {model!r}")
     allow_large = _checks.flag("allow_large", allow_large)
+    y0 = np.zeros(n) if tangential_offsets is None else _checks.finite_array(
+        "tangential_offsets", tangential_offsets)
+    if y0.shape != (n,):
+        raise ValueError(f"tangential_offsets must have one entry per row ({n}), got shape {y0.shape}")
+    include_decaying = _checks.flag("include_decaying", include_decaying)
+    kin, lattice, kins, lam, cut, kd, ku, kv = kept_waves(system, j, reduced_frequency, ibpa_deg, m, modes,
+                                                          allow_large)
+    W = len(lattice)
+    if W == 1 and (modes is None or vortical != "all" or not summed_pairs(system)):
+        # the paper's model: the sweeps' kernel, a batch of one
+        acoustic = kept_acoustic(system, cut, kd, ku, include_decaying, False)
+        le = np.array([[row.le_x for row in system]])
+        tables = one_wave_scattering(tuple(system), le, y0, lam, lattice.m, kd, ku, kv, acoustic, refs,
+                                     _isolated.FLAT_PLATE if model is None else model, n_points, allow_large)
+        return one_wave_system(tables, 0, 0, kin, lattice, acoustic[0])
+    res = solve_positions([system], lattice, lam, kd, ku, kv, cut, y0=y0, include_decaying=include_decaying,
+                          refs=refs, model=model, n_points=n_points, allow_large=allow_large, vortical=vortical,
+                          keep_rows=True)
+    return mode_system(res, 0, kin, lattice, kins)
+
+
+def kept_waves(system, j, reduced_frequency, ibpa_deg, m, modes, allow_large):
+    """The kept waves of one excitation and their kinematics, checked (:func:`couple`'s first step).
+
+    Depends on the rows' pitches, speeds and flow, not on their positions: a gap study
+    shares it. Returns ``(kin, lattice, kins, lam, cut, k_down, k_up, k_vort)``: the
+    excitation's kinematics, the :class:`~rowcouple.flow.lattice.Lattice`, the kinematics of
+    every kept wave, each row's reduced frequency of each wave (n, W), whether each is cut
+    on in every row (W,), and the axial wavenumbers (W,).
+
+    Raises
+    ------
+    ResonanceError, DomainError
+        Naming the row, when a kept wave puts a row on an acoustic resonance or beyond the
+        supported domain (:func:`rowcouple.flow.kinematics.check_wave`).
+    """
+    n = len(system)
     kin = wave_kinematics(system, j, reduced_frequency, ibpa_deg_j=ibpa_deg, m=m)
     if kin.m.ndim:
         if kin.m.size != 1:
@@ -334,11 +364,6 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
     # names the row on a resonance or beyond the domain
     check_wave(system, kin, ibpa_deg, allow_large=allow_large)
     mm = float(kin.m.reshape(-1)[0])
-    y0 = np.zeros(n) if tangential_offsets is None else _checks.finite_array(
-        "tangential_offsets", tangential_offsets)
-    if y0.shape != (n,):
-        raise ValueError(f"tangential_offsets must have one entry per row ({n}), got shape {y0.shape}")
-    include_decaying = _checks.flag("include_decaying", include_decaying)
     ref = system[kin.reference_row]
     lattice = build_lattice(system, mm, float(np.ravel(kin.omega_abs)[0]), modes)
     if len(lattice) == 1:
@@ -360,39 +385,7 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
                    allow_large=allow_large)
     cut = np.all(np.asarray(kins.cut_on).reshape(n, -1), axis=0)
     kd, ku, kv = (np.asarray(k, complex).reshape(-1) for k in (kins.k_down, kins.k_up, kins.k_vort))
-    acoustic = cut | include_decaying
-    if len(lattice) > 1 and include_decaying:
-        # a cut-off wave that dies out over the narrowest gap cannot reach a neighbour
-        rate = np.maximum(np.abs(kd.imag), np.abs(ku.imag))
-        g_min = float(np.min(system.gaps)) if n > 1 else np.inf
-        acoustic = cut | ((rate * g_min <= NEGLIGIBLE_DECAY) & (rate <= MAX_DECAY_RATE))
-    W = len(lattice)
-    # log of each incoming slot's |phase factor| where the wave first reaches its row (coupled modes):
-    # A+ at the leading edge, A- at the trailing edge, G (never evanescent) 0
-    le = np.array([row.le_x for row in system])[:, None]
-    te = np.array([row.te_x for row in system])[:, None]
-    ls_in = np.stack([-kd.imag[None, :] * le, -ku.imag[None, :] * te, np.zeros((n, W))], axis=1)
-    # outgoing slots are scaled as the slot they feed; waves leaving the system at the edge row
-    ls_out = np.zeros_like(ls_in)
-    ls_out[:-1, 0] = ls_in[1:, 0]
-    ls_out[-1, 0] = -kd.imag * te[-1]
-    ls_out[1:, 1] = ls_in[:-1, 1]
-    ls_out[0, 1] = -ku.imag * le[0]
-    if W == 1 and (modes is None or vortical != "all" or not summed_pairs(system)):
-        # the paper's model: the sweeps' kernel, a batch of one
-        le = np.array([[row.le_x for row in system]])
-        tables = one_wave_scattering(tuple(system), le, y0, lam, lattice.m, kd, ku, kv, acoustic, refs,
-                                     _isolated.FLAT_PLATE if model is None else model, n_points, allow_large)
-        return one_wave_system(tables, 0, 0, kin, lattice, acoustic[0])
-    rows = []
-    for l, row in enumerate(system):
-        classes = lattice.row_classes(row)
-        rows.append(mode_scattering(row, np.array([lam[l, c[0]] for c in classes]), lattice.m, kd, ku, kv, y0[l],
-                                    acoustic, classes, refs, _isolated.FLAT_PLATE if model is None else model,
-                                    n_points, ls_in[l], ls_out[l], allow_large))
-    extra = remainder_terms(rows, remainder_couplings(system, lattice, rows, refs, y0, lam)) \
-        if vortical == "all" else ()
-    return _solve(tuple(rows), kin, lattice, kins, acoustic, (ls_in, ls_out), extra)
+    return kin, lattice, kins, lam, cut, kd, ku, kv
 
 
 def one_wave_system(tables, g, k, kin, lattice, acoustic, solved=None) -> CoupledSystem:
@@ -416,32 +409,32 @@ def one_wave_system(tables, g, k, kin, lattice, acoustic, solved=None) -> Couple
                          inc[:, :, None, :], up, down, np.array([acoustic]), None)
 
 
-def _solve(rows, kin, lattice, kins, acoustic, scale, extra=()) -> CoupledSystem:
-    r"""Solve the coupled-mode system (:func:`~rowcouple.coupling.scattering.solve_wave_systems`,
-    a batch of one) and refer the waves back to global amplitudes.
+def mode_system(res, g, kin, lattice, kins) -> CoupledSystem:
+    r"""The :class:`CoupledSystem` of position g of a coupled-mode batch (the output of
+    :func:`rowcouple.coupling.mode_batch.solve_positions`, with ``keep_rows``), its waves
+    referred back to global amplitudes.
 
     The rows' matrices act on :math:`d\,A`, d the magnitude of each incoming wave's
     phase factor :math:`|e^{ikx}|` at the point where it first reaches its row
     (A+ at the leading edge, A- at the trailing edge; outgoing slots scaled as
-    the slot they feed; ``scale`` = (log d_in, log d_out)): a cut-off wave's global
+    the slot they feed; ``log_scale`` = (log d_in, log d_out)): a cut-off wave's global
     amplitude grows like :math:`e^{|\mathrm{Im}\,k|\,|x|}` away from the origin, and
     without this diagonal scaling the system loses every digit for gaps of a chord (the
     answer would depend on the axial origin) and overflows at high orders.
     ``rows[l].scatter`` etc. are then in these scaled amplitudes; the reported
     ``incoming_modes`` and ``leaving_*_modes`` are global again.
     """
+    rows = res["rows"][g]
     n = len(rows)
     W = len(lattice)
-    stack = [np.stack([getattr(rs, f) for rs in rows])[None] for f in ("scatter", "motion", "gust", "moment_in")]
-    iso_C = np.array([[rs.moment_motion for rs in rows]])
-    iso_CG = np.array([[rs.moment_gust for rs in rows]])
-    C, CG, inc, up, down = (x[0] for x in solve_wave_systems(*stack, iso_C, iso_CG, extra))
+    C, CG, inc, up, down = (res[k][g] for k in ("C", "CG", "inc", "up", "down"))
     inc_modes = inc.reshape(n, 3, W, 2 * n)
+    ls_in, ls_out = (x[g] for x in res["log_scale"])
     # back to global amplitudes (a decaying wave's may overflow to inf: it is then nil in the rows)
-    ls_in, ls_out = scale
     with np.errstate(over="ignore", invalid="ignore"):
         inc_modes = inc_modes * np.exp(-ls_in)[:, :, :, None]
         up = up * np.exp(-ls_out[0, 1])[:, None]
         down = down * np.exp(-ls_out[-1][[0, 2]])[:, :, None]
-    return CoupledSystem(C, CG, iso_C[0], iso_CG[0], np.ascontiguousarray(inc_modes[:, :, 0, :]), up[0],
-                         down[:, 0, :], kin, rows, lattice, kins, inc_modes, up, down, np.asarray(acoustic), scale)
+    return CoupledSystem(C, CG, res["iso_C"], res["iso_CG"], np.ascontiguousarray(inc_modes[:, :, 0, :]),
+                         up[0], down[:, 0, :], kin, rows, lattice, kins, inc_modes, up, down,
+                         np.asarray(res["acoustic"][g]), (ls_in, ls_out))
