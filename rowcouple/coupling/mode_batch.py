@@ -32,7 +32,7 @@ from rowcouple.isolated import interface as _isolated
 from .convected import remainder_couplings, remainder_terms
 from .scattering import local_modes, mode_scattering, row_scattering, solve_wave_systems
 
-__all__ = ["CHUNK_BYTES", "kept_acoustic", "log_scales", "solve_positions"]
+__all__ = ["CHUNK_BYTES", "kept_acoustic", "log_scales", "check_classes", "solve_positions"]
 
 #: Most bytes of row scattering matrices held at once by :func:`solve_positions`, [B].
 CHUNK_BYTES = 48 * 2**20
@@ -58,6 +58,40 @@ def kept_acoustic(system, cut, k_down, k_up, include_decaying, several):
     return acoustic
 
 
+def check_classes(system, lattice, lam, model, n_points, allow_large):
+    """Refuse, before any cascade is built, a kept wave that takes a row beyond the supported domain.
+
+    Every class of every row (its frame reduced frequency and reduced IBPA) is set up as a
+    flat-plate cascade without building it (:class:`~rowcouple.isolated.cascade.FlatPlateCascade`
+    checks its domain and kernel budget first: :mod:`rowcouple.base.domain`), so a
+    coupled-mode computation that would reach a limit says so at once, not after the
+    cascades before it. Only for the flat-plate model (another model checks its own).
+
+    Raises
+    ------
+    DomainError
+        Naming the row and the limit.
+    """
+    from rowcouple.base.errors import DomainError
+    from rowcouple.flow.kinematics import reduce_ibpa_deg
+    from rowcouple.isolated.cascade import FlatPlateCascade
+
+    if model is not None and model is not _isolated.FLAT_PLATE:
+        return
+    m = np.asarray(lattice.m, float)
+    for l, row in enumerate(system):
+        for c in lattice.row_classes(row):
+            lam_c = abs(float(lam[l, c[0]]))
+            beta = float(reduce_ibpa_deg(np.degrees(m[c[0]] * row.spacing))[0])
+            try:
+                FlatPlateCascade(row.spacing / row.chord, row.stagger_deg, row.mach, lam_c, beta, n_points=n_points,
+                                 allow_large=allow_large, _defer_build=True)
+            except DomainError as exc:
+                raise DomainError(f"{row.label(l)}, scattered wave at reduced frequency {lam_c:.4g} in its frame "
+                                  f"(coupled modes, {len(lattice)} waves): {exc}", parameter=exc.parameter,
+                                  value=exc.value, limit=exc.limit) from None
+
+
 def log_scales(systems, k_down, k_up):
     r"""(log d_in, log d_out), each (G, n, 3, W): log of the magnitude of each incoming slot's
     phase factor :math:`|e^{ikx}|` where the wave first reaches its row (A+ at the leading
@@ -78,7 +112,7 @@ def log_scales(systems, k_down, k_up):
 
 
 def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, include_decaying, refs, model,
-                    n_points, allow_large, vortical, keep_rows=False):
+                    n_points, allow_large, vortical, keep_rows=False, checked=False):
     r"""The coupled-mode system of every row system of ``systems`` (equal but for the rows'
     axial positions) for one excitation wave.
 
@@ -96,6 +130,9 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
         Tangential offsets.
     include_decaying, refs, model, n_points, allow_large, vortical
         As in :func:`rowcouple.coupling.system.couple` (checked there).
+    checked : bool
+        The classes were checked already (:func:`check_classes`); else they are checked
+        here, before any cascade is built.
     keep_rows : bool
         Also return each position's :class:`~rowcouple.coupling.scattering.RowScattering`
         (a single solve's ``rows``).
@@ -114,6 +151,8 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
     n, G, W = len(base), len(systems), len(lattice)
     model = _isolated.FLAT_PLATE if model is None else model
     several = W > 1
+    if not checked:
+        check_classes(base, lattice, lam, model, n_points, allow_large)
     acoustic = np.array([kept_acoustic(s, cut, k_down, k_up, include_decaying, several) for s in systems])
     asked = np.any(acoustic, axis=0)
     locals_ = []

@@ -452,16 +452,17 @@ def _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra,
     W = N // 3
     down_slots = np.r_[0:W, 2 * W:3 * W]
     up_slots = np.arange(W, 2 * W)
-    moments = np.einsum("bls,blsc->blc", moment_in, inc)
+    moments = np.einsum("bls,blsc->blc", moment_in, inc) if W == 1 else np.matmul(moment_in[:, :, None, :], inc)[:, :, 0]
     for a, b, _, _, m_row, m_src in extra:
         moments[:, b] += np.einsum("bs,bsc->bc", m_row, inc[:, a]) + m_src
     eye = np.eye(n, dtype=bool)
     C = moments[:, :, :n] + np.where(eye, iso_C[:, :, None], 0.0)
     CG = moments[:, :, n:] + np.where(eye, iso_CG[:, :, None], 0.0)
-    up = np.einsum("bos,bsc->boc", scatter[:, 0][:, up_slots], inc[:, 0])
+    product = (lambda A, x: np.einsum("bos,bsc->boc", A, x)) if W == 1 else np.matmul
+    up = product(scatter[:, 0][:, up_slots], inc[:, 0])
     up[:, :, 0] += motion[:, 0][:, up_slots]
     up[:, :, n] += gust[:, 0][:, up_slots]
-    down = np.einsum("bos,bsc->boc", scatter[:, -1][:, down_slots], inc[:, -1])
+    down = product(scatter[:, -1][:, down_slots], inc[:, -1])
     down[:, :, n - 1] += motion[:, -1][:, down_slots]
     down[:, :, 2 * n - 1] += gust[:, -1][:, down_slots]
     for a, b, P, p_src, _, _ in extra:
@@ -503,41 +504,44 @@ def _solve_by_elimination(scatter, motion, gust, moment_in, iso_C, iso_CG, extra
     by_b = {}
     for a, b, P, p_src, _, _ in extra:
         by_b.setdefault(b, []).append((a, P, p_src))
-    F = [np.zeros((B, 2 * W, nu), complex)]              # d_l = F_l u + f_l
+    # d_l = F_l u + f_l; F_l is nil beyond the columns of u_0 .. u_{l-1}
+    F = [np.zeros((B, 2 * W, nu), complex)]
     f = [np.zeros((B, 2 * W, 2 * n), complex)]
 
-    def upstream(l):                                     # x_l^U = E_l u
-        E = np.zeros((B, W, nu), complex)
+    def acting(Sm, rows_sel, l, Fout, fout):
+        """Add rows_sel of Sm (B, N, N), acting on row l's incoming waves, to (Fout, fout)."""
+        rows = Sm[:, rows_sel]
+        SD, SU = rows[:, :, D], rows[:, :, U]
+        if l > 0:
+            w = l * W
+            Fout[:, :, :w] += np.matmul(SD, F[l][:, :, :w])
+            fout += np.matmul(SD, f[l])
         if l < n - 1:
-            E[:, :, l * W:(l + 1) * W] = np.eye(W)
-        return E
-
-    Es = [upstream(l) for l in range(n)]
-
-    def acting(Sm, rows_sel, l):
-        """(F, f) of rows_sel of Sm (B, N, N) acting on row l's incoming waves."""
-        return (np.matmul(Sm[:, rows_sel][:, :, D], F[l]) + np.matmul(Sm[:, rows_sel][:, :, U], Es[l]),
-                np.matmul(Sm[:, rows_sel][:, :, D], f[l]))
+            Fout[:, :, l * W:(l + 1) * W] += SU           # x_l^U = u_l
 
     for l in range(n - 1):
-        Fl, fl = acting(scatter[:, l], D, l)
-        fl = fl + src[:, l][:, D]
+        Fl = np.zeros((B, 2 * W, nu), complex)
+        fl = np.array(src[:, l][:, D])
+        acting(scatter[:, l], D, l, Fl, fl)
         for a, P, p_src in by_b.get(l, ()):
-            Fa, fa = acting(P, D, a)
-            Fl, fl = Fl + Fa, fl + fa + p_src[:, D]
+            acting(P, D, a, Fl, fl)
+            fl += p_src[:, D]
         F.append(Fl)
         f.append(fl)
     M = np.zeros((B, nu, nu), complex)
     r = np.zeros((B, nu, 2 * n), complex)
     for l in range(1, n):
-        Ml, rl = acting(scatter[:, l], U, l)
-        rl = rl + src[:, l][:, U]
+        Ml = np.zeros((B, W, nu), complex)
+        rl = np.array(src[:, l][:, U])
+        acting(scatter[:, l], U, l, Ml, rl)
         for a, P, p_src in by_b.get(l, ()):
-            Ma, ra = acting(P, U, a)
-            Ml, rl = Ml + Ma, rl + ra + p_src[:, U]
+            acting(P, U, a, Ml, rl)
+            rl += p_src[:, U]
         M[:, (l - 1) * W:l * W] = Ml
         r[:, (l - 1) * W:l * W] = rl
-    u = np.linalg.solve(np.eye(nu) - M, r) if nu else r
+    A = -M
+    A[:, np.arange(nu), np.arange(nu)] += 1.0
+    u = np.linalg.solve(A, r) if nu else r
     inc = np.zeros((B, n, N, 2 * n), complex)
     for l in range(n):
         inc[:, l][:, D] = np.matmul(F[l], u) + f[l]

@@ -59,7 +59,7 @@ from rowcouple.base.errors import DomainError
 from rowcouple.isolated import interface as _isolated
 from rowcouple.base.threads import one_blas_thread
 from .system import CoupledSystem, couple, kept_waves, one_wave_system
-from .mode_batch import solve_positions
+from .mode_batch import check_classes, solve_positions
 from rowcouple.base import progress
 from rowcouple.flow.kinematics import WaveKinematics, check_wave, row_index, wave_kinematics
 from rowcouple.flow.lattice import build_lattice
@@ -322,7 +322,10 @@ def _solve_mode_sweeps(systems, j, lam, given, waves, o):
     Only the stacked arrays are kept; an item (``sweep[k]``, a whole
     :class:`~rowcouple.coupling.system.CoupledSystem` with its row matrices) is solved again
     when asked for, by :func:`~rowcouple.coupling.system.couple`, which gives the same
-    numbers. Progress is reported per wave (:mod:`rowcouple.base.progress`).
+    numbers. Every wave is set up and its rows' classes checked against the supported
+    domain first (:func:`~rowcouple.coupling.mode_batch.check_classes`), so a limit is met
+    before the work, not after it. Progress is reported per wave
+    (:mod:`rowcouple.base.progress`).
     """
     n = len(systems[0])
     K = len(waves)
@@ -342,25 +345,27 @@ def _solve_mode_sweeps(systems, j, lam, given, waves, o):
     omega = np.empty((G, K, n))
     lam_rows = np.empty((G, K, n))
     cut_rows = np.empty((G, K, n), bool)
-    done = 0
+    # every wave of every group set up and checked before any cascade is built
+    plans = []
     for members in groups.values():
         group = [systems[i] for i in members]
         for k, x in enumerate(waves):
             w = one(x)
-            kin, lattice, kins, lam_w, cut, kd, ku, kv = kept_waves(group[0], j, lam, w.get("ibpa_deg"),
-                                                                    w.get("m"), o.modes, o.allow_large)
-            res = solve_positions(group, lattice, lam_w, kd, ku, kv, cut, y0=o.tangential_offsets,
-                                  include_decaying=o.include_decaying, refs=o.reference_points, model=o.model,
-                                  n_points=o.n_points, allow_large=o.allow_large, vortical=o.vortical)
-            C[members, k] = res["C"]
-            CG[members, k] = res["CG"]
-            iso_C[members, k] = res["iso_C"]
-            iso_CG[members, k] = res["iso_CG"]
-            omega[members, k] = np.asarray(kin.omega).reshape(n)
-            lam_rows[members, k] = np.asarray(kin.reduced_frequency).real.reshape(n)
-            cut_rows[members, k] = np.asarray(kin.cut_on).reshape(n)
-            done += 1
-            progress.step("coupled-mode waves", done, K * len(groups))
+            waves_k = kept_waves(group[0], j, lam, w.get("ibpa_deg"), w.get("m"), o.modes, o.allow_large)
+            check_classes(group[0], waves_k[1], waves_k[3], o.model, o.n_points, o.allow_large)
+            plans.append((members, group, k, waves_k))
+    for done, (members, group, k, (kin, lattice, kins, lam_w, cut, kd, ku, kv)) in enumerate(plans, 1):
+        res = solve_positions(group, lattice, lam_w, kd, ku, kv, cut, y0=o.tangential_offsets,
+                              include_decaying=o.include_decaying, refs=o.reference_points, model=o.model,
+                              n_points=o.n_points, allow_large=o.allow_large, vortical=o.vortical, checked=True)
+        C[members, k] = res["C"]
+        CG[members, k] = res["CG"]
+        iso_C[members, k] = res["iso_C"]
+        iso_CG[members, k] = res["iso_CG"]
+        omega[members, k] = np.asarray(kin.omega).reshape(n)
+        lam_rows[members, k] = np.real(np.asarray(kin.reduced_frequency)).reshape(n)
+        cut_rows[members, k] = np.asarray(kin.cut_on).reshape(n)
+        progress.step("coupled-mode waves", done, len(plans))
     out = []
     for g, s in enumerate(systems):
         def item(k, s=s):

@@ -70,7 +70,7 @@ __all__ = [
     "COLUMNS", "PAPER_FIGURES", "draw_figure", "PICTURES", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
     "FIG7_BETAS", "FIG9_RATIOS", "FIG10_GAPS", "FIG10_SOLIDITIES", "VARIANTS", "DEFAULT_VARIANT", "MAX_FIGURE_MODES", "modes_variant",
     "FigureSpec", "FIGURES",
-    "fig2", "fig3", "fig4", "fig4_modes", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
+    "fig2", "fig2_note", "fig3", "fig4", "fig4_modes", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
 ]
 
 #: Real reduced frequency of the row studied in Figs. 3-8, [-].
@@ -194,8 +194,29 @@ def fig2(variant=DEFAULT_VARIANT, **options):
     from rowcouple.response import noise
 
     noise_options = dict(VARIANTS[_variant(variant)].get("noise", {}))
+    if noise_options.get("modes") is not None:
+        # the coupled-mode curve stops where its cascades leave the supported domain (fig2_note)
+        noise_options["skip_beyond_domain"] = True
     data = noise.fig2_data(**options, **noise_options)
     return _table(COLUMNS["fig2"], [tuple(row[c] for c in COLUMNS["fig2"]) for row in data])
+
+
+def fig2_note(variant=DEFAULT_VARIANT, **options):
+    """What Fig. 2 of ``variant`` leaves out, in one line, or None (the one-wave variants
+    leave out nothing): with coupled modes, the Mach numbers of the sweep at which the
+    scattered waves' cascades exceed the supported domain (:func:`rowcouple.response.noise.beyond_domain`)."""
+    from rowcouple.response import noise
+
+    noise_options = dict(VARIANTS[_variant(variant)].get("noise", {}))
+    if noise_options.get("modes") is None:
+        return None
+    machs = options.get("machs")
+    machs = noise.fig2_machs() if machs is None else machs
+    outside = noise.beyond_domain(machs, options.get("gap_for_mach_sweep", noise.DEFAULT_GAP), **noise_options)
+    if not outside:
+        return None
+    return (f"the coupled-mode curve leaves out M >= {min(outside):.4g} ({len(outside)} Mach numbers): there "
+            "the scattered waves' cascades exceed the supported kernel size")
 
 
 def fig3(variant=DEFAULT_VARIANT):

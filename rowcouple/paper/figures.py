@@ -46,7 +46,7 @@ from . import data as paper
 from . import verdicts
 
 from rowcouple.pictures import plotting
-from rowcouple.base import atomic, budget
+from rowcouple.base import atomic, budget, progress
 from rowcouple.base.threads import single_threaded_blas
 from rowcouple.base.workers import NoWorkers, map_in_workers
 
@@ -189,6 +189,21 @@ def _write_figure(spec, table, out_dir):
     return [csv_path, png_path]
 
 
+#: Least seconds between two progress lines of one figure on stderr (a long figure
+#: reports at least this often; :mod:`rowcouple.base.progress`).
+PROGRESS_INTERVAL_S = 10.0
+
+
+def _progress_line(name, t0):
+    def write(line):
+        print(f"  {name:5s} ...   {time.perf_counter() - t0:5.0f} s: {line}", file=sys.stderr, flush=True)
+    return write
+
+
+def _quiet(line):
+    return None
+
+
 def _group_task(group, variant, out_dir, options, verbose, reuse):
     """Compute, write and draw every figure of one registry group (in a worker)."""
     data, timings, written = {}, {}, []
@@ -201,7 +216,13 @@ def _group_task(group, variant, out_dir, options, verbose, reuse):
             if spec.name in reuse:
                 table = reuse[spec.name]
             else:
-                table = spec.data(variant=variant, **options.get(spec.name, {}))
+                if verbose and spec.name == "fig2":
+                    note = paper.fig2_note(variant, **options.get("fig2", {}))
+                    if note:
+                        print(f"  fig2  note: {note}", file=sys.stderr, flush=True)
+                with progress.reporting(_progress_line(spec.name, t0) if verbose else _quiet,
+                                        PROGRESS_INTERVAL_S):
+                    table = spec.data(variant=variant, **options.get(spec.name, {}))
             data[spec.name] = table
             t1 = time.perf_counter()
             if not spec.columns:

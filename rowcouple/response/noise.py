@@ -84,6 +84,7 @@ from .noise_waves import (COUPLING_WAVENUMBER, REDUCED_FREQUENCY, _mach, _refuse
                           is_resonant, resonant_machs)
 
 __all__ = [
+    "beyond_domain",
     "DEFAULT_GAP",
     "downstream_amplitude",
     "downstream_modes",
@@ -220,8 +221,38 @@ def fig2_machs(step: float = 0.01, refine: float = 0.002, halfwidth: float = 0.0
     return np.unique(np.round(np.concatenate(grid), 4))
 
 
+def beyond_domain(machs, gap: float = DEFAULT_GAP, **couple_options) -> list:
+    """The Mach numbers of ``machs`` at which the coupled pair cannot be solved within the
+    supported domain (:mod:`rowcouple.base.domain`), found before any cascade is built.
+
+    With the paper's one wave every Mach number of Fig. 2 is inside; with coupled modes
+    (``modes=K``) the scattered waves reach the rows at K + 1 times the blade-passing
+    frequency, and near M = 1 their cascades exceed the kernel budget. Resonant Mach
+    numbers are not listed (:func:`fig2_data` skips them anyway).
+    """
+    from rowcouple.base.errors import DomainError
+    from rowcouple.coupling.mode_batch import check_classes
+    from rowcouple.coupling.system import kept_waves
+
+    out = []
+    opts = dict(couple_options)
+    for M in np.ravel(machs):
+        M = _mach(M)
+        if is_resonant(M):
+            continue
+        pair = kaji_okazaki_pair(M, gap)
+        try:
+            waves = kept_waves(pair, PAIR_STATOR, REDUCED_FREQUENCY, None, COUPLING_WAVENUMBER, opts.get("modes"),
+                               bool(opts.get("allow_large", False)))
+            check_classes(pair, waves[1], waves[3], opts.get("model"), opts.get("n_points"),
+                          bool(opts.get("allow_large", False)))
+        except DomainError:
+            out.append(float(M))
+    return out
+
+
 def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
-              mach_for_gap_sweep: float = 0.5, **couple_options) -> list[dict]:
+              mach_for_gap_sweep: float = 0.5, skip_beyond_domain: bool = False, **couple_options) -> list[dict]:
     r"""The data of Fig. 2: downstream sound vs relative Mach number and vs gap.
 
     Parameters
@@ -237,6 +268,10 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         Gaps of the gap sweep, [chord] (default 0 to 2 in steps of 0.01).
     mach_for_gap_sweep : float, optional
         Relative Mach number of the gap sweep (default 0.5, below the r' = -1 cut-on).
+    skip_beyond_domain : bool, optional
+        Leave out the coupled rows at the Mach numbers :func:`beyond_domain` lists
+        (checked before any work; the isolated rows stay). Default False: such a Mach
+        number raises the :class:`~rowcouple.base.errors.DomainError`, before any work.
     **couple_options
         Passed to :func:`rowcouple.coupling.system.couple` for the coupled rows.
 
@@ -257,6 +292,13 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
     gaps = np.arange(0.0, 2.0001, 0.01) if gaps is None else _checks.finite_array("gaps", gaps)
     g0 = _checks.nonnegative("gap_for_mach_sweep", gap_for_mach_sweep)
     m0 = _mach(mach_for_gap_sweep)
+    outside = set(beyond_domain(np.append(np.ravel(machs), m0), g0, **couple_options)) \
+        if couple_options.get("modes") is not None else set()
+    if outside and not skip_beyond_domain:
+        M = min(outside)
+        couple(kaji_okazaki_pair(M, g0), PAIR_STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
+    if m0 in outside:
+        raise ValueError(f"mach_for_gap_sweep = {m0!r}: the coupled pair is beyond the supported domain there")
     rows = []
 
     def add(M, g, solution, value):
@@ -268,7 +310,8 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         if is_resonant(M):
             continue
         add(M, g0, "isolated", _isolated(M))
-        add(M, g0, "coupled", _coupled(M, g0, **couple_options))
+        if M not in outside:
+            add(M, g0, "coupled", _coupled(M, g0, **couple_options))
     if is_resonant(m0):
         raise ValueError(f"mach_for_gap_sweep = {m0!r} lies on an acoustic resonance")
     iso = _isolated(m0)
