@@ -80,8 +80,14 @@ _IBPA_BYTES = 200.0
 _SWEEP_SECONDS = 6e-3
 _SYSTEM_SECONDS = 5e-4
 _SWEEP_BYTES = 8e3
-#: The coupled-mode model of order K costs (2K + 1)^2.8 times more per IBPA.
+#: The coupled-mode model of order K costs (2K + 1)^2.8 times more per IBPA (measured on
+#: configuration I at K = 1..4: 0.49, 0.70, 2.4, 4.8 s per IBPA with its cascades).
 _MODES_EXPONENT = 2.8
+#: Seconds per further system of a coupled-mode gap study, times (2K + 1)^2.8 (measured:
+#: 0.29, 0.79, 2.9, 6.1 ms per system at K = 1..4, configuration I), and the bytes of its
+#: chunk of row matrices (:data:`rowcouple.coupling.mode_batch.CHUNK_BYTES` and the solve).
+_MODE_SYSTEM_SECONDS = 1.4e-5
+_MODE_CHUNK_BYTES = 96e6
 #: Seconds per gap of a forced-response gap study (one-wave model).
 _GAP_SECONDS = 1e-3
 
@@ -226,15 +232,16 @@ def modes_factor(modes) -> float:
 def sweep_cost(n_betas: int, modes=None, n_systems: int = 1):
     """Seconds and bytes of a coupled sweep over ``n_betas`` IBPAs of ``n_systems`` systems.
 
-    In the one-wave model systems that differ only in their gaps share the rows'
-    isolated coefficients (the dear part), so a further system costs little; the
-    coupled-mode model solves every (system, IBPA) on its own."""
+    Systems that differ only in their gaps share the rows' isolated coefficients (the
+    dear part), so a further system costs little: one more wave system per IBPA, in the
+    coupled-mode model solved by elimination in chunks of bounded memory
+    (:mod:`rowcouple.coupling.mode_batch`)."""
     f, cases = modes_factor(modes), n_betas * n_systems
     if modes is None:
         seconds = n_betas * _SWEEP_SECONDS + n_betas * (n_systems - 1) * _SYSTEM_SECONDS
-    else:
-        seconds = cases * _SWEEP_SECONDS * f
-    return seconds, _BASE_BYTES + cases * _SWEEP_BYTES * f ** 0.7
+        return seconds, _BASE_BYTES + cases * _SWEEP_BYTES
+    seconds = n_betas * f * (_SWEEP_SECONDS + (n_systems - 1) * _MODE_SYSTEM_SECONDS)
+    return seconds, _BASE_BYTES + _MODE_CHUNK_BYTES + cases * _SWEEP_BYTES
 
 
 def gap_cost(n_gaps: int, modes=None, n_systems: int = 1):

@@ -12,8 +12,8 @@ What does not depend on where the rows stand is done once per excitation wave:
 
 and per position only the conversions to global amplitudes (a phase per slot), the
 convected remainder between rows of one frame (:mod:`rowcouple.coupling.convected`)
-and the solve (:func:`rowcouple.coupling.scattering.solve_wave_systems`, by
-elimination: :math:`(n-1)W` unknowns). The positions are solved in chunks of at most
+and the solve (:func:`rowcouple.coupling.scattering.solve_mode_systems`, by
+elimination: :math:`(n-1)W` unknowns, each row's matrix class block by class block). The positions are solved in chunks of at most
 :data:`CHUNK_BYTES` of row matrices, so a gap study of a hundred positions needs no
 more memory than a few.
 
@@ -26,11 +26,13 @@ batch (``tests/test_sweep.py``).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from rowcouple.isolated import interface as _isolated
 from .convected import remainder_couplings, remainder_terms
-from .scattering import local_modes, mode_scattering, row_scattering, solve_wave_systems
+from .scattering import local_modes, mode_scattering, row_scattering, solve_mode_systems
 
 __all__ = ["CHUNK_BYTES", "kept_acoustic", "log_scales", "check_classes", "solve_positions"]
 
@@ -74,7 +76,6 @@ def check_classes(system, lattice, lam, model, n_points, allow_large):
     """
     from rowcouple.base.errors import DomainError
     from rowcouple.flow.kinematics import reduce_ibpa_deg
-    from rowcouple.isolated.cascade import FlatPlateCascade
 
     if model is not None and model is not _isolated.FLAT_PLATE:
         return
@@ -84,12 +85,22 @@ def check_classes(system, lattice, lam, model, n_points, allow_large):
             lam_c = abs(float(lam[l, c[0]]))
             beta = float(reduce_ibpa_deg(np.degrees(m[c[0]] * row.spacing))[0])
             try:
-                FlatPlateCascade(row.spacing / row.chord, row.stagger_deg, row.mach, lam_c, beta, n_points=n_points,
-                                 allow_large=allow_large, _defer_build=True)
+                _check_cascade(row.spacing / row.chord, row.stagger_deg, row.mach, lam_c, beta, n_points,
+                               bool(allow_large))
             except DomainError as exc:
                 raise DomainError(f"{row.label(l)}, scattered wave at reduced frequency {lam_c:.4g} in its frame "
                                   f"(coupled modes, {len(lattice)} waves): {exc}", parameter=exc.parameter,
                                   value=exc.value, limit=exc.limit) from None
+
+
+@functools.lru_cache(maxsize=4096)
+def _check_cascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, allow_large):
+    """Set up (not build) the flat-plate cascade: its domain and budget checks; cached (a gap
+    study asks again for the same classes)."""
+    from rowcouple.isolated.cascade import FlatPlateCascade
+
+    FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points=n_points,
+                     allow_large=allow_large, _defer_build=True)
 
 
 def log_scales(systems, k_down, k_up):
@@ -162,7 +173,9 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
                                    model, n_points, allow_large))
     ls_in, ls_out = log_scales(systems, k_down, k_up)
     pairs = summed_pairs(base) if vortical == "all" else []
-    per_position = n * (3 * W) ** 2 * 16 * (3 if pairs else 1)
+    # bytes per position: the class blocks, the recursion's (3W, (n+1)W) arrays, dense rows for the remainder
+    blocks = sum(3 * len(c) for c in lattice.row_classes(base[0]))
+    per_position = 16 * (n * 3 * W * (3 * W if pairs else blocks) + 2 * n * 3 * W * (n + 1) * W)
     chunk = max(1, int(CHUNK_BYTES // max(per_position, 1)))
     out = {k: [] for k in ("C", "CG", "inc", "up", "down")}
     rows_out = []
@@ -171,8 +184,7 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
         parts = [mode_scattering(row, locals_[l], [s[l].le_x for s in systems[sl]], y0[l], lattice.m, k_down,
                                  k_up, k_vort, acoustic[sl], refs, ls_in[sl, l], ls_out[sl, l])
                  for l, row in enumerate(base)]
-        stack = [np.stack([p[f] for p in parts], axis=1) for f in range(4)]
-        B = stack[0].shape[0]
+        B = parts[0].motion.shape[0]
         iso_C = np.broadcast_to(np.array([lo.moment_motion for lo in locals_]), (B, n))
         iso_CG = np.broadcast_to(np.array([lo.moment_gust for lo in locals_]), (B, n))
         extra = ()
@@ -186,7 +198,7 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
             extra = tuple((terms[0][i][0], terms[0][i][1])
                           + tuple(np.concatenate([tg[i][k] for tg in terms]) for k in range(2, 6))
                           for i in range(len(terms[0])))
-        C, CG, inc, up, down = solve_wave_systems(*stack, iso_C, iso_CG, extra)
+        C, CG, inc, up, down = solve_mode_systems(parts, iso_C, iso_CG, extra)
         for k, v in zip(("C", "CG", "inc", "up", "down"), (C, CG, inc, up, down)):
             out[k].append(v)
         if keep_rows:

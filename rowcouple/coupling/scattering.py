@@ -11,10 +11,11 @@ the coupled-mode model, ``modes=K``) and the batched sweeps of
 * :func:`one_wave_scattering`: every row's scattering of the paper's one-wave
   model (Eqs. (16)–(21)) for G row positions and K waves, as ``(G, K, n, 3, 3)``
   arrays; the single one-wave solve is its batch of one;
-* :func:`mode_scattering`: one row's scattering of W coupled waves, block
+* :func:`local_modes` and :func:`mode_scattering`: one row's scattering of W
+  coupled waves (its isolated answer once, then at any number of positions), block
   diagonal over the classes of waves it turns into each other;
-* :func:`solve_wave_systems`: Eq. (22) and its generalisation for B systems of
-  W waves at once.
+* :func:`solve_wave_systems`: Eq. (22) for B systems at once (dense, any W), and
+  :func:`solve_mode_systems`: its generalisation to W coupled waves, by elimination.
 
 The slots of a row are ordered (A+, A-, G) and, within a slot, by kept wave.
 
@@ -36,7 +37,8 @@ import numpy as np
 from rowcouple.isolated import interface as _isolated
 
 __all__ = ["RowScattering", "LocalModes", "reference_phase", "wave_conversions", "isolated_tables",
-           "one_wave_scattering", "local_modes", "mode_scattering", "row_scattering", "solve_wave_systems"]
+           "one_wave_scattering", "local_modes", "mode_scattering", "ModeRows", "row_scattering",
+           "solve_wave_systems", "solve_mode_systems"]
 
 # rows of the local coefficient table (moment, up wave, down wave, wake) feeding the
 # outgoing (A+, A-, G) slots: scattered downstream wave, scattered upstream wave, shed wake
@@ -300,18 +302,19 @@ def local_modes(row, lam, m, asked, classes, model, n_points, allow_large=False)
 def mode_scattering(row, local: LocalModes, x_le, y0, m, k_down, k_up, k_vort, acoustic, refs,
                     log_scale_in=None, log_scale_out=None):
     r"""One row's scattering of W coupled waves at G positions (the generalisation of
-    :func:`one_wave_scattering`).
+    :func:`one_wave_scattering`), as one block per class.
 
     ``local`` is the row's :class:`LocalModes` (:func:`local_modes`): block diagonal over
     the classes of waves the row turns into each other (same frame frequency λ,
-    wavenumbers a multiple of :math:`2\pi/s_l` apart; the excitation's class first),
-    in slot-major order (entry ``w W + i``). Waves of other classes do not mix: the row
-    is steady and periodic in its own frame. The sources and the moment are those of the
-    excitation's class (the row's own frame frequency and IBPA of the excitation
-    wave). Cut-off acoustic waves enter only where ``acoustic`` is true (the vorticity
-    wave always does). With :math:`\ell` the conversions of :func:`wave_conversions`
-    the global matrices are :math:`\ell_\mathrm{out}\mathsf L\,\ell_\mathrm{in}` plus
-    the transmitted incident waves, as for one wave.
+    wavenumbers a multiple of :math:`2\pi/s_l` apart; the excitation's class first).
+    Waves of other classes do not mix: the row is steady and periodic in its own frame,
+    so the row's matrix is kept as its class blocks (a ninth of the entries for nine
+    classes of nine waves). The sources and the moment are those of the excitation's
+    class (the row's own frame frequency and IBPA of the excitation wave). Cut-off
+    acoustic waves enter only where ``acoustic`` is true (the vorticity wave always
+    does). With :math:`\ell` the conversions of :func:`wave_conversions` the global
+    matrices are :math:`\ell_\mathrm{out}\mathsf L\,\ell_\mathrm{in}` plus the
+    transmitted incident waves, as for one wave.
 
     ``x_le`` (G,) are the leading-edge positions of the row's reference blade and
     ``acoustic`` (W,) or (G, W) the kept acoustic slots at each;
@@ -322,9 +325,11 @@ def mode_scattering(row, local: LocalModes, x_le, y0, m, k_down, k_up, k_vort, a
 
     Returns
     -------
-    scatter : (G, 3W, 3W); motion, gust, moment_in : (G, 3W); class_gust : (G, n_classes, 3W)
-    to_local, out : (G, 3, W)
-        The conversions (:func:`rowcouple.coupling.convected.remainder_couplings` needs them).
+    ModeRows
+        ``blocks`` (one (G, 3p, 3p) array per class of p waves, on the slots
+        ``slots[c]`` of the full slot-major order ``w W + i``), ``motion``, ``gust``,
+        ``moment_in`` (G, 3W), ``class_gust`` (G, n_classes, 3W), ``to_local`` and ``out``
+        (G, 3, W); :meth:`ModeRows.dense` gives the full (G, 3W, 3W) matrix.
     """
     W = m.size
     x_le = np.atleast_1d(np.asarray(x_le, float))
@@ -335,27 +340,63 @@ def mode_scattering(row, local: LocalModes, x_le, y0, m, k_down, k_up, k_vort, a
     to_local, out = wave_conversions(row, x_le[:, None], y0, m, k_down, k_up, k_vort, refs, a,
                                      np.swapaxes(ls_in, 1, 2), np.swapaxes(ls_out, 1, 2))
     to_local, out = np.swapaxes(to_local, 1, 2), np.swapaxes(out, 1, 2)                 # (G, 3, W)
-    scatter = (out[:, :, :, None, None] * local.block[None]) * to_local[:, None, None, :, :]
-    motion = out * local.motion[None]
-    gust = out * local.gust[None]
-    class_gust = out[:, None] * local.class_gust[None]
-    moment_in = local.moment[None] * to_local
     # the incident wave itself is transmitted: d_out/d_in in the scaled amplitudes
     kept = np.concatenate([a, a, np.ones((G, W))], axis=1)
     diff = (ls_out - ls_in).reshape(G, 3 * W)
     through = kept * np.exp(np.where(kept > 0, diff, 0.0))
-    scatter = scatter.reshape(G, 3 * W, 3 * W)
-    idx = np.arange(3 * W)
-    scatter[:, idx, idx] += through
-    return (scatter, motion.reshape(G, -1), gust.reshape(G, -1), moment_in.reshape(G, -1),
-            class_gust.reshape(G, len(local.classes), 3 * W), to_local, out)
+    out_flat, to_flat = out.reshape(G, 3 * W), to_local.reshape(G, 3 * W)
+    blocks, slots = [], []
+    for idx in local.classes:
+        idx = np.asarray(idx)
+        p = len(idx)
+        full = (np.arange(3)[:, None] * W + idx[None, :]).ravel()                       # (3p,)
+        Lc = local.block[:, idx][:, :, :, idx].reshape(3 * p, 3 * p)
+        blk = (out_flat[:, full, None] * Lc[None]) * to_flat[:, None, full]
+        blk[:, np.arange(3 * p), np.arange(3 * p)] += through[:, full]
+        blocks.append(blk)
+        slots.append(full)
+    return ModeRows(tuple(blocks), tuple(slots), W, (out * local.motion[None]).reshape(G, -1),
+                    (out * local.gust[None]).reshape(G, -1), (local.moment[None] * to_local).reshape(G, -1),
+                    (out[:, None] * local.class_gust[None]).reshape(G, len(local.classes), 3 * W), to_local, out)
 
 
-def row_scattering(local: LocalModes, parts, g=0) -> RowScattering:
-    """The :class:`RowScattering` of position g of :func:`mode_scattering`'s ``parts``."""
-    scatter, motion, gust, moment_in, class_gust, to_local, out = parts
-    return RowScattering(scatter[g], motion[g], gust[g], moment_in[g], local.moment_motion, local.moment_gust,
-                         local.classes, class_gust[g], to_local[g], out[g])
+@dataclass(frozen=True)
+class ModeRows:
+    """One row's coupled-mode scattering at G positions, kept as class blocks (:func:`mode_scattering`)."""
+
+    blocks: tuple
+    slots: tuple
+    n_waves: int
+    motion: np.ndarray
+    gust: np.ndarray
+    moment_in: np.ndarray
+    class_gust: np.ndarray
+    to_local: np.ndarray
+    out: np.ndarray
+
+    def dense(self, g=None):
+        """The full matrix, (G, 3W, 3W), or (3W, 3W) of position g."""
+        G = self.motion.shape[0]
+        N = 3 * self.n_waves
+        pick = slice(None) if g is None else slice(g, g + 1)
+        full = np.zeros((len(range(G)[pick]), N, N), complex)
+        for blk, sl in zip(self.blocks, self.slots):
+            full[:, sl[:, None], sl[None, :]] = blk[pick]
+        return full if g is None else full[0]
+
+    def apply(self, X, rows=None):
+        """The matrix times X (B, 3W, c) for the first B positions (or the positions ``rows``)."""
+        Y = np.zeros(X.shape, complex)
+        for blk, sl in zip(self.blocks, self.slots):
+            b = blk if rows is None else blk[rows]
+            Y[:, sl] = np.matmul(b, X[:, sl])
+        return Y
+
+
+def row_scattering(local: LocalModes, rows: "ModeRows", g=0) -> RowScattering:
+    """The :class:`RowScattering` (full matrices) of position g of :func:`mode_scattering`'s result."""
+    return RowScattering(rows.dense(g), rows.motion[g], rows.gust[g], rows.moment_in[g], local.moment_motion,
+                         local.moment_gust, local.classes, rows.class_gust[g], rows.to_local[g], rows.out[g])
 
 
 def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()):
@@ -386,9 +427,11 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()
     other systems go to one batched LAPACK call, which gives each system exactly
     the factorisation it gets alone.
 
-    With several waves (W > 1) the system is solved by elimination instead
-    (:func:`_solve_by_elimination`): only the upstream-running waves are unknowns, a
-    :math:`(n-1)W` system in place of :math:`3nW` (27 times fewer operations for three rows).
+    The paper's one-wave model is solved here. The coupled-mode model (W > 1) is
+    solved by elimination instead (:func:`solve_mode_systems`: only the
+    upstream-running waves are unknowns, a :math:`(n-1)W` system in place of
+    :math:`3nW`, each row's matrix taken class block by class block); this dense form
+    works for any W and is its independent check (``tests/test_mode_batch.py``).
 
     ``extra`` adds couplings that skip the gap structure: each ``(a, b, P, p_src,
     m_row, m_src)`` makes row b = a + 1 send, besides its own outgoing waves,
@@ -413,8 +456,6 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()
     """
     B, n, N = motion.shape
     W = N // 3
-    if W > 1:
-        return _solve_by_elimination(scatter, motion, gust, moment_in, iso_C, iso_CG, extra)
     T = np.zeros((B, n * N, n * N), complex)
     src = np.zeros((B, n * N, 2 * n), complex)
     down_slots = np.r_[0:W, 2 * W:3 * W]
@@ -452,17 +493,16 @@ def _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra,
     W = N // 3
     down_slots = np.r_[0:W, 2 * W:3 * W]
     up_slots = np.arange(W, 2 * W)
-    moments = np.einsum("bls,blsc->blc", moment_in, inc) if W == 1 else np.matmul(moment_in[:, :, None, :], inc)[:, :, 0]
+    moments = np.einsum("bls,blsc->blc", moment_in, inc)
     for a, b, _, _, m_row, m_src in extra:
         moments[:, b] += np.einsum("bs,bsc->bc", m_row, inc[:, a]) + m_src
     eye = np.eye(n, dtype=bool)
     C = moments[:, :, :n] + np.where(eye, iso_C[:, :, None], 0.0)
     CG = moments[:, :, n:] + np.where(eye, iso_CG[:, :, None], 0.0)
-    product = (lambda A, x: np.einsum("bos,bsc->boc", A, x)) if W == 1 else np.matmul
-    up = product(scatter[:, 0][:, up_slots], inc[:, 0])
+    up = np.einsum("bos,bsc->boc", scatter[:, 0][:, up_slots], inc[:, 0])
     up[:, :, 0] += motion[:, 0][:, up_slots]
     up[:, :, n] += gust[:, 0][:, up_slots]
-    down = product(scatter[:, -1][:, down_slots], inc[:, -1])
+    down = np.einsum("bos,bsc->boc", scatter[:, -1][:, down_slots], inc[:, -1])
     down[:, :, n - 1] += motion[:, -1][:, down_slots]
     down[:, :, 2 * n - 1] += gust[:, -1][:, down_slots]
     for a, b, P, p_src, _, _ in extra:
@@ -471,83 +511,81 @@ def _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra,
     return C, CG, inc, up, down.reshape(B, 2, W, 2 * n)
 
 
-def _solve_by_elimination(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()):
-    r""":func:`solve_wave_systems` for W > 1: the downstream-running waves eliminated first.
+def solve_mode_systems(rows, iso_C, iso_CG, extra=()):
+    r"""Eq. (22) generalised to W > 1 waves, for B positions: the downstream-running waves
+    eliminated first. Same returns as :func:`solve_wave_systems`.
 
+    ``rows`` holds each row's :class:`ModeRows` (its class blocks at the B positions).
     Let :math:`u_l` be the upstream-running waves (A-) reaching row l from row l + 1
     (l = 0 .. n-2) and :math:`d_l` the downstream-running ones (A+, G) reaching row l
     from row l - 1 (:math:`d_0 = 0`: nothing enters from upstream; :math:`u_{n-1} = 0`).
-    The downstream equations run one way only,
+    Row l's incoming waves are then affine in u, :math:`x_l = X_l\,[u; 1]`, and the
+    downstream equations run one way only,
 
-    .. math:: d_{l+1} = S_l^{DD} d_l + S_l^{DU} u_l + e_l^D\;(+\ \text{remainder terms from row } l-1),
+    .. math:: d_{l+1} = \big[S_l X_l\big]^D + e_l^D\;(+\ \text{remainder terms}),
 
-    so by forward recursion :math:`d_l = F_l u + f_l` exactly (no solve: the
-    downstream block of :math:`I - T` is unit lower triangular), and the upstream
-    equations :math:`u_{l-1} = S_l^{UD} d_l + S_l^{UU} u_l + e_l^U` become
-
-    .. math:: \Big(I - \big[S_l^{UD}F_l + S_l^{UU}E_l\big]_l\Big)\,u = \big[S_l^{UD}f_l + e_l^U\big]_l,
-
-    :math:`E_l` the selection of :math:`u_l`: one :math:`(n-1)W` system per batch entry
-    (LAPACK with partial pivoting), where the full system has 3nW unknowns. The
-    remainder terms (``extra``, :mod:`rowcouple.coupling.convected`) enter the same
-    recursion. Same returns as :func:`solve_wave_systems`.
+    so the :math:`X_l` follow by forward recursion, exactly (the downstream block of
+    :math:`I - T` is unit lower triangular), and the upstream equations
+    :math:`u_{l-1} = [S_l X_l]^U + e_l^U` are one :math:`(n-1)W` system per position
+    (LAPACK, partial pivoting) where the full system has 3nW unknowns. Each
+    :math:`S_l X_l` is taken class block by class block. The remainder terms
+    (``extra``, :mod:`rowcouple.coupling.convected`: dense) enter the same recursion.
     """
-    B, n, N = motion.shape
-    W = N // 3
+    n = len(rows)
+    W = rows[0].n_waves
+    N = 3 * W
+    B = rows[0].motion.shape[0]
     D = np.r_[0:W, 2 * W:3 * W]
     U = np.arange(W, 2 * W)
     nu = (n - 1) * W
-    src = np.zeros((B, n, N, 2 * n), complex)           # every row's own sources, by column
-    for l in range(n):
-        src[:, l, :, l] = motion[:, l]
-        src[:, l, :, n + l] = gust[:, l]
+    c = nu + 2 * n                                  # columns: u, then the 2n sources
     by_b = {}
     for a, b, P, p_src, _, _ in extra:
         by_b.setdefault(b, []).append((a, P, p_src))
-    # d_l = F_l u + f_l; F_l is nil beyond the columns of u_0 .. u_{l-1}
-    F = [np.zeros((B, 2 * W, nu), complex)]
-    f = [np.zeros((B, 2 * W, 2 * n), complex)]
-
-    def acting(Sm, rows_sel, l, Fout, fout):
-        """Add rows_sel of Sm (B, N, N), acting on row l's incoming waves, to (Fout, fout)."""
-        rows = Sm[:, rows_sel]
-        SD, SU = rows[:, :, D], rows[:, :, U]
-        if l > 0:
-            w = l * W
-            Fout[:, :, :w] += np.matmul(SD, F[l][:, :, :w])
-            fout += np.matmul(SD, f[l])
-        if l < n - 1:
-            Fout[:, :, l * W:(l + 1) * W] += SU           # x_l^U = u_l
-
-    for l in range(n - 1):
-        Fl = np.zeros((B, 2 * W, nu), complex)
-        fl = np.array(src[:, l][:, D])
-        acting(scatter[:, l], D, l, Fl, fl)
-        for a, P, p_src in by_b.get(l, ()):
-            acting(P, D, a, Fl, fl)
-            fl += p_src[:, D]
-        F.append(Fl)
-        f.append(fl)
-    M = np.zeros((B, nu, nu), complex)
-    r = np.zeros((B, nu, 2 * n), complex)
-    for l in range(1, n):
-        Ml = np.zeros((B, W, nu), complex)
-        rl = np.array(src[:, l][:, U])
-        acting(scatter[:, l], U, l, Ml, rl)
-        for a, P, p_src in by_b.get(l, ()):
-            acting(P, U, a, Ml, rl)
-            rl += p_src[:, U]
-        M[:, (l - 1) * W:l * W] = Ml
-        r[:, (l - 1) * W:l * W] = rl
-    A = -M
-    A[:, np.arange(nu), np.arange(nu)] += 1.0
-    u = np.linalg.solve(A, r) if nu else r
-    inc = np.zeros((B, n, N, 2 * n), complex)
+    X = []                                          # incoming waves of each row: X_l [u; 1]
+    Y = []                                          # outgoing waves of each row: Y_l [u; 1]
+    Xl = np.zeros((B, N, c), complex)
+    if n > 1:
+        Xl[:, U, 0:W] = np.eye(W)
     for l in range(n):
-        inc[:, l][:, D] = np.matmul(F[l], u) + f[l]
+        hi = min(nu, (l + 1) * W)                   # u_0 .. u_l can reach row l
+        used = np.r_[0:hi, nu:c]
+        Yl = np.zeros((B, N, c), complex)
+        Yl[:, :, used] = rows[l].apply(np.ascontiguousarray(Xl[:, :, used]))
+        Yl[:, :, nu + l] += rows[l].motion
+        Yl[:, :, nu + n + l] += rows[l].gust
+        for a, P, p_src in by_b.get(l, ()):
+            Yl += np.matmul(P, X[a])
+            Yl[:, :, nu:] += p_src
+        X.append(Xl)
+        Y.append(Yl)
         if l < n - 1:
-            inc[:, l, W:2 * W] = u[:, l * W:(l + 1) * W]
-    return _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra, inc)
+            Xl = np.zeros((B, N, c), complex)
+            Xl[:, D] = Yl[:, D]
+            if l + 1 < n - 1:
+                Xl[:, U, (l + 1) * W:(l + 2) * W] = np.eye(W)
+    if nu:
+        M = np.concatenate([Y[l][:, U] for l in range(1, n)], axis=1)          # (B, nu, c)
+        A = -M[:, :, :nu]
+        A[:, np.arange(nu), np.arange(nu)] += 1.0
+        u = np.linalg.solve(A, M[:, :, nu:])
+    else:
+        u = np.zeros((B, 0, 2 * n), complex)
+
+    def value(Z):
+        return np.matmul(Z[:, :, :nu], u) + Z[:, :, nu:]
+
+    inc = np.stack([value(Xl) for Xl in X], axis=1)                             # (B, n, 3W, 2n)
+    moment_in = np.stack([r.moment_in for r in rows], axis=1)
+    moments = np.matmul(moment_in[:, :, None, :], inc)[:, :, 0]
+    for a, b, _, _, m_row, m_src in extra:
+        moments[:, b] += np.einsum("bs,bsc->bc", m_row, inc[:, a]) + m_src
+    eye = np.eye(n, dtype=bool)
+    C = moments[:, :, :n] + np.where(eye, iso_C[:, :, None], 0.0)
+    CG = moments[:, :, n:] + np.where(eye, iso_CG[:, :, None], 0.0)
+    up = value(Y[0][:, U])
+    down = value(Y[-1][:, D])
+    return C, CG, inc, up, down.reshape(B, 2, W, 2 * n)
 
 
 def _forward_substitution(A, b):
