@@ -30,6 +30,7 @@ import functools
 
 import numpy as np
 
+from rowcouple.base import progress
 from rowcouple.isolated import interface as _isolated
 from .convected import remainder_couplings, remainder_terms
 from .scattering import local_modes, mode_scattering, row_scattering, solve_mode_systems
@@ -63,9 +64,9 @@ def kept_acoustic(system, cut, k_down, k_up, include_decaying, several):
 def check_classes(system, lattice, lam, model, n_points, allow_large):
     """Refuse, before any cascade is built, a kept wave that takes a row beyond the supported domain.
 
-    Every class of every row (its frame reduced frequency and reduced IBPA) is set up as a
-    flat-plate cascade without building it (:class:`~rowcouple.isolated.cascade.FlatPlateCascade`
-    checks its domain and kernel budget first: :mod:`rowcouple.base.domain`), so a
+    Every class of every row (its frame reduced frequency) is held to the flat-plate
+    cascade's domain and kernel budget (:func:`rowcouple.isolated.cascade.check_size`,
+    nothing built: :mod:`rowcouple.base.domain`), so a
     coupled-mode computation that would reach a limit says so at once, not after the
     cascades before it. Only for the flat-plate model (another model checks its own).
 
@@ -75,18 +76,14 @@ def check_classes(system, lattice, lam, model, n_points, allow_large):
         Naming the row and the limit.
     """
     from rowcouple.base.errors import DomainError
-    from rowcouple.flow.kinematics import reduce_ibpa_deg
 
     if model is not None and model is not _isolated.FLAT_PLATE:
         return
-    m = np.asarray(lattice.m, float)
     for l, row in enumerate(system):
         for c in lattice.row_classes(row):
             lam_c = abs(float(lam[l, c[0]]))
-            beta = float(reduce_ibpa_deg(np.degrees(m[c[0]] * row.spacing))[0])
             try:
-                _check_cascade(row.spacing / row.chord, row.stagger_deg, row.mach, lam_c, beta, n_points,
-                               bool(allow_large))
+                _check_size(row.spacing / row.chord, row.mach, lam_c, n_points, bool(allow_large))
             except DomainError as exc:
                 raise DomainError(f"{row.label(l)}, scattered wave at reduced frequency {lam_c:.4g} in its frame "
                                   f"(coupled modes, {len(lattice)} waves): {exc}", parameter=exc.parameter,
@@ -94,13 +91,12 @@ def check_classes(system, lattice, lam, model, n_points, allow_large):
 
 
 @functools.lru_cache(maxsize=4096)
-def _check_cascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, allow_large):
-    """Set up (not build) the flat-plate cascade: its domain and budget checks; cached (a gap
-    study asks again for the same classes)."""
-    from rowcouple.isolated.cascade import FlatPlateCascade
+def _check_size(space_chord, mach, reduced_frequency, n_points, allow_large):
+    """The cascade's domain and budget checks (:func:`rowcouple.isolated.cascade.check_size`),
+    cached: a sweep asks again for the same rows and frequencies."""
+    from rowcouple.isolated.cascade import check_size
 
-    FlatPlateCascade(space_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points=n_points,
-                     allow_large=allow_large, _defer_build=True)
+    check_size(space_chord, mach, reduced_frequency, n_points, allow_large=allow_large)
 
 
 def log_scales(systems, k_down, k_up):
@@ -171,6 +167,7 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
         classes = lattice.row_classes(row)
         locals_.append(local_modes(row, np.array([lam[l, c[0]] for c in classes]), lattice.m, asked, classes,
                                    model, n_points, allow_large))
+        progress.step("rows' isolated responses of this wave", l + 1, n)
     ls_in, ls_out = log_scales(systems, k_down, k_up)
     pairs = summed_pairs(base) if vortical == "all" else []
     # bytes per position: the class blocks, the recursion's (3W, (n+1)W) arrays, dense rows for the remainder

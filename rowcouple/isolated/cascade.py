@@ -89,6 +89,7 @@ __all__ = [
     "CascadeResponse",
     "OutgoingWave",
     "default_points",
+    "check_size",
     "reduce_ibpa",
 ]
 
@@ -103,6 +104,27 @@ def default_points(mach: float, reduced_frequency: float) -> int:
     """
     scale = reduced_frequency / (1.0 - mach)
     return int(min(320, max(16, 8 * int(np.ceil((16 + 1.1 * scale) / 8)))))
+
+def check_size(space_chord, mach, reduced_frequency, n_points=None, n_modes=None, *, allow_large=False):
+    """The collocation points and exact modes of a cascade, held to the supported domain.
+
+    Defaults: :func:`default_points` and ``8 + ceil(4 λ s (1 + M) / (2π (1 − M²)))`` modes.
+    Returns ``(n_points, n_modes)``; raises the :class:`~rowcouple.base.errors.DomainError`
+    or :class:`~rowcouple.base.errors.BudgetError` that building the cascade would
+    (:mod:`rowcouple.base.domain`, :mod:`rowcouple.base.budget`), before anything is allocated.
+    Arguments as :class:`FlatPlateCascade` (checked there).
+    """
+    if n_points is None:
+        n_points = default_points(mach, reduced_frequency)
+    n_points = _whole("n_points", n_points, 4)
+    if n_modes is None:
+        s, lam, M = space_chord, reduced_frequency, mach
+        n_modes = 8 + int(np.ceil(4.0 * lam * s * (1 + M) / (2 * np.pi * (1 - M * M))))
+    n_modes = _whole("n_modes", n_modes, 0)
+    domain.check_cascade(space_chord, mach, reduced_frequency, n_points, n_modes, allow_large=allow_large)
+    budget.check_cascade_budget(space_chord, mach, reduced_frequency, n_points, n_modes, allow_large=allow_large)
+    return n_points, n_modes
+
 
 def _mode_dict(m, d):
     """The public dict of :meth:`FlatPlateCascade.mode` from one-element mode arrays."""
@@ -288,19 +310,10 @@ class FlatPlateCascade:
         self.ibpa_deg = _checks.finite("ibpa_deg", ibpa_deg)
         self.stagger = np.radians(self.stagger_deg)
         self.beta = float(np.radians(reduce_ibpa_deg(self.ibpa_deg)[0]))
-        if n_points is None:
-            n_points = default_points(self.mach, self.reduced_frequency)
-        self.n_points = _whole("n_points", n_points, 4)
-        if n_modes is None:
-            s, lam, M = self.space_chord, self.reduced_frequency, self.mach
-            n_modes = 8 + int(np.ceil(4.0 * lam * s * (1 + M) / (2 * np.pi * (1 - M * M))))
-        self.n_modes = _whole("n_modes", n_modes, 0)
         self.kernel_method = _kernel_method(kernel)
         allow_large = _checks.flag("allow_large", allow_large)
-        domain.check_cascade(self.space_chord, self.mach, self.reduced_frequency, self.n_points,
-                             self.n_modes, allow_large=allow_large)
-        budget.check_cascade_budget(self.space_chord, self.mach, self.reduced_frequency, self.n_points,
-                                    self.n_modes, allow_large=allow_large)
+        self.n_points, self.n_modes = check_size(self.space_chord, self.mach, self.reduced_frequency, n_points,
+                                                 n_modes, allow_large=allow_large)
         self._check_resonance()
         self._setup_modes()
         if not _defer_build:

@@ -70,7 +70,7 @@ __all__ = [
     "COLUMNS", "PAPER_FIGURES", "draw_figure", "PICTURES", "LAMBDA", "FIG2_OPTIONS", "FIG3_BETAS", "FIG6_BETAS", "FIG6_DELTAS",
     "FIG7_BETAS", "FIG9_RATIOS", "FIG10_GAPS", "FIG10_SOLIDITIES", "VARIANTS", "DEFAULT_VARIANT", "MAX_FIGURE_MODES", "modes_variant",
     "FigureSpec", "FIGURES",
-    "fig2", "fig2_note", "fig3", "fig4", "fig4_modes", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
+    "check_variant", "fig2", "fig2_note", "fig3", "fig4", "fig4_modes", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10",
 ]
 
 #: Real reduced frequency of the row studied in Figs. 3-8, [-].
@@ -199,6 +199,39 @@ def fig2(variant=DEFAULT_VARIANT, **options):
         noise_options["skip_beyond_domain"] = True
     data = noise.fig2_data(**options, **noise_options)
     return _table(COLUMNS["fig2"], [tuple(row[c] for c in COLUMNS["fig2"]) for row in data])
+
+
+def check_variant(variant=DEFAULT_VARIANT):
+    """Refuse, before any work, a variant whose figures would reach a limit of the supported domain.
+
+    The one-wave variants stay inside it. A coupled-mode variant (:func:`modes_variant`)
+    has every excitation of Figs. 3-10 set up and every row's classes checked
+    (:func:`rowcouple.coupling.mode_batch.check_classes`, no cascade built; Fig. 2 leaves
+    out what is beyond instead, :func:`fig2_note`): a few seconds, against minutes of work
+    that would otherwise stop at the first wave beyond.
+
+    Raises
+    ------
+    DomainError
+        Naming the figure's configuration, the row and the limit.
+    """
+    from rowcouple.coupling.mode_batch import check_classes
+    from rowcouple.coupling.system import kept_waves
+
+    opts = _couple_options(variant)
+    K = opts.get("modes")
+    if K is None:
+        return
+    for system, j, betas in ((configuration_I(), I_ROTOR, np.union1d(FIG3_BETAS, FIG6_BETAS)),
+                             (configuration_II(), II_STATOR, FIG7_BETAS)):
+        for b in betas:
+            waves = kept_waves(system, j, LAMBDA, float(b), None, K, False)
+            check_classes(system, waves[1], waves[3], None, None, False)
+    for sol in (1.5,) + tuple(FIG10_SOLIDITIES):
+        system = configuration_II(0.5, sol)
+        w = _forced.coupling_wave(system)
+        waves = kept_waves(system, w["stator"], w["lam"], None, w["m_c"], K, False)
+        check_classes(system, waves[1], waves[3], None, None, False)
 
 
 def fig2_note(variant=DEFAULT_VARIANT, **options):

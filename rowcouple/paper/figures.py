@@ -321,6 +321,8 @@ def generate(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
         raise ValueError(f"jobs must be a whole number 1..{MAX_JOBS}, got {jobs!r}")
     variant = paper._variant(variant)
     out_dir = check_out_dir(out_dir)
+    # a coupled-mode variant's waves checked against the supported domain before any work
+    paper.check_variant(variant)
     overwritten = [p for p in planned_files(out_dir) if os.path.exists(p)]
     atomic.start_run(out_dir)  # from here on the folder has no manifest: it is partial
     if verbose:

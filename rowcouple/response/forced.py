@@ -73,6 +73,7 @@ import scipy.optimize
 
 from rowcouple.base.threads import one_blas_thread
 from rowcouple.base import checks as _checks
+from rowcouple.base import progress
 from rowcouple.base.budget import check_sweep, gap_cost
 from . import amplitudes
 from .amplitudes import _dc_response, _gamma_sweep, _one_row
@@ -91,8 +92,7 @@ __all__ = [
     "single_row_peak",
     "forced_response",
     "peak_ratio",
-    "peak_ratio_vs_gap",
-]
+    "peak_ratio_vs_gap", "coupling_wave"]
 
 
 @dataclass(frozen=True)
@@ -192,8 +192,11 @@ def wake_excitations(systems, *, harmonic: int = 1, source: int = II_ROTOR_1, st
             by_rows[key] = _wake_wave(s, harmonic, source, stator)
         waves.append(by_rows[key])
     if couple_options.get("modes") is not None:
-        return tuple(_excitation(w, couple(s, w["stator"], w["lam"], m=w["m_c"], **couple_options))
-                     for s, w in zip(systems, waves))
+        out = []
+        for k, (s, w) in enumerate(zip(systems, waves)):
+            out.append(_excitation(w, couple(s, w["stator"], w["lam"], m=w["m_c"], **couple_options)))
+            progress.step("row systems", k + 1, len(systems))
+        return tuple(out)
     opts = {k: v for k, v in couple_options.items() if k != "modes"}
     out = [None] * len(systems)
     groups = {}
@@ -204,6 +207,20 @@ def wake_excitations(systems, *, harmonic: int = 1, source: int = II_ROTOR_1, st
         for i, sw in zip(members, sweeps):
             out[i] = _excitation(waves[i], sw[0])
     return tuple(out)
+
+
+def coupling_wave(system: RowSystem, *, harmonic: int = 1, source: int = II_ROTOR_1,
+                  stator: int = II_STATOR) -> dict:
+    """The wave through which the wake harmonic couples the rows, without solving anything.
+
+    Returns a dict: ``stator`` (its index), ``lam`` (the stator's reduced frequency),
+    ``m_c`` (the coupling wavenumber, [1/c_ref]) and the other quantities of
+    :class:`WakeExcitation` (Eqs. (10), (11), (15)); what :func:`wake_excitation` solves for.
+    """
+    if not isinstance(system, RowSystem):
+        system = RowSystem(tuple(system))
+    harmonic, source, stator = _wake_door(system, harmonic, source, stator)
+    return dict(_wake_wave(system, harmonic, source, stator))
 
 
 def _wake_door(system, harmonic, source, stator):

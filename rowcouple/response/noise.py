@@ -77,6 +77,7 @@ from __future__ import annotations
 import numpy as np
 
 from rowcouple.base import checks as _checks
+from rowcouple.base import progress
 from rowcouple.flow.configurations import PAIR_STATOR, kaji_okazaki_pair
 from rowcouple.coupling.system import couple, isolated_row_coefficients
 
@@ -305,8 +306,10 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         rows.append({"relative_mach": float(M), "gap_over_c": float(g), "solution": solution,
                      "amplitude": float(abs(value))})
 
-    for M in np.ravel(machs):
+    todo = np.ravel(machs)
+    for i, M in enumerate(todo):
         M = _mach(M)
+        progress.step("Mach numbers", i, len(todo))
         if is_resonant(M):
             continue
         add(M, g0, "isolated", _isolated(M))
@@ -315,7 +318,9 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
     if is_resonant(m0):
         raise ValueError(f"mach_for_gap_sweep = {m0!r} lies on an acoustic resonance")
     iso = _isolated(m0)
-    for g in np.ravel(gaps):
+    gap_list = np.ravel(gaps)
+    for i, g in enumerate(gap_list):
+        progress.step("gaps", i, len(gap_list))
         g = _checks.nonnegative("gap", g)
         add(m0, g, "isolated", iso)
         add(m0, g, "coupled", _coupled(m0, g, **couple_options))
