@@ -239,3 +239,22 @@ def test_modes_option_names_the_coupled_mode_variant(tmp_path, monkeypatch):
             cli.main(["figures", "--out", str(tmp_path), *bad])
         assert exc.value.code == 2
     assert cli.MAX_MODES == paper.MAX_FIGURE_MODES
+
+
+def test_modes_beyond_the_supported_domain_fail_before_any_work(tmp_path, capsys):
+    """``--modes 8``: the eighth-order waves reach configuration I's stator at a reduced
+    frequency above the supported 100. The run says so in one line and exits 2 within
+    seconds, before a cascade is built or a file written (the old folder is left whole)."""
+    import time
+
+    from rowcouple.isolated import interface
+
+    (tmp_path / "keep.txt").write_text("x")
+    interface.cache_clear()
+    t0 = time.perf_counter()
+    assert cli.main(["figures", "--out", str(tmp_path), "--modes", "8"]) == 2
+    assert time.perf_counter() - t0 < 30.0
+    err = capsys.readouterr().err
+    assert "rowcouple: error:" in err and "reduced_frequency" in err and "Traceback" not in err
+    assert interface.cache_info().currsize == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["keep.txt"]

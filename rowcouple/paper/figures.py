@@ -322,6 +322,9 @@ def generate(out_dir, *, jobs: int = 2, fig2_options=None, verbose: bool = True,
     variant = paper._variant(variant)
     out_dir = check_out_dir(out_dir)
     # a coupled-mode variant's waves checked against the supported domain before any work
+    if verbose and paper._couple_options(variant).get("modes") is not None:
+        print(f"checking every wave of the {variant} model against the supported domain ...", file=sys.stderr,
+              flush=True)
     paper.check_variant(variant)
     overwritten = [p for p in planned_files(out_dir) if os.path.exists(p)]
     atomic.start_run(out_dir)  # from here on the folder has no manifest: it is partial
