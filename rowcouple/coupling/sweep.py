@@ -95,7 +95,7 @@ class CoupledSweep(Sequence):
     """
 
     def __init__(self, system, row, reduced_frequency, beta_deg, C, CG, C_isolated, CG_isolated,
-                 frame_frequency, row_reduced_frequency, excitation_cut_on, items):
+                 frame_frequency, row_reduced_frequency, excitation_cut_on, items, lattice=None):
         self.system = system
         self.row = row
         self.reduced_frequency = reduced_frequency
@@ -108,6 +108,13 @@ class CoupledSweep(Sequence):
         self.row_reduced_frequency = _frozen(row_reduced_frequency)
         self.excitation_cut_on = _frozen(excitation_cut_on)
         self._items = items
+        self._lattice = lattice
+
+    @property
+    def lattice(self):
+        """The kept waves (:class:`~rowcouple.flow.lattice.Lattice`) of the first IBPA: their
+        classes, which the flutter solvers check, are the same for every IBPA."""
+        return self[0].lattice if self._lattice is None else self._lattice
 
     @classmethod
     def from_couplings(cls, system, row, reduced_frequency, beta_deg, couplings):
@@ -133,7 +140,7 @@ class CoupledSweep(Sequence):
         return CoupledSweep(self.system, self.row, self.reduced_frequency, self.beta_deg[idx], self.C[idx],
                             self.CG[idx], self.C_isolated[idx], self.CG_isolated[idx],
                             self.frame_frequency[idx], self.row_reduced_frequency[idx],
-                            self.excitation_cut_on[idx], lambda k: self[int(idx[k])])
+                            self.excitation_cut_on[idx], lambda k: self[int(idx[k])], self._lattice)
 
     def __len__(self):
         return len(self.beta_deg)
@@ -366,13 +373,15 @@ def _solve_mode_sweeps(systems, j, lam, given, waves, o):
         lam_rows[members, k] = np.real(np.asarray(kin.reduced_frequency)).reshape(n)
         cut_rows[members, k] = np.asarray(kin.cut_on).reshape(n)
         progress.step("coupled-mode waves", done, len(plans))
+    first = {tuple(members): waves_k[1] for members, _, k, waves_k in plans if k == 0}
+    lattice_of = {i: lat for members, lat in first.items() for i in members}
     out = []
     for g, s in enumerate(systems):
         def item(k, s=s):
             return couple(s, j, lam, **one(waves[k]), **kw)
 
         out.append(CoupledSweep(s, j, lam, betas, C[g], CG[g], iso_C[g], iso_CG[g], omega[g], lam_rows[g],
-                                cut_rows[g], item))
+                                cut_rows[g], item, lattice_of[g]))
     return tuple(out)
 
 

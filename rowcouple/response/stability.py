@@ -471,7 +471,7 @@ def _dc(systems, j, lam_j, b, couplings, hysteresis, tol, max_iter, couple_optio
 def _dc_problem(system, j, sweep, hysteresis):
     """The DC inputs of one system over its IBPAs (Eqs. (9)-(12)), and room for the roots."""
     n, K = len(system), len(sweep)
-    check_motion_classes(system, j, None, None, lattice=sweep[0].lattice)
+    check_motion_classes(system, j, None, None, lattice=sweep.lattice)
     r, mu, g, nu = row_structure(system)
     omega = np.asarray(sweep.frame_frequency, float)
     lam = np.array(sweep.row_reduced_frequency, float)
