@@ -7,28 +7,55 @@ it prints, for every case and gap 0.25, 0.5, 1.0, the relative error
 
 * ``1 mode``: the paper's one-wave model with its decaying waves,
   ``couple(..., include_decaying=True)``;
-* ``K = 0 .. 6``: ``couple(..., modes=K, include_decaying=True)`` (the default
+* ``K = 0 .. 8``: ``couple(..., modes=K, include_decaying=True)`` (the default
   ``vortical="all"``: every convected wave in closed form, the acoustic ones truncated),
 
 against the direct two-row solve :func:`rowcouple.coupling.tandem.solve` (``modes=None``:
 nothing truncated). The first case is the one the model was developed on (that of
-``tests/test_tandem_vs_modes.py``); the others change stagger, pitch, Mach number,
+``tests/test_tandem_vs_modes.py``); the next five change stagger, pitch, Mach number,
 reduced frequency, IBPA, the pitch ratio (1:1 and 1:2) and the tangential offset, and
-were not looked at before the model was written. With ``OUT.csv`` the table is also
-written as CSV.
+were not looked at before the model was written.
+
+The decay of the first acoustic order left out
+-----------------------------------------------
+With the convected waves complete, what ``modes=K`` leaves out are the acoustic waves
+of the orders beyond K, all cut off. One of them crosses the gap g with the factor
+:math:`D_K = e^{-|\\mathrm{Im}\\,k|g}`, :math:`|\\mathrm{Im}\\,k^\\pm| = |R_s|/(1 - M_x^2)`
+(:mod:`rowcouple.flow.modes`), and the slowest of them, the first order left out,
+should set the error: ``decay K=k`` is :math:`D_k` (:func:`first_dropped_decay`, the
+smallest rate over the waves that ``modes=K + 1`` adds), ``K(1e-3)`` the smallest K
+with :math:`D_K \\le 10^{-4}`, i.e. :math:`|\\mathrm{Im}\\,k|\\,g \\ge \\ln 10^4 = 9.2`
+(:func:`order_for`: the tolerance over ten; on the first six cases a factor of five or
+less would pick K = 2 at gap 0.5 of the fourth, 1.2e-3), and ``error at K(1e-3)`` the
+error there.
+The last five cases were chosen after that, to test the prediction: a large pitch and
+a high Mach number (slow decay), a small pitch at a high frequency, a 60 deg stagger,
+a 2:1 pitch-to-chord (the slowest), a 1:2 pair at M 0.75. ``direct dN`` is the
+relative change of the direct solve's Delta C when its collocation points are
+multiplied by four: how accurate the reference itself is.
+
+With ``OUT.csv`` the table is also written as CSV.
 """
 
 from __future__ import annotations
 
 import csv
+import math
 import sys
 import time
 
+import numpy as np
+
 from rowcouple.coupling import tandem
 from rowcouple.coupling.system import couple
+from rowcouple.flow.kinematics import wave_kinematics
+from rowcouple.flow.lattice import SAME_WAVE, build_lattice
+from rowcouple.isolated.cascade import default_points
 
 GAPS = (0.25, 0.5, 1.0)
-ORDERS = tuple(range(7))
+ORDERS = tuple(range(9))
+#: The tolerance of the ``K(1e-3)`` column and the factor below it that the decay must reach.
+TOL, MARGIN = 1e-3, 10.0
 #: (label, s_A/c, stagger [deg], M, lambda, beta_A [deg], blades, tangential offset of B [c])
 CASES = [
     ("tuned: s 1, 30 deg, M 0.5, lam 1, beta 20", 1.0, 30.0, 0.5, 1.0, 20.0, (1, 1), 0.0),
@@ -38,23 +65,69 @@ CASES = [
     ("s 1.3, 0 deg, M 0.6, lam 2pi, beta 90, 1:2", 1.3, 0.0, 0.6, 6.283185307179586, 90.0, (1, 2), 0.25),
     ("s 0.8, 50 deg, M 0.45, lam 1.5, beta 150, 1:2", 0.8, 50.0, 0.45, 1.5, 150.0, (1, 2), -0.3),
 ]
+#: Chosen after the decay prediction, to test it (module docstring).
+ADDED_CASES = [
+    ("added: s 1.5, 15 deg, M 0.8, lam 1, beta 30", 1.5, 15.0, 0.8, 1.0, 30.0, (1, 1), 0.0),
+    ("added: s 0.6, -40 deg, M 0.5, lam 3, beta -45, 1:2", 0.6, -40.0, 0.5, 3.0, -45.0, (1, 2), 0.05),
+    ("added: s 1, 60 deg, M 0.6, lam 0.8, beta 120", 1.0, 60.0, 0.6, 0.8, 120.0, (1, 1), 0.2),
+    ("added: s 2, 10 deg, M 0.4, lam 1.2, beta -150", 2.0, 10.0, 0.4, 1.2, -150.0, (1, 1), -0.4),
+    ("added: s 1.2, -50 deg, M 0.75, lam 4, beta 170, 1:2", 1.2, -50.0, 0.75, 4.0, 170.0, (1, 2), 0.0),
+]
 
 
 def _delta(cs):
     return cs.C[0, 0] - cs.C_isolated[0]
 
 
-def table():
+def first_dropped_decay(system, j, reduced_frequency, ibpa_deg, K):
+    r"""``(rate, D)``: the smallest :math:`|\mathrm{Im}\,k|` of the waves ``modes=K + 1`` adds to
+    ``modes=K``, [1/c_ref], and :math:`D = e^{-\mathrm{rate}\,g_{min}}` over the narrowest gap
+    (0 and 1 if one of them is cut on)."""
+    kin = wave_kinematics(system, j, reduced_frequency, ibpa_deg_j=ibpa_deg)
+    m0, om0 = float(np.ravel(kin.m)[0]), float(np.ravel(kin.omega_abs)[0])
+    kept = build_lattice(system, m0, om0, K)
+    more = build_lattice(system, m0, om0, K + 1)
+    new = [w for w in more.waves if not any(abs(w.m - v.m) <= SAME_WAVE * (1 + abs(w.m))
+                                            and abs(w.omega - v.omega) <= SAME_WAVE * (1 + abs(w.omega))
+                                            for v in kept.waves)]
+    ref = system[j]
+    m = np.array([w.m for w in new])
+    lam = (np.array([w.omega for w in new]) + m * ref.blade_mach) * ref.chord / ref.relative_speed
+    k = wave_kinematics(system, j, lam, m=m)
+    if np.any(k.cut_on):
+        return 0.0, 1.0
+    rate = float(np.min(np.abs(np.imag(k.k_down))))
+    return rate, math.exp(-rate * float(np.min(system.gaps)))
+
+
+def order_for(system, j, reduced_frequency, ibpa_deg, tol=TOL, margin=MARGIN, k_max=32):
+    """The smallest K whose first dropped acoustic order decays across the narrowest gap by tol/margin."""
+    for K in range(k_max + 1):
+        if first_dropped_decay(system, j, reduced_frequency, ibpa_deg, K)[1] <= tol / margin:
+            return K
+    return None
+
+
+def table(cases=None):
     rows = []
-    for label, s, xi, mach, lam, beta, blades, offset in CASES:
+    for label, s, xi, mach, lam, beta, blades, offset in (CASES + ADDED_CASES if cases is None else cases):
         for gap in GAPS:
             ref = tandem.solve(s, xi, mach, lam, beta, gap, blades=blades, tangential_offset=offset).delta
+            fine = tandem.solve(s, xi, mach, lam, beta, gap, blades=blades, tangential_offset=offset,
+                                n_points=4 * default_points(mach, lam)).delta
             system = tandem.tandem_system(s, xi, mach, gap, blades=blades)
             kw = dict(ibpa_deg=beta, include_decaying=True, tangential_offsets=[0.0, offset])
             errs = {"1 mode": abs(_delta(couple(system, 0, lam, **kw)) - ref) / abs(ref)}
+            decay = {}
             for k in ORDERS:
                 errs[f"K={k}"] = abs(_delta(couple(system, 0, lam, modes=k, **kw)) - ref) / abs(ref)
-            rows.append({"case": label, "gap": gap, "direct_re": ref.real, "direct_im": ref.imag, **errs})
+                decay[f"decay K={k}"] = first_dropped_decay(system, 0, lam, beta, k)[1]
+            k_tol = order_for(system, 0, lam, beta)
+            at = errs[f"K={k_tol}"] if k_tol in ORDERS else \
+                abs(_delta(couple(system, 0, lam, modes=k_tol, **kw)) - ref) / abs(ref)
+            rows.append({"case": label, "gap": gap, "direct_re": ref.real, "direct_im": ref.imag,
+                         "direct dN": abs(fine - ref) / abs(ref), **errs, **decay,
+                         "K(1e-3)": k_tol, "error at K(1e-3)": at})
     return rows
 
 
@@ -62,19 +135,31 @@ def main(out=None):
     t0 = time.perf_counter()
     rows = table()
     keys = ["1 mode"] + [f"K={k}" for k in ORDERS]
-    print(f"{'case':48s} {'gap':>5s} " + " ".join(f"{k:>8s}" for k in keys))
+    print(f"{'case':52s} {'gap':>5s} " + " ".join(f"{k:>8s}" for k in keys) + "  K(1e-3)  error there")
     for r in rows:
-        print(f"{r['case']:48s} {r['gap']:5.2f} " + " ".join(f"{r[k]:8.1e}" for k in keys))
-    worst4 = max(r["K=4"] for r in rows)
-    print(f"\nworst K = 4 error over all cases and gaps >= 0.25: {worst4:.1e}; "
+        print(f"{r['case']:52s} {r['gap']:5.2f} " + " ".join(f"{r[k]:8.1e}" for k in keys)
+              + f"  {r['K(1e-3)']:>7}  {r['error at K(1e-3)']:8.1e}")
+    print(f"\n{'predicted decay D_K of the first order left out':58s} "
+          + " ".join(f"{k:>8s}" for k in keys[1:]))
+    for r in rows:
+        print(f"{r['case']:52s} {r['gap']:5.2f} " + " ".join(f"{r[f'decay K={k}']:8.1e}" for k in ORDERS))
+    live = [(r[f"K={k}"], r[f"decay K={k}"]) for r in rows for k in ORDERS if r[f"K={k}"] > 1e-10]
+    ratio = [e / d for e, d in live]
+    print(f"\nerror / D_K over every entry above rounding (> 1e-10): {min(ratio):.1e} to {max(ratio):.1e}, "
+          f"median {np.median(ratio):.2f}")
+    fails = [(r["case"], r["gap"], r["K=4"]) for r in rows if r["K=4"] > 1e-3]
+    print("K = 4 above 1e-3: " + "; ".join(f"{c} at gap {g}: {e:.1e}" for c, g, e in fails))
+    worst = max(r["error at K(1e-3)"] for r in rows)
+    print(f"worst error at the K(1e-3) of the decay criterion: {worst:.1e}; "
+          f"worst K = 6: {max(r['K=6'] for r in rows):.1e}; "
+          f"largest change of the direct solve with 4x the points: {max(r['direct dN'] for r in rows):.1e}; "
           f"{time.perf_counter() - t0:.0f} s")
     if out:
         with open(out, "w", newline="") as f:
-            w = csv.DictWriter(f, ["case", "gap", "direct_re", "direct_im"] + keys)
+            w = csv.DictWriter(f, list(rows[0]))
             w.writeheader()
             for r in rows:
-                w.writerow({k: (f"{v:.3e}" if isinstance(v, float) and k not in ("gap",) else v)
-                            for k, v in r.items()})
+                w.writerow({k: (f"{v:.3e}" if isinstance(v, float) and k != "gap" else v) for k, v in r.items()})
 
 
 if __name__ == "__main__":
