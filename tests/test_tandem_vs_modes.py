@@ -9,8 +9,12 @@ With only the kept convected waves (``vortical="modes"``) it needs K >= 18 for 1
 0.25 to 2), and against the direct solution truncated to the same modes the two agree
 to 8e-13 at every K. With the convected remainder in closed form (the default
 ``vortical="all"``, :mod:`rowcouple.coupling.convected`) only the acoustic waves are
-truncated: K = 4 is within 1e-3 (``benchmarks/coupled_modes_convergence.py``), and the
-model equals the direct solve with the same acoustic truncation to rounding.
+truncated, and the model equals the direct solve with the same acoustic truncation to
+rounding. The error after order K is then set by the decay across the gap of the first
+acoustic order left out, D_K = exp(-|Im k| g): K = 4 is within 1e-3 on the
+cases below, but not where that decay is slow (pitch 1.3, M = 0.7 at a quarter chord), and
+the smallest K with D_K <= 1e-4 is within 1e-3 on every case of the benchmark
+(``benchmarks/coupled_modes_convergence.py``, notebook 12 section 2.2).
 """
 
 import numpy as np
@@ -108,3 +112,45 @@ def test_vortical_is_checked_and_the_one_wave_model_is_untouched():
         couple(system, 0, LAM, ibpa_deg=BETA, modes=1, vortical="some")
     one = couple(system, 0, LAM, ibpa_deg=BETA, include_decaying=True)
     assert np.array_equal(one.C, couple(system, 0, LAM, ibpa_deg=BETA, include_decaying=True, vortical="modes").C)
+
+
+def _benchmark():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent.parent / "benchmarks" / "coupled_modes_convergence.py"
+    spec = importlib.util.spec_from_file_location("coupled_modes_convergence", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+SLOW = (1.3, -20.0, 0.7, 2.0, -100.0)          # the case where K = 4 is not enough at a quarter chord
+
+
+def test_the_error_after_order_K_is_the_decay_of_the_first_acoustic_order_left_out():
+    bench = _benchmark()
+    s, xi, mach, lam, beta = SLOW
+    gap = 0.25
+    direct = tandem.solve(s, xi, mach, lam, beta, gap).delta
+    system = tandem.tandem_system(s, xi, mach, gap)
+    for k in range(2, 9):
+        err = abs(_delta(couple(system, 0, lam, ibpa_deg=beta, modes=k, include_decaying=True)) - direct) / abs(direct)
+        rate, decay = bench.first_dropped_decay(system, 0, lam, beta, k)
+        assert decay < err < 30 * decay, k                   # measured 2.5 to 11 times D_K
+    assert bench.first_dropped_decay(system, 0, lam, beta, 4)[0] == pytest.approx(29.44, abs=0.01)  # p = +5
+
+
+@pytest.mark.parametrize("case, gap, expected", [(SLOW + ((1, 1), 0.0), 0.25, 6),
+                                                  ((2.0, 10.0, 0.4, 1.2, -150.0, (1, 1), -0.4), 0.25, 11),
+                                                  ((0.8, 50.0, 0.45, 1.5, 150.0, (1, 2), -0.3), 0.25, 2)],
+                         ids=["slow", "pitch 2", "1:2"])
+def test_the_order_the_decay_criterion_picks_is_within_1e_3(case, gap, expected):
+    bench = _benchmark()
+    s, xi, mach, lam, beta, blades, offset = case
+    system = tandem.tandem_system(s, xi, mach, gap, blades=blades)
+    k = bench.order_for(system, 0, lam, beta)
+    assert k == expected
+    direct = tandem.solve(s, xi, mach, lam, beta, gap, blades=blades, tangential_offset=offset).delta
+    kw = dict(ibpa_deg=beta, include_decaying=True, tangential_offsets=[0.0, offset])
+    assert abs(_delta(couple(system, 0, lam, modes=k, **kw)) - direct) < 1e-3 * abs(direct)
