@@ -40,7 +40,6 @@ With ``OUT.csv`` the table is also written as CSV.
 from __future__ import annotations
 
 import csv
-import math
 import sys
 import time
 
@@ -48,8 +47,7 @@ import numpy as np
 
 from rowcouple.coupling import tandem
 from rowcouple.coupling.system import couple
-from rowcouple.flow.kinematics import wave_kinematics
-from rowcouple.flow.lattice import SAME_WAVE, build_lattice
+from rowcouple.coupling.truncation import first_dropped_decay, modes_for
 from rowcouple.isolated.cascade import default_points
 
 GAPS = (0.25, 0.5, 1.0)
@@ -79,33 +77,9 @@ def _delta(cs):
     return cs.C[0, 0] - cs.C_isolated[0]
 
 
-def first_dropped_decay(system, j, reduced_frequency, ibpa_deg, K):
-    r"""``(rate, D)``: the smallest :math:`|\mathrm{Im}\,k|` of the waves ``modes=K + 1`` adds to
-    ``modes=K``, [1/c_ref], and :math:`D = e^{-\mathrm{rate}\,g_{min}}` over the narrowest gap
-    (0 and 1 if one of them is cut on)."""
-    kin = wave_kinematics(system, j, reduced_frequency, ibpa_deg_j=ibpa_deg)
-    m0, om0 = float(np.ravel(kin.m)[0]), float(np.ravel(kin.omega_abs)[0])
-    kept = build_lattice(system, m0, om0, K)
-    more = build_lattice(system, m0, om0, K + 1)
-    new = [w for w in more.waves if not any(abs(w.m - v.m) <= SAME_WAVE * (1 + abs(w.m))
-                                            and abs(w.omega - v.omega) <= SAME_WAVE * (1 + abs(w.omega))
-                                            for v in kept.waves)]
-    ref = system[j]
-    m = np.array([w.m for w in new])
-    lam = (np.array([w.omega for w in new]) + m * ref.blade_mach) * ref.chord / ref.relative_speed
-    k = wave_kinematics(system, j, lam, m=m)
-    if np.any(k.cut_on):
-        return 0.0, 1.0
-    rate = float(np.min(np.abs(np.imag(k.k_down))))
-    return rate, math.exp(-rate * float(np.min(system.gaps)))
-
-
-def order_for(system, j, reduced_frequency, ibpa_deg, tol=TOL, margin=MARGIN, k_max=32):
-    """The smallest K whose first dropped acoustic order decays across the narrowest gap by tol/margin."""
-    for K in range(k_max + 1):
-        if first_dropped_decay(system, j, reduced_frequency, ibpa_deg, K)[1] <= tol / margin:
-            return K
-    return None
+def order_for(system, j, reduced_frequency, ibpa_deg, tol=TOL, margin=MARGIN):
+    """The package's recommended K (:func:`rowcouple.coupling.truncation.modes_for`)."""
+    return modes_for(system, j, reduced_frequency, ibpa_deg, tol=tol, margin=margin)
 
 
 def table(cases=None):

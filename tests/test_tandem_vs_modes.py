@@ -23,6 +23,7 @@ import pytest
 
 from rowcouple.coupling import tandem
 from rowcouple.coupling.system import couple
+from rowcouple.coupling.truncation import first_dropped_decay, modes_for
 
 CASE = dict(space_chord=1.0, stagger_deg=30.0, mach=0.5)
 LAM, BETA, K = 1.0, 20.0, 18
@@ -114,42 +115,29 @@ def test_vortical_is_checked_and_the_one_wave_model_is_untouched():
     assert np.array_equal(one.C, couple(system, 0, LAM, ibpa_deg=BETA, include_decaying=True, vortical="modes").C)
 
 
-def _benchmark():
-    import importlib.util
-    from pathlib import Path
-
-    path = Path(__file__).resolve().parent.parent / "benchmarks" / "coupled_modes_convergence.py"
-    spec = importlib.util.spec_from_file_location("coupled_modes_convergence", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 SLOW = (1.3, -20.0, 0.7, 2.0, -100.0)          # the case where K = 4 is not enough at a quarter chord
 
 
 def test_the_error_after_order_K_is_the_decay_of_the_first_acoustic_order_left_out():
-    bench = _benchmark()
     s, xi, mach, lam, beta = SLOW
     gap = 0.25
     direct = tandem.solve(s, xi, mach, lam, beta, gap).delta
     system = tandem.tandem_system(s, xi, mach, gap)
     for k in range(2, 9):
         err = abs(_delta(couple(system, 0, lam, ibpa_deg=beta, modes=k, include_decaying=True)) - direct) / abs(direct)
-        rate, decay = bench.first_dropped_decay(system, 0, lam, beta, k)
+        rate, decay = first_dropped_decay(system, 0, lam, beta, k)
         assert decay < err < 30 * decay, k                   # measured 2.5 to 11 times D_K
-    assert bench.first_dropped_decay(system, 0, lam, beta, 4)[0] == pytest.approx(29.44, abs=0.01)  # p = +5
+    assert first_dropped_decay(system, 0, lam, beta, 4)[0] == pytest.approx(29.44, abs=0.01)  # p = +5
 
 
 @pytest.mark.parametrize("case, gap, expected", [(SLOW + ((1, 1), 0.0), 0.25, 6),
                                                   ((2.0, 10.0, 0.4, 1.2, -150.0, (1, 1), -0.4), 0.25, 11),
                                                   ((0.8, 50.0, 0.45, 1.5, 150.0, (1, 2), -0.3), 0.25, 2)],
                          ids=["slow", "pitch 2", "1:2"])
-def test_the_order_the_decay_criterion_picks_is_within_1e_3(case, gap, expected):
-    bench = _benchmark()
+def test_the_order_the_package_recommends_is_within_1e_3(case, gap, expected):
     s, xi, mach, lam, beta, blades, offset = case
     system = tandem.tandem_system(s, xi, mach, gap, blades=blades)
-    k = bench.order_for(system, 0, lam, beta)
+    k = modes_for(system, 0, lam, beta)
     assert k == expected
     direct = tandem.solve(s, xi, mach, lam, beta, gap, blades=blades, tangential_offset=offset).delta
     kw = dict(ibpa_deg=beta, include_decaying=True, tangential_offsets=[0.0, offset])
