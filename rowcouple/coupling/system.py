@@ -256,7 +256,10 @@ def couple(system: RowSystem, j: int, reduced_frequency, ibpa_deg=None, m=None, 
         excitation wave only, the paper's model. K: every wave the rows
         generate up to order K in each row's scattering index (coupled modes,
         each at its own absolute frequency). An array: exactly these tangential
-        wavenumbers [1/c_ref] (must contain :math:`m_0`).
+        wavenumbers [1/c_ref] (must contain :math:`m_0`). How many to keep:
+        :func:`rowcouple.coupling.truncation.modes_for` gives the smallest K for a
+        tolerance (the package's recommendation: K = 1 to 11 for 1e-3 on the
+        benchmark cases, growing with pitch and Mach number as the gaps shrink).
     include_decaying : bool
         Keep the cut-off acoustic waves of the kept wavenumbers (default: the
         paper's model, which drops them).
