@@ -58,7 +58,7 @@ over :math:`M_A/(i\kappa s_A\cos\xi)`), so the remainder adds to row B's
 outgoing waves :math:`\Gamma_B R_{BA}(E_A x_A + e_A)` (:math:`\Gamma_B` B's gust
 columns per class) and to its moment :math:`\hat C_{G,B}[R_{BA}(E_A x_A +
 e_A)]_0`: new entries of the system of Eq. (22), from A's unknowns to the rows B
-feeds (:func:`~rowcouple.coupling.scattering.solve_mode_systems`, ``extra``).
+feeds (:func:`~rowcouple.coupling.mode_kernel.solve_mode_systems`, ``extra``).
 
 Scope: the remainder is summed between *adjacent* rows of one frame with the
 same stream (same frame speed, stagger and relative Mach number) and
@@ -128,7 +128,7 @@ def remainder_couplings(system, lattice, rows, refs, y0, lam):
     system : RowSystem
     lattice : Lattice
     rows : sequence of RowScattering
-        From :func:`~rowcouple.coupling.scattering.row_scattering` (with ``classes``,
+        From :func:`~rowcouple.coupling.mode_kernel.row_scattering` (with ``classes``,
         ``to_local`` and ``out``).
     refs : ReferencePoints
     y0 : (n,) array
@@ -170,7 +170,7 @@ def remainder_couplings(system, lattice, rows, refs, y0, lam):
 
 
 def remainder_terms(rows, couplings):
-    r"""The ``extra`` entries of :func:`~rowcouple.coupling.scattering.solve_mode_systems` (batch of one).
+    r"""The ``extra`` entries of :func:`~rowcouple.coupling.mode_kernel.solve_mode_systems` (batch of one).
 
     For each (a, b, R): ``P`` (3W, 3W) and ``p_src`` (3W, 2n), the change of row b's
     outgoing slots per unit incoming slot of row a and per source, and ``m_row``

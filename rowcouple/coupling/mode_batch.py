@@ -7,12 +7,12 @@ What does not depend on where the rows stand is done once per excitation wave:
 * the kept waves (:mod:`rowcouple.flow.lattice`) and their kinematics, which depend
   on the rows' pitches, speeds and flow only;
 * every row's isolated response in each of its classes
-  (:func:`rowcouple.coupling.scattering.local_modes`, from the isolated-row cache), the
+  (:func:`rowcouple.coupling.mode_kernel.local_modes`, from the isolated-row cache), the
   same for every gap and clocking;
 
 and per position only the conversions to global amplitudes (a phase per slot), the
 convected remainder between rows of one frame (:mod:`rowcouple.coupling.convected`)
-and the solve (:func:`rowcouple.coupling.scattering.solve_mode_systems`, by
+and the solve (:func:`rowcouple.coupling.mode_kernel.solve_mode_systems`, by
 elimination: :math:`(n-1)W` unknowns, each row's matrix class block by class block). The positions are solved in chunks of at most
 :data:`CHUNK_BYTES` of row matrices, so a gap study of a hundred positions needs no
 more memory than a few.
@@ -33,7 +33,7 @@ import numpy as np
 from rowcouple.base import progress
 from rowcouple.isolated import interface as _isolated
 from .convected import remainder_couplings, remainder_terms
-from .scattering import local_modes, mode_scattering, row_scattering, solve_mode_systems
+from .mode_kernel import local_modes, mode_scattering, row_scattering, solve_mode_systems
 
 __all__ = ["CHUNK_BYTES", "kept_acoustic", "log_scales", "check_classes", "solve_positions"]
 

@@ -11,11 +11,11 @@ the coupled-mode model, ``modes=K``) and the batched sweeps of
 * :func:`one_wave_scattering`: every row's scattering of the paper's one-wave
   model (Eqs. (16)–(21)) for G row positions and K waves, as ``(G, K, n, 3, 3)``
   arrays; the single one-wave solve is its batch of one;
-* :func:`local_modes` and :func:`mode_scattering`: one row's scattering of W
-  coupled waves (its isolated answer once, then at any number of positions), block
-  diagonal over the classes of waves it turns into each other;
-* :func:`solve_wave_systems`: Eq. (22) for B systems at once (dense, any W), and
-  :func:`solve_mode_systems`: its generalisation to W coupled waves, by elimination.
+* :func:`solve_wave_systems`: Eq. (22) for B systems at once (dense, any W).
+
+Its generalisation to W coupled waves, each row's matrix block diagonal over the
+classes of waves it turns into each other and the system solved by elimination, is
+:mod:`rowcouple.coupling.mode_kernel`; both use :func:`wave_conversions`.
 
 The slots of a row are ordered (A+, A-, G) and, within a slot, by kept wave.
 
@@ -36,9 +36,8 @@ import numpy as np
 
 from rowcouple.isolated import interface as _isolated
 
-__all__ = ["RowScattering", "LocalModes", "reference_phase", "wave_conversions", "isolated_tables",
-           "one_wave_scattering", "local_modes", "mode_scattering", "ModeRows", "row_scattering",
-           "solve_wave_systems", "solve_mode_systems"]
+__all__ = ["RowScattering", "reference_phase", "wave_conversions", "isolated_tables", "one_wave_scattering",
+           "solve_wave_systems"]
 
 # rows of the local coefficient table (moment, up wave, down wave, wake) feeding the
 # outgoing (A+, A-, G) slots: scattered downstream wave, scattered upstream wave, shed wake
@@ -220,185 +219,6 @@ def one_wave_scattering(rows, le, y0, lam_rows, m, k_down, k_up, k_vort, acousti
     return scatter, motion, gust, moment_in, iso_C, iso_CG
 
 
-@dataclass(frozen=True)
-class LocalModes:
-    r"""One row's answer to W coupled waves in its own normalisation: no position enters.
-
-    ``block[o, p, i, q]``: local outgoing slot o (down wave, up wave, wake) of wave p per
-    local incoming slot i (incident down-running, up-running, gust) of wave q, zero
-    between waves of different classes; ``motion``, ``gust`` (3, W): local outgoing per
-    unit torsion / gust in the excitation's class; ``class_gust`` (n_classes, 3, W): per
-    unit gust in each class; ``moment`` (3, W): moment per unit local incoming slot
-    (excitation's class only); ``moment_motion``, ``moment_gust``: the isolated
-    coefficients; ``classes`` as :meth:`~rowcouple.flow.lattice.Lattice.row_classes`.
-    The gap and clocking of the row enter only through :func:`wave_conversions`
-    (:func:`mode_scattering`), so one :class:`LocalModes` serves every position.
-    """
-
-    block: np.ndarray
-    motion: np.ndarray
-    gust: np.ndarray
-    class_gust: np.ndarray
-    moment: np.ndarray
-    moment_motion: complex
-    moment_gust: complex
-    classes: tuple
-
-
-def local_modes(row, lam, m, asked, classes, model, n_points, allow_large=False) -> LocalModes:
-    r"""The :class:`LocalModes` of ``row`` for the kept waves ``m`` (W,) grouped in ``classes``.
-
-    For each class one isolated response (:mod:`rowcouple.isolated.interface`, cached)
-    gives :math:`\mathsf L_{r'r}` for every incoming mode r and outgoing mode r′ in the
-    class; ``lam`` is the row's reduced frequency of each class. The isolated row is
-    asked only for the modes whose acoustic slots are kept somewhere (``asked``, (W,)
-    bool: in any of the positions the blocks will serve; the gust and the wake are the
-    same for every mode); if none, for the least-decaying one. A slot that a position
-    drops is zeroed there by its conversions (:func:`mode_scattering`).
-    """
-    W = m.size
-    a = np.where(np.atleast_1d(asked), 1.0, 0.0) * np.ones(W)
-    block = np.zeros((3, W, 3, W), complex)
-    motion = np.zeros((3, W), complex)
-    gust = np.zeros((3, W), complex)
-    moment_loc = np.zeros((3, W), complex)
-    class_gust = np.zeros((len(classes), 3, W), complex)
-    moment_motion = moment_gust = 0j
-    for c, idx in enumerate(classes):
-        idx = np.asarray(idx)
-        p = len(idx)
-        ac = np.nonzero(a[idx])[0]
-        ask = ac if ac.size else np.array([int(np.argmin(np.abs(m[idx])))])
-        phases = tuple(float(x) for x in m[idx[ask]] * row.spacing)
-        res = _isolated.respond(model, row, float(lam[c]), phases, phases, n_points, allow_large=allow_large)
-        n_col = 2 + 2 * p
-        take = np.concatenate([[0, 1], np.ravel(np.column_stack([2 + 2 * ask, 3 + 2 * ask]))])
-        full = [np.zeros((p, n_col), complex), np.zeros((p, n_col), complex), np.zeros(n_col, complex)]
-        if ac.size:
-            full[0][np.ix_(ac, take)] = res.down
-            full[1][np.ix_(ac, take)] = res.up
-        full[2][take] = res.wake
-        moment = np.zeros(n_col, complex)
-        moment[take] = res.moment
-        cols_down = 2 + 2 * np.arange(p)
-        # local outgoing per excitation column: (3, p_out, n_col)
-        loc = np.stack([full[0], full[1], np.broadcast_to(full[2], (p, n_col))])
-        part = np.stack([loc[:, :, cols_down], loc[:, :, cols_down + 1],
-                         np.broadcast_to(loc[:, :, 1:2], (3, p, p))], axis=2)               # (3, p, 3, p)
-        block[:, idx[:, None], :, idx[None, :]] = np.moveaxis(part, (0, 2), (2, 3))
-        class_gust[c][:, idx] = loc[:, :, 1]
-        if c == 0:
-            motion[:, idx] = loc[:, :, 0]
-            gust[:, idx] = loc[:, :, 1]
-            moment_loc[:, idx] = np.stack([moment[cols_down], moment[cols_down + 1],
-                                           np.broadcast_to(moment[1], (p,))])
-            moment_motion, moment_gust = complex(moment[0]), complex(moment[1])
-    for x in (block, motion, gust, class_gust, moment_loc):
-        x.setflags(write=False)
-    return LocalModes(block, motion, gust, class_gust, moment_loc, moment_motion, moment_gust,
-                      tuple(tuple(int(i) for i in c) for c in classes))
-
-
-def mode_scattering(row, local: LocalModes, x_le, y0, m, k_down, k_up, k_vort, acoustic, refs,
-                    log_scale_in=None, log_scale_out=None):
-    r"""One row's scattering of W coupled waves at G positions (the generalisation of
-    :func:`one_wave_scattering`), as one block per class.
-
-    ``local`` is the row's :class:`LocalModes` (:func:`local_modes`): block diagonal over
-    the classes of waves the row turns into each other (same frame frequency λ,
-    wavenumbers a multiple of :math:`2\pi/s_l` apart; the excitation's class first).
-    Waves of other classes do not mix: the row is steady and periodic in its own frame,
-    so the row's matrix is kept as its class blocks (a ninth of the entries for nine
-    classes of nine waves). The sources and the moment are those of the excitation's
-    class (the row's own frame frequency and IBPA of the excitation wave). Cut-off
-    acoustic waves enter only where ``acoustic`` is true (the vorticity wave always
-    does). With :math:`\ell` the conversions of :func:`wave_conversions` the global
-    matrices are :math:`\ell_\mathrm{out}\mathsf L\,\ell_\mathrm{in}` plus the
-    transmitted incident waves, as for one wave.
-
-    ``x_le`` (G,) are the leading-edge positions of the row's reference blade and
-    ``acoustic`` (W,) or (G, W) the kept acoustic slots at each;
-    ``log_scale_in`` and ``log_scale_out`` (shape (G, 3, W), default zero) state the
-    scaled amplitudes the matrices act on (:func:`wave_conversions`,
-    :func:`solve_wave_systems`); a decaying wave's :math:`e^{|\mathrm{Im}\,k|\,x}` never
-    appears on its own.
-
-    Returns
-    -------
-    ModeRows
-        ``blocks`` (one (G, 3p, 3p) array per class of p waves, on the slots
-        ``slots[c]`` of the full slot-major order ``w W + i``), ``motion``, ``gust``,
-        ``moment_in`` (G, 3W), ``class_gust`` (G, n_classes, 3W), ``to_local`` and ``out``
-        (G, 3, W); :meth:`ModeRows.dense` gives the full (G, 3W, 3W) matrix.
-    """
-    W = m.size
-    x_le = np.atleast_1d(np.asarray(x_le, float))
-    G = x_le.size
-    a = np.where(acoustic, 1.0, 0.0) * np.ones((G, W))
-    ls_in = np.zeros((G, 3, W)) if log_scale_in is None else np.asarray(log_scale_in, float)
-    ls_out = np.zeros((G, 3, W)) if log_scale_out is None else np.asarray(log_scale_out, float)
-    to_local, out = wave_conversions(row, x_le[:, None], y0, m, k_down, k_up, k_vort, refs, a,
-                                     np.swapaxes(ls_in, 1, 2), np.swapaxes(ls_out, 1, 2))
-    to_local, out = np.swapaxes(to_local, 1, 2), np.swapaxes(out, 1, 2)                 # (G, 3, W)
-    # the incident wave itself is transmitted: d_out/d_in in the scaled amplitudes
-    kept = np.concatenate([a, a, np.ones((G, W))], axis=1)
-    diff = (ls_out - ls_in).reshape(G, 3 * W)
-    through = kept * np.exp(np.where(kept > 0, diff, 0.0))
-    out_flat, to_flat = out.reshape(G, 3 * W), to_local.reshape(G, 3 * W)
-    blocks, slots = [], []
-    for idx in local.classes:
-        idx = np.asarray(idx)
-        p = len(idx)
-        full = (np.arange(3)[:, None] * W + idx[None, :]).ravel()                       # (3p,)
-        Lc = local.block[:, idx][:, :, :, idx].reshape(3 * p, 3 * p)
-        blk = (out_flat[:, full, None] * Lc[None]) * to_flat[:, None, full]
-        blk[:, np.arange(3 * p), np.arange(3 * p)] += through[:, full]
-        blocks.append(blk)
-        slots.append(full)
-    return ModeRows(tuple(blocks), tuple(slots), W, (out * local.motion[None]).reshape(G, -1),
-                    (out * local.gust[None]).reshape(G, -1), (local.moment[None] * to_local).reshape(G, -1),
-                    (out[:, None] * local.class_gust[None]).reshape(G, len(local.classes), 3 * W), to_local, out)
-
-
-@dataclass(frozen=True)
-class ModeRows:
-    """One row's coupled-mode scattering at G positions, kept as class blocks (:func:`mode_scattering`)."""
-
-    blocks: tuple
-    slots: tuple
-    n_waves: int
-    motion: np.ndarray
-    gust: np.ndarray
-    moment_in: np.ndarray
-    class_gust: np.ndarray
-    to_local: np.ndarray
-    out: np.ndarray
-
-    def dense(self, g=None):
-        """The full matrix, (G, 3W, 3W), or (3W, 3W) of position g."""
-        G = self.motion.shape[0]
-        N = 3 * self.n_waves
-        pick = slice(None) if g is None else slice(g, g + 1)
-        full = np.zeros((len(range(G)[pick]), N, N), complex)
-        for blk, sl in zip(self.blocks, self.slots):
-            full[:, sl[:, None], sl[None, :]] = blk[pick]
-        return full if g is None else full[0]
-
-    def apply(self, X, rows=None):
-        """The matrix times X (B, 3W, c) for the first B positions (or the positions ``rows``)."""
-        Y = np.zeros(X.shape, complex)
-        for blk, sl in zip(self.blocks, self.slots):
-            b = blk if rows is None else blk[rows]
-            Y[:, sl] = np.matmul(b, X[:, sl])
-        return Y
-
-
-def row_scattering(local: LocalModes, rows: "ModeRows", g=0) -> RowScattering:
-    """The :class:`RowScattering` (full matrices) of position g of :func:`mode_scattering`'s result."""
-    return RowScattering(rows.dense(g), rows.motion[g], rows.gust[g], rows.moment_in[g], local.moment_motion,
-                         local.moment_gust, local.classes, rows.class_gust[g], rows.to_local[g], rows.out[g])
-
-
 def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()):
     r"""Assemble and solve B n-row wave systems of W waves each, Eq. (22) and its generalisation.
 
@@ -428,7 +248,7 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()
     the factorisation it gets alone.
 
     The paper's one-wave model is solved here. The coupled-mode model (W > 1) is
-    solved by elimination instead (:func:`solve_mode_systems`: only the
+    solved by elimination instead (:func:`rowcouple.coupling.mode_kernel.solve_mode_systems`: only the
     upstream-running waves are unknowns, a :math:`(n-1)W` system in place of
     :math:`3nW`, each row's matrix taken class block by class block); this dense form
     works for any W and is its independent check (``tests/test_mode_batch.py``).
@@ -508,83 +328,6 @@ def _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra,
     for a, b, P, p_src, _, _ in extra:
         if b == n - 1:
             down += np.einsum("bos,bsc->boc", P[:, down_slots], inc[:, a]) + p_src[:, down_slots]
-    return C, CG, inc, up, down.reshape(B, 2, W, 2 * n)
-
-
-def solve_mode_systems(rows, iso_C, iso_CG, extra=()):
-    r"""Eq. (22) generalised to W > 1 waves, for B positions: the downstream-running waves
-    eliminated first. Same returns as :func:`solve_wave_systems`.
-
-    ``rows`` holds each row's :class:`ModeRows` (its class blocks at the B positions).
-    Let :math:`u_l` be the upstream-running waves (A-) reaching row l from row l + 1
-    (l = 0 .. n-2) and :math:`d_l` the downstream-running ones (A+, G) reaching row l
-    from row l - 1 (:math:`d_0 = 0`: nothing enters from upstream; :math:`u_{n-1} = 0`).
-    Row l's incoming waves are then affine in u, :math:`x_l = X_l\,[u; 1]`, and the
-    downstream equations run one way only,
-
-    .. math:: d_{l+1} = \big[S_l X_l\big]^D + e_l^D\;(+\ \text{remainder terms}),
-
-    so the :math:`X_l` follow by forward recursion, exactly (the downstream block of
-    :math:`I - T` is unit lower triangular), and the upstream equations
-    :math:`u_{l-1} = [S_l X_l]^U + e_l^U` are one :math:`(n-1)W` system per position
-    (LAPACK, partial pivoting) where the full system has 3nW unknowns. Each
-    :math:`S_l X_l` is taken class block by class block. The remainder terms
-    (``extra``, :mod:`rowcouple.coupling.convected`: dense) enter the same recursion.
-    """
-    n = len(rows)
-    W = rows[0].n_waves
-    N = 3 * W
-    B = rows[0].motion.shape[0]
-    D = np.r_[0:W, 2 * W:3 * W]
-    U = np.arange(W, 2 * W)
-    nu = (n - 1) * W
-    c = nu + 2 * n                                  # columns: u, then the 2n sources
-    by_b = {}
-    for a, b, P, p_src, _, _ in extra:
-        by_b.setdefault(b, []).append((a, P, p_src))
-    X = []                                          # incoming waves of each row: X_l [u; 1]
-    Y = []                                          # outgoing waves of each row: Y_l [u; 1]
-    Xl = np.zeros((B, N, c), complex)
-    if n > 1:
-        Xl[:, U, 0:W] = np.eye(W)
-    for l in range(n):
-        hi = min(nu, (l + 1) * W)                   # u_0 .. u_l can reach row l
-        used = np.r_[0:hi, nu:c]
-        Yl = np.zeros((B, N, c), complex)
-        Yl[:, :, used] = rows[l].apply(np.ascontiguousarray(Xl[:, :, used]))
-        Yl[:, :, nu + l] += rows[l].motion
-        Yl[:, :, nu + n + l] += rows[l].gust
-        for a, P, p_src in by_b.get(l, ()):
-            Yl += np.matmul(P, X[a])
-            Yl[:, :, nu:] += p_src
-        X.append(Xl)
-        Y.append(Yl)
-        if l < n - 1:
-            Xl = np.zeros((B, N, c), complex)
-            Xl[:, D] = Yl[:, D]
-            if l + 1 < n - 1:
-                Xl[:, U, (l + 1) * W:(l + 2) * W] = np.eye(W)
-    if nu:
-        M = np.concatenate([Y[l][:, U] for l in range(1, n)], axis=1)          # (B, nu, c)
-        A = -M[:, :, :nu]
-        A[:, np.arange(nu), np.arange(nu)] += 1.0
-        u = np.linalg.solve(A, M[:, :, nu:])
-    else:
-        u = np.zeros((B, 0, 2 * n), complex)
-
-    def value(Z):
-        return np.matmul(Z[:, :, :nu], u) + Z[:, :, nu:]
-
-    inc = np.stack([value(Xl) for Xl in X], axis=1)                             # (B, n, 3W, 2n)
-    moment_in = np.stack([r.moment_in for r in rows], axis=1)
-    moments = np.matmul(moment_in[:, :, None, :], inc)[:, :, 0]
-    for a, b, _, _, m_row, m_src in extra:
-        moments[:, b] += np.einsum("bs,bsc->bc", m_row, inc[:, a]) + m_src
-    eye = np.eye(n, dtype=bool)
-    C = moments[:, :, :n] + np.where(eye, iso_C[:, :, None], 0.0)
-    CG = moments[:, :, n:] + np.where(eye, iso_CG[:, :, None], 0.0)
-    up = value(Y[0][:, U])
-    down = value(Y[-1][:, D])
     return C, CG, inc, up, down.reshape(B, 2, W, 2 * n)
 
 
