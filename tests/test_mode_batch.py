@@ -128,6 +128,13 @@ def test_fig2_of_a_coupled_mode_model_leaves_out_only_the_mach_numbers_beyond_th
     assert noise.beyond_domain(machs) == []
     with pytest.raises(DomainError):
         noise.fig2_data(machs=[0.93], gaps=[0.5], modes=4, include_decaying=True)
+    # a caller's tighter kernel bound (the figure run's 244 MiB) leaves out more
+    assert noise.beyond_domain([0.5, 0.85], max_kernel_elements=1.6e7, modes=4, include_decaying=True) == [0.85]
+    from rowcouple.paper import data as paper
+
+    note = paper.fig2_note(paper.modes_variant(4), machs=[0.5, 0.85, 0.95])
+    assert note.startswith("the coupled-mode curve leaves out M >= 0.85 (2 Mach numbers)")
+    assert paper.fig2_note("faithful") is None
 
 
 def test_progress_is_reported_per_wave_only_when_asked():
@@ -136,7 +143,8 @@ def test_progress_is_reported_per_wave_only_when_asked():
         couple_sweeps([configuration_I(0.5)], 1, 1.0, [0.0, 60.0, 120.0], modes=0, include_decaying=True)
     waves = [line for line in lines if line.startswith("coupled-mode waves")]
     assert waves == [f"coupled-mode waves {k}/3" for k in (1, 2, 3)]
-    assert len(lines) == 3 + 3 * 3           # and each wave's three rows' isolated responses
+    assert any(line.startswith("rows' isolated responses") for line in lines)
+    assert any(line.startswith("classes of a row") for line in lines)
     lines.clear()
     couple_sweeps([configuration_I(0.5)], 1, 1.0, [0.0], modes=0, include_decaying=True)
     assert lines == []

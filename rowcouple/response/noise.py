@@ -222,14 +222,16 @@ def fig2_machs(step: float = 0.01, refine: float = 0.002, halfwidth: float = 0.0
     return np.unique(np.round(np.concatenate(grid), 4))
 
 
-def beyond_domain(machs, gap: float = DEFAULT_GAP, **couple_options) -> list:
+def beyond_domain(machs, gap: float = DEFAULT_GAP, max_kernel_elements=None, **couple_options) -> list:
     """The Mach numbers of ``machs`` at which the coupled pair cannot be solved within the
     supported domain (:mod:`rowcouple.base.domain`), found before any cascade is built.
 
     With the paper's one wave every Mach number of Fig. 2 is inside; with coupled modes
     (``modes=K``) the scattered waves reach the rows at K + 1 times the blade-passing
     frequency, and near M = 1 their cascades exceed the kernel budget. Resonant Mach
-    numbers are not listed (:func:`fig2_data` skips them anyway).
+    numbers are not listed (:func:`fig2_data` skips them anyway). ``max_kernel_elements``
+    lowers the kernel limit (:data:`~rowcouple.base.domain.MAX_KERNEL_ELEMENTS`, complex
+    entries of one cascade's largest array): a caller's tighter memory bound.
     """
     from rowcouple.base.errors import DomainError
     from rowcouple.coupling.mode_batch import check_classes
@@ -249,11 +251,30 @@ def beyond_domain(machs, gap: float = DEFAULT_GAP, **couple_options) -> list:
                           bool(opts.get("allow_large", False)))
         except DomainError:
             out.append(float(M))
+            continue
+        if max_kernel_elements is not None and _largest_kernel(pair, waves, opts) > max_kernel_elements:
+            out.append(float(M))
     return out
 
 
+def _largest_kernel(pair, waves, opts):
+    """Complex entries of the largest cascade kernel the kept waves ask of the pair's rows."""
+    from rowcouple.base.domain import kernel_elements
+    from rowcouple.isolated.cascade import check_size
+
+    lattice, lam = waves[1], waves[3]
+    largest = 0
+    for l, row in enumerate(pair):
+        for c in lattice.row_classes(row):
+            n, r = check_size(row.spacing / row.chord, row.mach, abs(float(lam[l, c[0]])), opts.get("n_points"),
+                              allow_large=True)
+            largest = max(largest, kernel_elements(n, r))
+    return largest
+
+
 def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
-              mach_for_gap_sweep: float = 0.5, skip_beyond_domain: bool = False, **couple_options) -> list[dict]:
+              mach_for_gap_sweep: float = 0.5, skip_beyond_domain: bool = False, max_kernel_elements=None,
+              **couple_options) -> list[dict]:
     r"""The data of Fig. 2: downstream sound vs relative Mach number and vs gap.
 
     Parameters
@@ -273,6 +294,9 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         Leave out the coupled rows at the Mach numbers :func:`beyond_domain` lists
         (checked before any work; the isolated rows stay). Default False: such a Mach
         number raises the :class:`~rowcouple.base.errors.DomainError`, before any work.
+    max_kernel_elements : float, optional
+        With ``skip_beyond_domain``, also leave out the Mach numbers whose cascades need
+        a kernel of more complex entries than this (:func:`beyond_domain`).
     **couple_options
         Passed to :func:`rowcouple.coupling.system.couple` for the coupled rows.
 
@@ -295,6 +319,8 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
     m0 = _mach(mach_for_gap_sweep)
     outside = set(beyond_domain(np.append(np.ravel(machs), m0), g0, **couple_options)) \
         if couple_options.get("modes") is not None else set()
+    if skip_beyond_domain and max_kernel_elements is not None and couple_options.get("modes") is not None:
+        outside |= set(beyond_domain(np.append(np.ravel(machs), m0), g0, max_kernel_elements, **couple_options))
     if outside and not skip_beyond_domain:
         M = min(outside)
         couple(kaji_okazaki_pair(M, g0), PAIR_STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
