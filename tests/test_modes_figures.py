@@ -54,3 +54,42 @@ def test_the_wave_field_picture_refuses_several_kept_waves():
         wavefield.gallery_data(modes=1, include_decaying=True)
     assert paper._reference_point_options("modes2") == {}
     assert paper._reference_point_options("paper") == {"reference_points": "paper"}
+
+
+GALLERY4 = __import__("pathlib").Path(__file__).resolve().parent.parent / "docs" / "figures" / "modes4"
+
+
+@pytest.mark.parametrize("name", list(paper.COLUMNS))
+def test_the_four_mode_gallery_records_its_data(name):
+    """docs/figures/modes4 (``rowcouple figures --modes 4``, notebook 12 section 2.3): every
+    PNG was drawn from the committed CSV beside it."""
+    from PIL import Image
+
+    from rowcouple.paper import figures
+
+    png, data = GALLERY4 / f"{name}.png", GALLERY4 / f"{name}.csv"
+    assert png.exists() and data.exists()
+    assert Image.open(png).text.get("Description", "") == f"{figures.DATA_TAG} {figures.file_sha256(data)}"
+
+
+def test_the_four_mode_gallery_is_the_codes():
+    """Its numbers are the current code's: Fig. 9 at resonance and the least stable root of
+    Fig. 6 at delta/c = 0.8 computed again with K = 4 (the whole gallery takes 23 minutes)."""
+    import csv
+
+    from rowcouple.flow.configurations import configuration_II
+    from rowcouple.response import forced
+    from rowcouple.response.stability import dc_roots
+
+    with open(GALLERY4 / "fig9.csv") as fh:
+        rows = [r for r in csv.DictReader(fh) if r["solution"] == "AC"]
+    k = len(rows) // 2
+    ratio = float(rows[k]["frequency_ratio"])
+    opts = dict(modes=4, include_decaying=True)
+    live = forced.forced_response(configuration_II(), [ratio], **opts).ratio_ac[0]
+    assert abs(live - float(rows[k]["response_ratio"])) < 1e-9
+    with open(GALLERY4 / "fig6.csv") as fh:
+        dc_all = {r["delta_over_c"]: r for r in csv.DictReader(fh) if r["solution"] == "DC_all"}
+    row = dc_all["0.8"]
+    live = dc_roots(configuration_I(0.8), I_ROTOR, paper.LAMBDA, [float(row["beta_deg"])], **opts).root
+    assert abs(float(np.max(live.real)) - float(row["re"])) < 1e-9
