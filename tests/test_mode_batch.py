@@ -141,10 +141,12 @@ def test_progress_is_reported_per_wave_only_when_asked():
     lines = []
     with progress.reporting(lines.append, interval=0.0):
         couple_sweeps([configuration_I(0.5)], 1, 1.0, [0.0, 60.0, 120.0], modes=0, include_decaying=True)
-    waves = [line for line in lines if line.startswith("coupled-mode waves")]
-    assert waves == [f"coupled-mode waves {k}/3" for k in (1, 2, 3)]
-    assert any(line.startswith("rows' isolated responses") for line in lines)
-    assert any(line.startswith("classes of a row") for line in lines)
+    waves = [line for line in lines if " · " not in line]
+    assert waves == [f"coupled-mode waves {k}/3" for k in (0, 1, 2)]
+    # each line holds every loop, outermost first: the waves, the rows, the classes of a row
+    assert "coupled-mode waves 1/3 · rows done (isolated responses) 2/3 · " \
+           "classes done (isolated cascades) 0/1" in lines
+    assert all(line.startswith("coupled-mode waves") for line in lines)
     lines.clear()
     couple_sweeps([configuration_I(0.5)], 1, 1.0, [0.0], modes=0, include_decaying=True)
     assert lines == []

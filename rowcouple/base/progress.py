@@ -3,18 +3,22 @@
 A long loop of the package (the coupled-mode sweeps: one excitation wave after the
 other, each with its isolated cascades) calls :func:`step` as it goes. Nothing is
 printed unless a caller above has opened a :func:`reporting` block: the figure
-runner (``rowcouple figures``) opens one per figure and writes a line to stderr at
-least every :data:`DEFAULT_INTERVAL_S` seconds of a long computation. Library use
-stays silent.
+runner (``rowcouple figures``) opens one per figure and writes a line to stderr when
+at least :data:`DEFAULT_INTERVAL_S` seconds have passed since the last and a loop
+steps. A line holds the count of every loop running, outermost first.
+Library use stays silent.
 
 Examples
 --------
 >>> lines = []
 >>> with reporting(lines.append, interval=0.0):
-...     for k in range(3):
-...         step("waves", k + 1, 3)
->>> lines
-['waves 1/3', 'waves 2/3', 'waves 3/3']
+...     for k in range(2):
+...         step("waves done", k, 2)         # as each iteration starts
+...         for c in range(2):
+...             step("classes done", c, 2)
+>>> lines  # doctest: +NORMALIZE_WHITESPACE
+['waves done 0/2', 'waves done 0/2 · classes done 0/2', 'waves done 0/2 · classes done 1/2',
+ 'waves done 1/2', 'waves done 1/2 · classes done 0/2', 'waves done 1/2 · classes done 1/2']
 >>> step("waves", 1, 3)  # outside a block: nothing happens
 """
 
@@ -33,16 +37,25 @@ _CURRENT = contextvars.ContextVar("rowcouple_progress", default=None)
 
 
 class _Reporter:
+    """Holds the latest count of every nested loop: a step of one loop forgets the loops
+    that started inside it since, so a line reads outermost first."""
+
     def __init__(self, write, interval):
         self.write = write
         self.interval = float(interval)
         self.last = time.monotonic()
+        self.levels = {}
 
     def __call__(self, what, done, total):
+        if what in self.levels:
+            names = list(self.levels)
+            for inner in names[names.index(what) + 1:]:
+                del self.levels[inner]
+        self.levels[what] = (done, total)
         now = time.monotonic()
         if now - self.last >= self.interval or self.interval <= 0.0:
             self.last = now
-            self.write(f"{what} {done}/{total}")
+            self.write(" · ".join(f"{w} {d}/{t}" for w, (d, t) in self.levels.items()))
 
 
 @contextlib.contextmanager
@@ -57,7 +70,8 @@ def reporting(write, interval=DEFAULT_INTERVAL_S):
 
 
 def step(what: str, done: int, total: int) -> None:
-    """Report that ``done`` of ``total`` items of ``what`` are finished (see :func:`reporting`)."""
+    """Report that ``done`` of ``total`` items of ``what`` are finished, as the next one starts
+    (so an outer loop is announced before the loops inside it; see :func:`reporting`)."""
     reporter = _CURRENT.get()
     if reporter is not None:
         reporter(what, done, total)

@@ -165,9 +165,9 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
     locals_ = []
     for l, row in enumerate(base):
         classes = lattice.row_classes(row)
+        progress.step("rows done (isolated responses)", l, n)
         locals_.append(local_modes(row, np.array([lam[l, c[0]] for c in classes]), lattice.m, asked, classes,
                                    model, n_points, allow_large))
-        progress.step("rows' isolated responses of this wave", l + 1, n)
     ls_in, ls_out = log_scales(systems, k_down, k_up)
     pairs = summed_pairs(base) if vortical == "all" else []
     # bytes per position: the class blocks, the recursion's (3W, (n+1)W) arrays, dense rows for the remainder

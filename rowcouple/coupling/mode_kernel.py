@@ -78,8 +78,8 @@ def local_modes(row, lam, m, asked, classes, model, n_points, allow_large=False)
         ac = np.nonzero(a[idx])[0]
         ask = ac if ac.size else np.array([int(np.argmin(np.abs(m[idx])))])
         phases = tuple(float(x) for x in m[idx[ask]] * row.spacing)
+        progress.step("classes done (isolated cascades)", c, len(classes))
         res = _isolated.respond(model, row, float(lam[c]), phases, phases, n_points, allow_large=allow_large)
-        progress.step("classes of a row (isolated cascades)", c + 1, len(classes))
         n_col = 2 + 2 * p
         take = np.concatenate([[0, 1], np.ravel(np.column_stack([2 + 2 * ask, 3 + 2 * ask]))])
         full = [np.zeros((p, n_col), complex), np.zeros((p, n_col), complex), np.zeros(n_col, complex)]

@@ -361,7 +361,8 @@ def _solve_mode_sweeps(systems, j, lam, given, waves, o):
             waves_k = kept_waves(group[0], j, lam, w.get("ibpa_deg"), w.get("m"), o.modes, o.allow_large)
             check_classes(group[0], waves_k[1], waves_k[3], o.model, o.n_points, o.allow_large)
             plans.append((members, group, k, waves_k))
-    for done, (members, group, k, (kin, lattice, kins, lam_w, cut, kd, ku, kv)) in enumerate(plans, 1):
+    for done, (members, group, k, (kin, lattice, kins, lam_w, cut, kd, ku, kv)) in enumerate(plans):
+        progress.step("coupled-mode waves", done, len(plans))
         res = solve_positions(group, lattice, lam_w, kd, ku, kv, cut, y0=o.tangential_offsets,
                               include_decaying=o.include_decaying, refs=o.reference_points, model=o.model,
                               n_points=o.n_points, allow_large=o.allow_large, vortical=o.vortical, checked=True)
@@ -372,7 +373,6 @@ def _solve_mode_sweeps(systems, j, lam, given, waves, o):
         omega[members, k] = np.asarray(kin.omega).reshape(n)
         lam_rows[members, k] = np.real(np.asarray(kin.reduced_frequency)).reshape(n)
         cut_rows[members, k] = np.asarray(kin.cut_on).reshape(n)
-        progress.step("coupled-mode waves", done, len(plans))
     first = {tuple(members): waves_k[1] for members, _, k, waves_k in plans if k == 0}
     lattice_of = {i: lat for members, lat in first.items() for i in members}
     out = []

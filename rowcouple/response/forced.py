@@ -194,8 +194,8 @@ def wake_excitations(systems, *, harmonic: int = 1, source: int = II_ROTOR_1, st
     if couple_options.get("modes") is not None:
         out = []
         for k, (s, w) in enumerate(zip(systems, waves)):
+            progress.step("row systems done", k, len(systems))
             out.append(_excitation(w, couple(s, w["stator"], w["lam"], m=w["m_c"], **couple_options)))
-            progress.step("row systems", k + 1, len(systems))
         return tuple(out)
     opts = {k: v for k, v in couple_options.items() if k != "modes"}
     out = [None] * len(systems)

@@ -335,7 +335,7 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
     todo = np.ravel(machs)
     for i, M in enumerate(todo):
         M = _mach(M)
-        progress.step("Mach numbers", i, len(todo))
+        progress.step("Mach numbers done", i, len(todo))
         if is_resonant(M):
             continue
         add(M, g0, "isolated", _isolated(M))
@@ -346,7 +346,7 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
     iso = _isolated(m0)
     gap_list = np.ravel(gaps)
     for i, g in enumerate(gap_list):
-        progress.step("gaps", i, len(gap_list))
+        progress.step("gaps done", i, len(gap_list))
         g = _checks.nonnegative("gap", g)
         add(m0, g, "isolated", iso)
         add(m0, g, "coupled", _coupled(m0, g, **couple_options))
