@@ -128,7 +128,7 @@ def test_fig2_of_a_coupled_mode_model_leaves_out_only_the_mach_numbers_beyond_th
     assert noise.beyond_domain(machs) == []
     with pytest.raises(DomainError):
         noise.fig2_data(machs=[0.93], gaps=[0.5], modes=4, include_decaying=True)
-    # a caller's tighter kernel bound (the figure run's 244 MiB) leaves out more
+    # a caller's tighter kernel bound (here 244 MiB; the figure run's is 183 MiB) leaves out more
     assert noise.beyond_domain([0.5, 0.85], max_kernel_elements=1.6e7, modes=4, include_decaying=True) == [0.85]
     from rowcouple.paper import data as paper
 

@@ -203,9 +203,9 @@ def fig2(variant=DEFAULT_VARIANT, **options):
 
 
 #: Largest cascade kernel (complex entries) of Fig. 2's coupled-mode curve in a figure run:
-#: 244 MiB, so that the run's workers stay within 1 GiB together (the package's own limit,
+#: 183 MiB, so that the run's workers stay within 1 GiB together (the package's own limit,
 #: :data:`rowcouple.base.domain.MAX_KERNEL_ELEMENTS`, is 0.9 GiB for one cascade).
-FIG2_MODES_KERNEL_ELEMENTS = 1.6e7
+FIG2_MODES_KERNEL_ELEMENTS = 1.2e7
 
 
 def check_variant(variant=DEFAULT_VARIANT):

@@ -341,6 +341,7 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         add(M, g0, "isolated", _isolated(M))
         if M not in outside:
             add(M, g0, "coupled", _coupled(M, g0, **couple_options))
+    progress.step("Mach numbers done", len(todo), len(todo))
     if is_resonant(m0):
         raise ValueError(f"mach_for_gap_sweep = {m0!r} lies on an acoustic resonance")
     iso = _isolated(m0)
