@@ -63,8 +63,10 @@ def _build_many(cascades):
 
 
 def _product_values(cascades, Q):
-    """[R_down, g_down, R_up, g_up] at the Chebyshev nodes for each cascade, (nb, 4Q), and
-    whether their Chebyshev coefficients have decayed to :data:`_CHEB_TOL`.
+    """[R_down, g_down, R_up, g_up] at the Chebyshev nodes for each cascade, (nb, 4Q), the
+    largest of their last Chebyshev coefficients relative to the largest (to be held to
+    :data:`_CHEB_TOL`), and each cascade's split ratio ``max|g log|Delta|| / max|K - P/Delta|``
+    over both sides, (nb,).
 
     The kernel of one side is ``P/Delta + g(Delta) log|Delta| + R(Delta)``. The tail sums
     are evaluated once for all the cascades (they do not depend on the IBPA).
@@ -113,10 +115,11 @@ def _product_values(cascades, Q):
     coef = np.abs(V.reshape(nb * 4, Q) @ v2c.T)
     scale = np.maximum(coef.max(axis=1).reshape(nb, 4).max(axis=1), 1e-300).repeat(4)
     decay = float((coef[:, -3:].max(axis=1) / scale).max())
-    # conditioning of the split: how much larger the log part is than the kernel itself
-    glog = max(np.abs(g[0] * logd).max(), np.abs(g[1] * logd).max())
-    size = max(np.abs(R_down + g[0] * logd).max(), np.abs(R_up + g[1] * logd).max(), 1e-300)
-    return V, decay, float(glog / size)
+    # conditioning of the split, per cascade: how much larger the log part is than the kernel
+    glog = np.maximum(np.abs(g[0] * logd).max(axis=1), np.abs(g[1] * logd).max(axis=1))
+    size = np.maximum(np.maximum(np.abs(R_down + g[0] * logd).max(axis=1),
+                                 np.abs(R_up + g[1] * logd).max(axis=1)), 1e-300)
+    return V, decay, glog / size
 
 
 def _predicted_size(cas):
@@ -140,23 +143,36 @@ def _predicted_size(cas):
     return max(q_image, q_wave)
 
 
+def _first_size(cas):
+    """The Chebyshev size Q tried first: the smallest of :data:`_CHEB_SIZES` at or above
+    1.05 times :func:`_predicted_size`."""
+    need = _predicted_size(cas)
+    return next((q for q in _CHEB_SIZES if q >= 1.05 * need), _CHEB_SIZES[-1])
+
+
 def _build_product(cascades):
-    """Product-integration build; falls back to the reference kernel where the split
-    K = P/Delta + g log|Delta| + R is ill-conditioned (see the module docstring)."""
+    """Product-integration build; a cascade whose split K = P/Delta + g log|Delta| + R is
+    ill-conditioned (ratio above :data:`_SPLIT_COND_MAX`, see the module docstring) is
+    built with the reference kernel instead, the others of the batch together."""
     N = cascades[0].n_points
-    need = _predicted_size(cascades[0])
-    Q = next((q for q in _CHEB_SIZES if q >= 1.05 * need), _CHEB_SIZES[-1])
+    Q = _first_size(cascades[0])
     V, decay, cond = _product_values(cascades, Q)
-    if cond > _SPLIT_COND_MAX:
-        for c in cascades:
+    keep = cond <= _SPLIT_COND_MAX
+    for c, k in zip(cascades, cond):
+        c._split_cond = float(k)
+    if not keep.all():
+        for c in (c for c, k in zip(cascades, keep) if not k):
             c.kernel_used = "reference"
             c._build()
-        return
+        cascades = [c for c, k in zip(cascades, keep) if k]
+        if not cascades:
+            return
+        V, decay, _ = _product_values(cascades, Q)
     if decay > _CHEB_TOL:
         # geometric decay of the coefficients: predict the size that reaches the tolerance
         need = Q * np.log(_CHEB_TOL) / np.log(min(decay, 0.5)) if decay > 0 else Q
         for Q in (q for q in _CHEB_SIZES if q > Q and q >= 0.9 * need):
-            V, decay, cond = _product_values(cascades, Q)
+            V, decay, _ = _product_values(cascades, Q)
             if decay <= _CHEB_TOL or Q == _CHEB_SIZES[-1]:
                 break
     W = _product_tensor(N, Q)
