@@ -16,10 +16,29 @@ largest, else Q grows.
 *Conditioning.* The log coefficient of the truncated tail series grows along the
 chord when :math:`\lambda M/(1-M^2)` is large (its u-series coefficients grow like
 that power), and :math:`R_\pm` then cancels :math:`g_\pm\log|\Delta|`: the split
-costs the ratio :math:`\max|g\log|\Delta|| / \max|\mathcal K - P/\Delta|` in digits
-(3e2 for the configuration-II stator at λ = 16.32, which keeps 1e-12; 1e20 at
-M = 0.95, λ = 2π). Above 1e4 the cascade uses the reference kernel instead
-(``kernel_used`` says which).
+costs the ratio :math:`\max|g\log|\Delta|| / \max|\mathcal K - P/\Delta|` (cond) in
+digits (3e2 for the configuration-II stator at λ = 16.32, which keeps 1e-12; 8e18 at
+M = 0.95, λ = 2π). Measured by ``benchmarks/bench_kernel_switch.py`` on 369 cascades
+(``benchmarks/kernel_switch.csv``: three geometries, five IBPAs, M = 0.3 to 0.99,
+λ = 0.5 to 64, default N; the LINSUB table and the mode ±1 waves against the reference
+refined to 200 nodes per side): for cond from 1e2 to 1e9 the product rule's error is
+2e-15 to 3.3e-13 times cond. Up to cond = 1e4 (177 cascades) it is at least 9 times
+closer to the refined reference than the reference at its default nodes, and at most
+1.6e-9 from it where the refined reference resolves that (on the rotor at M = 0.99 the
+4.4e-9 measured is the refined reference's own error: 200 and 230 nodes differ by
+4.3e-9); below 8.6e4 it is within 1e-8 (at most 3.0e-9) and no less accurate than the
+reference on every case resolved. Above, it is not always: 1.3e-8 at
+cond 8.6e4 (λ = 48); 1.9e-9 against the reference's 8.7e-10 at 1.2e5; 4.0e-8
+against 1.5e-9 at 2.1e6. A cascade whose cond exceeds :data:`_SPLIT_COND_MAX` is
+built with the reference kernel instead (``kernel_used`` says which); cond is judged
+per cascade, so the other cascades of a batch are still built together, each with the
+kernel it gets alone.
+
+The switch is 1e4, inside the measured bound, for the outputs of record: between 1e4
+and 8.6e4 lie 18 cascades of Fig. 2's Mach sweep (the Kaji-Okazaki stators at
+M = 0.758 to 0.78, cond 1.2e4 to 6.5e4). With the switch at 8e4 they would be built
+with the product rule, 17 to 103 times closer to the refined reference there, and
+``fig2.csv`` would change in its tenth digit (18 rows, at most 1.9e-9 relative).
 
 *IBPA batches.* The tail sums depend on μ (κ0 from the λ, M, ξ series) and on R,
 not on β; the Chebyshev points are shared by all collocation points and all IBPAs,
@@ -41,7 +60,8 @@ _KERNELS = ("product", "reference")
 #: Chebyshev sizes tried per side, smallest first, until the coefficients have decayed.
 _CHEB_SIZES = (32, 48, 64, 80, 96, 128, 160, 192, 256, 384)
 _CHEB_TOL = 1e-14  # last coefficients of R and g, relative to their largest value
-#: Largest ratio max|g log|Delta|| / max|K - P/Delta| accepted by the product kernel.
+#: Largest ratio max|g log|Delta|| / max|K - P/Delta| accepted by the product kernel
+#: (measured safe below 8.6e4; kept at 1e4 for Fig. 2's outputs: see "Conditioning").
 _SPLIT_COND_MAX = 1e4
 
 

@@ -100,9 +100,18 @@ singular parts are integrated exactly against the basis.
 integrated exactly as above; the rest, which holds the logarithmic singularity and
 the jump at Δ = 0, with Gauss-Legendre rules graded towards the collocation point
 on each side (:math:`\max(40, N/2 + 24)` nodes per side, at N × 2Q distinct points).
-Its quadrature error is 1e-7 to 1e-9 of the largest table entry at the default N;
-with 200 nodes per side it agrees with the product kernel to 2e-12 or better
-(``tests/test_cascade_product.py``).
+Its quadrature error at the default N, measured against 200 nodes per side
+(``benchmarks/bench_kernel_switch.py``: the LINSUB table and the mode ±1 waves,
+relative to their largest entries), is 1e-10 to 1.1e-7 on stators (stagger 0 and
+−30°) while λ/(1 − M) < 80; beyond, the default and the 200-node rules differ by up to
+7e-5 (λ/(1 − M) < 160) and 0.4 (N = 320). On the configuration-I rotor geometry (s/c
+= 0.71, stagger 60°, λ ≤ 4) it grows with M: up to 8e-7 at M = 0.8, 3e-5 at 0.9, 3e-4
+at 0.95 and 5e-3 at 0.99, as the kernel's nearest singularities (the neighbouring
+blades' images, :math:`\Delta^* = \pm 0.62 \pm 0.36 i\sqrt{1-M^2}` there) approach the
+chord. The default uses the product rule unless its split is ill-conditioned
+(:mod:`rowcouple.isolated.batched`, "Conditioning"). With 200 nodes per side the
+reference agrees with the product kernel to 2e-12 or better on the cases of
+``tests/test_cascade_product.py``.
 """
 
 from __future__ import annotations
