@@ -16,10 +16,29 @@ largest, else Q grows.
 *Conditioning.* The log coefficient of the truncated tail series grows along the
 chord when :math:`\lambda M/(1-M^2)` is large (its u-series coefficients grow like
 that power), and :math:`R_\pm` then cancels :math:`g_\pm\log|\Delta|`: the split
-costs the ratio :math:`\max|g\log|\Delta|| / \max|\mathcal K - P/\Delta|` in digits
-(3e2 for the configuration-II stator at λ = 16.32, which keeps 1e-12; 1e20 at
-M = 0.95, λ = 2π). Above 1e4 the cascade uses the reference kernel instead
-(``kernel_used`` says which).
+costs the ratio :math:`\max|g\log|\Delta|| / \max|\mathcal K - P/\Delta|` (cond) in
+digits (3e2 for the configuration-II stator at λ = 16.32, which keeps 1e-12; 8e18 at
+M = 0.95, λ = 2π). Measured by ``benchmarks/bench_kernel_switch.py`` on 369 cascades
+(``benchmarks/kernel_switch.csv``: three geometries, five IBPAs, M = 0.3 to 0.99,
+λ = 0.5 to 64, default N; the LINSUB table and the mode ±1 waves against the reference
+refined to 200 nodes per side): for cond from 1e2 to 1e9 the product rule's error is
+2e-15 to 3.3e-13 times cond. Up to cond = 1e4 (177 cascades) it is at least 9 times
+closer to the refined reference than the reference at its default nodes, and at most
+1.6e-9 from it where the refined reference resolves that (on the rotor at M = 0.99 the
+4.4e-9 measured is the refined reference's own error: 200 and 230 nodes differ by
+4.3e-9); below 8.6e4 it is within 1e-8 (at most 3.0e-9) and no less accurate than the
+reference on every case resolved. Above, it is not always: 1.3e-8 at
+cond 8.6e4 (λ = 48); 1.9e-9 against the reference's 8.7e-10 at 1.2e5; 4.0e-8
+against 1.5e-9 at 2.1e6. A cascade whose cond exceeds :data:`_SPLIT_COND_MAX` is
+built with the reference kernel instead (``kernel_used`` says which); cond is judged
+per cascade, so the other cascades of a batch are still built together, each with the
+kernel it gets alone.
+
+The switch is 1e4, inside the measured bound, for the outputs of record: between 1e4
+and 8.6e4 lie 18 cascades of Fig. 2's Mach sweep (the Kaji-Okazaki stators at
+M = 0.758 to 0.78, cond 1.2e4 to 6.5e4). With the switch at 8e4 they would be built
+with the product rule, 17 to 103 times closer to the refined reference there, and
+``fig2.csv`` would change in its tenth digit (18 rows, at most 1.9e-9 relative).
 
 *IBPA batches.* The tail sums depend on μ (κ0 from the λ, M, ξ series) and on R,
 not on β; the Chebyshev points are shared by all collocation points and all IBPAs,
@@ -41,7 +60,8 @@ _KERNELS = ("product", "reference")
 #: Chebyshev sizes tried per side, smallest first, until the coefficients have decayed.
 _CHEB_SIZES = (32, 48, 64, 80, 96, 128, 160, 192, 256, 384)
 _CHEB_TOL = 1e-14  # last coefficients of R and g, relative to their largest value
-#: Largest ratio max|g log|Delta|| / max|K - P/Delta| accepted by the product kernel.
+#: Largest ratio max|g log|Delta|| / max|K - P/Delta| accepted by the product kernel
+#: (measured safe below 8.6e4; kept at 1e4 for Fig. 2's outputs: see "Conditioning").
 _SPLIT_COND_MAX = 1e4
 
 
@@ -63,8 +83,10 @@ def _build_many(cascades):
 
 
 def _product_values(cascades, Q):
-    """[R_down, g_down, R_up, g_up] at the Chebyshev nodes for each cascade, (nb, 4Q), and
-    whether their Chebyshev coefficients have decayed to :data:`_CHEB_TOL`.
+    """[R_down, g_down, R_up, g_up] at the Chebyshev nodes for each cascade, (nb, 4Q), the
+    largest of their last Chebyshev coefficients relative to the largest (to be held to
+    :data:`_CHEB_TOL`), and each cascade's split ratio ``max|g log|Delta|| / max|K - P/Delta|``
+    over both sides, (nb,).
 
     The kernel of one side is ``P/Delta + g(Delta) log|Delta| + R(Delta)``. The tail sums
     are evaluated once for all the cascades (they do not depend on the IBPA).
@@ -113,10 +135,11 @@ def _product_values(cascades, Q):
     coef = np.abs(V.reshape(nb * 4, Q) @ v2c.T)
     scale = np.maximum(coef.max(axis=1).reshape(nb, 4).max(axis=1), 1e-300).repeat(4)
     decay = float((coef[:, -3:].max(axis=1) / scale).max())
-    # conditioning of the split: how much larger the log part is than the kernel itself
-    glog = max(np.abs(g[0] * logd).max(), np.abs(g[1] * logd).max())
-    size = max(np.abs(R_down + g[0] * logd).max(), np.abs(R_up + g[1] * logd).max(), 1e-300)
-    return V, decay, float(glog / size)
+    # conditioning of the split, per cascade: how much larger the log part is than the kernel
+    glog = np.maximum(np.abs(g[0] * logd).max(axis=1), np.abs(g[1] * logd).max(axis=1))
+    size = np.maximum(np.maximum(np.abs(R_down + g[0] * logd).max(axis=1),
+                                 np.abs(R_up + g[1] * logd).max(axis=1)), 1e-300)
+    return V, decay, glog / size
 
 
 def _predicted_size(cas):
@@ -140,23 +163,36 @@ def _predicted_size(cas):
     return max(q_image, q_wave)
 
 
+def _first_size(cas):
+    """The Chebyshev size Q tried first: the smallest of :data:`_CHEB_SIZES` at or above
+    1.05 times :func:`_predicted_size`."""
+    need = _predicted_size(cas)
+    return next((q for q in _CHEB_SIZES if q >= 1.05 * need), _CHEB_SIZES[-1])
+
+
 def _build_product(cascades):
-    """Product-integration build; falls back to the reference kernel where the split
-    K = P/Delta + g log|Delta| + R is ill-conditioned (see the module docstring)."""
+    """Product-integration build; a cascade whose split K = P/Delta + g log|Delta| + R is
+    ill-conditioned (ratio above :data:`_SPLIT_COND_MAX`, see the module docstring) is
+    built with the reference kernel instead, the others of the batch together."""
     N = cascades[0].n_points
-    need = _predicted_size(cascades[0])
-    Q = next((q for q in _CHEB_SIZES if q >= 1.05 * need), _CHEB_SIZES[-1])
+    Q = _first_size(cascades[0])
     V, decay, cond = _product_values(cascades, Q)
-    if cond > _SPLIT_COND_MAX:
-        for c in cascades:
+    keep = cond <= _SPLIT_COND_MAX
+    for c, k in zip(cascades, cond):
+        c._split_cond = float(k)
+    if not keep.all():
+        for c in (c for c, k in zip(cascades, keep) if not k):
             c.kernel_used = "reference"
             c._build()
-        return
+        cascades = [c for c, k in zip(cascades, keep) if k]
+        if not cascades:
+            return
+        V, decay, _ = _product_values(cascades, Q)
     if decay > _CHEB_TOL:
         # geometric decay of the coefficients: predict the size that reaches the tolerance
         need = Q * np.log(_CHEB_TOL) / np.log(min(decay, 0.5)) if decay > 0 else Q
         for Q in (q for q in _CHEB_SIZES if q > Q and q >= 0.9 * need):
-            V, decay, cond = _product_values(cascades, Q)
+            V, decay, _ = _product_values(cascades, Q)
             if decay <= _CHEB_TOL or Q == _CHEB_SIZES[-1]:
                 break
     W = _product_tensor(N, Q)
