@@ -107,14 +107,11 @@ def default_points(mach: float, reduced_frequency: float) -> int:
     return int(min(320, max(16, 8 * int(np.ceil((16 + 1.1 * scale) / 8)))))
 
 def check_size(space_chord, mach, reduced_frequency, n_points=None, n_modes=None, *, allow_large=False):
-    """The collocation points and exact modes of a cascade, held to the supported domain.
-
-    Defaults: :func:`default_points` and ``8 + ceil(4 λ s (1 + M) / (2π (1 − M²)))`` modes.
-    Returns ``(n_points, n_modes)``; raises the :class:`~rowcouple.base.errors.DomainError`
-    or :class:`~rowcouple.base.errors.BudgetError` that building the cascade would
-    (:mod:`rowcouple.base.domain`, :mod:`rowcouple.base.budget`), before anything is allocated.
-    Arguments as :class:`FlatPlateCascade` (checked there).
-    """
+    """``(n_points, n_modes)`` of a cascade (defaults :func:`default_points` and
+    ``8 + ceil(4 λ s (1 + M) / (2π (1 − M²)))``), held to the supported domain: raises the
+    DomainError or BudgetError that building it would (:mod:`rowcouple.base.domain`,
+    :mod:`rowcouple.base.budget`), before anything is allocated. Arguments as
+    :class:`FlatPlateCascade`."""
     if n_points is None:
         n_points = default_points(mach, reduced_frequency)
     n_points = _whole("n_points", n_points, 4)
