@@ -7,6 +7,7 @@ Run from the repository root (a script, not a test)::
     PYTHONPATH=. python benchmarks/bench_kernel_switch.py --no-timing        # errors only
     PYTHONPATH=. python benchmarks/bench_kernel_switch.py --no-accuracy      # times only
     PYTHONPATH=. python benchmarks/bench_kernel_switch.py --machs 0.9 0.95 0.99 --lambdas 0.5 1 2
+    PYTHONPATH=. python benchmarks/bench_kernel_switch.py --batches          # mixed batches only
 
 The product kernel (``rowcouple.isolated.batched``) splits the cascade's kernel as
 ``K = P/Delta + g log|Delta| + R`` and loses about log10(cond) digits, cond being the
@@ -35,6 +36,11 @@ script prints:
   24-IBPA batch (``FlatPlateCascade.batch``), the reference on one cascade, and the
   default build per cascade of the same batch (not timed where the cascade itself falls
   back to the reference and 24 reference builds would take over 5 s).
+
+``--batches`` times instead the 24-IBPA batches of ``BATCHES`` (the IBPAs of ``IBPAS``),
+whose split ratio crosses the switch with the IBPA, per cascade (minimum of 3 after a
+warm-up), and prints which kernel each cascade got; it uses only the public build and
+``kernel_used``, so it runs on older checkouts too (``PYTHONPATH=OTHER_CHECKOUT``).
 
 Error measure: the LINSUB table (its finite entries) and the up- and downstream
 waves of modes r = -1 and 1 scattered by plunge, pitch and the gust, each block
@@ -69,6 +75,16 @@ GEOMETRIES = {
 MACHS = (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.99)
 LAMBDAS = (0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 24.0, 32.0, 48.0, 64.0)
 BATCH = 24  # IBPAs of the timed batch
+#: (s/c, stagger [deg], M, lambda) of the batches timed by ``--batches``, and their IBPAs.
+BATCHES = {
+    "stator M 0.85, lambda 1": (2.0 / 3.0, 0.0, 0.85, 1.0),
+    "stator M 0.9, lambda 0.5": (2.0 / 3.0, 0.0, 0.9, 0.5),
+    "stator M 0.95, lambda 0.5": (2.0 / 3.0, 0.0, 0.95, 0.5),
+    "stator M 0.8, lambda 4": (2.0 / 3.0, 0.0, 0.8, 4.0),
+    "rotor M 0.95, lambda 2": (1.0 / 1.4, 60.0, 0.95, 2.0),
+    "rotor M 0.99, lambda 0.5": (1.0 / 1.4, 60.0, 0.99, 0.5),
+}
+IBPAS = np.linspace(-180.0, 180.0, BATCH, endpoint=False) + 3.7  # none on a resonance here
 #: The refined reference is checked against 150 nodes where 1e3 < cond < 1e7.
 FINE_BAND = (1e3, 1e7)
 FIELDS = ("geometry", "space_chord", "stagger_deg", "ibpa_deg", "mach", "lam", "N", "R", "Q", "cond",
@@ -169,12 +185,15 @@ def measure(name, s, xi, beta, mach, lam, timing=True, accuracy=True, fine=False
     if timing:
         betas = batch_ibpas(s, xi, mach, lam)
         n = len(betas)
+        def batch():
+            return FlatPlateCascade.batch(s, xi, mach, lam, betas)
+
         with product_forced():
             row["t_prod_ms"] = 1e3 * best_time(lambda: FlatPlateCascade(*args))
-            row["t_prod_batch_ms"] = 1e3 * best_time(lambda: FlatPlateCascade.batch(s, xi, mach, lam, betas)) / n
+            row["t_prod_batch_ms"] = 1e3 * best_time(batch) / n
         row["t_ref_ms"] = 1e3 * best_time(lambda: FlatPlateCascade(*args, kernel="reference"))
         if row["default_kernel"] == "P" or row["t_ref_ms"] * n < 5e3:
-            row["t_default_batch_ms"] = 1e3 * best_time(lambda: FlatPlateCascade.batch(s, xi, mach, lam, betas)) / n
+            row["t_default_batch_ms"] = 1e3 * best_time(batch) / n
         else:  # n reference builds, one by one (the batch shares nothing then): not timed
             row["t_default_batch_ms"] = np.nan
     else:
@@ -190,10 +209,20 @@ HEADER = (f"{'geometry':12s} {'beta':>6s} {'M':>5s} {'lam':>6s} {'N':>4s} {'Q':>
 def line(r):
     f = lambda x: "       -" if not np.isfinite(x) else f"{x:8.1e}"
     t = lambda x: "       -" if not np.isfinite(x) else f"{x:8.2f}"
-    return (f"{r['geometry']:12s} {r['ibpa_deg']:6.1f} {r['mach']:5.2f} {r['lam']:6.2f} {r['N']:4d} {r['Q']:4d} "
-            f"{r['cond']:8.1e} {r['default_kernel']} {f(r['e_prod'])} {f(r['e_Q'])} {f(r['e_ref'])} "
+    return (f"{r['geometry']:12s} {r['ibpa_deg']:6.1f} {r['mach']:5.2f} {r['lam']:6.2f} {r['N']:4d} "
+            f"{r['Q']:4d} {r['cond']:8.1e} {r['default_kernel']} {f(r['e_prod'])} {f(r['e_Q'])} {f(r['e_ref'])} "
             f"{f(r['e_fine'])} {t(r['t_prod_ms'])} {t(r['t_prod_batch_ms'])} {t(r['t_ref_ms'])} "
             f"{t(r['t_default_batch_ms'])}")
+
+
+def time_batches():
+    """Per-cascade time of each batch of BATCHES, and the kernel of each of its cascades."""
+    title = f"batch of {BATCH} IBPAs"
+    print(f"{title:28s} {'ms per cascade':>14s}  kernels (r reference, p product)")
+    for name, geometry in BATCHES.items():
+        cascades = FlatPlateCascade.batch(*geometry, IBPAS)
+        t = best_time(lambda: FlatPlateCascade.batch(*geometry, IBPAS)) / len(IBPAS)
+        print(f"{name:28s} {1e3 * t:14.2f}  {''.join(c.kernel_used[0] for c in cascades)}", flush=True)
 
 
 def main(argv=None):
@@ -204,13 +233,18 @@ def main(argv=None):
     parser.add_argument("--geometries", nargs="+", default=list(GEOMETRIES), choices=list(GEOMETRIES))
     parser.add_argument("--machs", nargs="+", type=float, default=MACHS)
     parser.add_argument("--lambdas", nargs="+", type=float, default=LAMBDAS)
+    parser.add_argument("--batches", action="store_true", help="time the mixed batches of BATCHES only")
     parser.add_argument("--fine-check", action="store_true",
                         help="check the refined reference (200 against 150 nodes) on every case")
     args = parser.parse_args(argv)
     load = f", load average {os.getloadavg()[0]:.2f}" if hasattr(os, "getloadavg") else ""
     print(f"rowcouple {rowcouple.__version__}, numpy {np.__version__}, Python {platform.python_version()}, "
           f"{os.cpu_count()} CPUs{load}, OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}, "
-          f"_SPLIT_COND_MAX = {batched._SPLIT_COND_MAX:.3g}")
+          f"_SPLIT_COND_MAX = {batched._SPLIT_COND_MAX:.3g}, "
+          f"rowcouple from {os.path.dirname(rowcouple.__file__)}")
+    if args.batches:
+        time_batches()
+        return []
     print(HEADER)
     rows = []
     out = open(args.csv, "w", newline="") if args.csv else None
@@ -255,7 +289,8 @@ def summary(rows, bound=1e-8):
     worst = max(good, key=lambda r: r["e_prod"])
     print(f"\n{len(rows)} cascades; below cond = {limit:.3g} the product rule is within {bound:g} and no "
           f"less accurate than the reference on all {len(good)} where the refined reference resolves it "
-          f"(worst e_prod {worst['e_prod']:.1e} at cond {worst['cond']:.2g}); the first cases where it is not:")
+          f"(worst e_prod {worst['e_prod']:.1e} at cond {worst['cond']:.2g})"
+          + ("; the first cases where it is not:" if bad else ""))
     for r in bad[:5]:
         print("  " + line(r))
     unresolved = [r for r in rows if r not in resolved and r["cond"] < limit]
