@@ -7,12 +7,13 @@ log10(cond) digits, cond being the split's ratio ``max|g log|Delta|| / max|K - P
 (``rowcouple.isolated.batched``, "Conditioning"). ``benchmarks/bench_kernel_switch.py``
 measured it on 369 cascades (M = 0.3 to 0.99, lambda = 0.5 to 64): below cond = 8.6e4 the
 product rule was within 1e-8 of the refined reference, and no farther from it than the
-reference at its default nodes, on every case; the numbers quoted below are from that
-script and from the cases themselves.
+reference at its default nodes, on every case the refined reference resolves; the switch
+stays at 1e4 so that Fig. 2's cascades between the two keep their values of record. The
+numbers quoted below were measured on the cases themselves.
 
 Error measure as in ``tests/test_cascade_product.py``: max |T - T_ref| over the finite
 LINSUB table entries over max |T_ref|, T_ref the reference refined to 200 nodes per side
-(converged to 3e-10 or better on these cases: against 150 nodes).
+(converged to 5e-11 or better on these cases: against 150 nodes).
 """
 
 import numpy as np
