@@ -60,10 +60,9 @@ doubles.
 Two kernels integrate the influence matrix (``kernel=``): product integration, the
 default (the kernel split into its Cauchy, logarithmic and smooth parts, each
 integrated exactly against the basis), and the graded Gauss-Legendre quadrature kept
-as the reference. Where the product split is ill-conditioned (high
-:math:`\lambda M/(1-M^2)`: its ratio above 1e4, measured and explained in
-:mod:`rowcouple.isolated.batched`) the cascade uses the reference (``kernel_used`` says
-which); :mod:`rowcouple.isolated.kernel` gives both rules and their measured errors.
+as the reference. Where the product split is ill-conditioned (high :math:`\lambda M/(1-M^2)`;
+ratio above 1e4, :mod:`rowcouple.isolated.batched`) the cascade uses the reference
+(``kernel_used`` says which); :mod:`rowcouple.isolated.kernel` gives both rules' errors.
 """
 
 from __future__ import annotations
@@ -252,8 +251,7 @@ class FlatPlateCascade:
         How the influence matrix is integrated: product integration with cached
         per-N tensors (default), or the graded Gauss-Legendre quadrature kept as
         the reference (:mod:`rowcouple.isolated.kernel`). Where the product split is
-        ill-conditioned (ratio above 1e4, :mod:`rowcouple.isolated.batched`) the default
-        uses the reference; ``kernel_used`` records it.
+        ill-conditioned (:mod:`~rowcouple.isolated.batched`) the default uses the reference.
     allow_large : bool, optional
         Lift the work limits of :mod:`rowcouple.base.domain` (λ, N, R and the kernel
         budget); by default a computation beyond them is refused with a
@@ -316,10 +314,9 @@ class FlatPlateCascade:
 
         Same geometry, Mach number, reduced frequency and resolution for all; with the
         product kernel the tail sums (which do not depend on the IBPA) are evaluated
-        once and the influence matrices are formed and factorised together (a cascade
-        whose split is ill-conditioned is built with the reference kernel, as it would be
-        alone). Returns a list, one :class:`FlatPlateCascade` per IBPA, equal to building
-        them one by one.
+        once and the influence matrices are formed and factorised together (a cascade whose
+        split is ill-conditioned gets the reference, as alone). Returns a list, one
+        :class:`FlatPlateCascade` per IBPA, equal to building them one by one.
         """
         ibpas = np.atleast_1d(_checks.numeric_array("ibpa_deg", ibpa_deg))
         if ibpas.ndim != 1:
