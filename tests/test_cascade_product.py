@@ -19,6 +19,8 @@ from rowcouple import FlatPlateCascade, linsub_table
 from rowcouple.isolated import kernel as kernel_module
 from rowcouple.isolated.linsub import table_from_cascade, tables_from_cascades
 
+from cascade_tables import refined_reference as _refined_reference, relative_error as _err
+
 CASES = {
     "config-I rotor": (1 / 1.4, 60.0, 0.8, 1.0, 90.0),
     "config-II stator": (1 / 1.3, 0.0, 0.4, 16.32, 55.4),
@@ -26,18 +28,6 @@ CASES = {
     "Kaji-Okazaki stator": (1.0, -30.0, 0.5, 2 * np.pi, 0.0),
     "M = 0.95": (1.0, -30.0, 0.95, 2 * np.pi, 0.0),
 }
-
-
-def _err(T, ref):
-    assert np.array_equal(np.isfinite(T), np.isfinite(ref))
-    return float(np.nanmax(np.abs(T - ref)) / np.nanmax(np.abs(ref)))
-
-
-def _refined_reference(args, nodes=200):
-    cas = FlatPlateCascade(*args, kernel="reference", _defer_build=True)
-    cas._reference_nodes = nodes
-    cas._build()
-    return table_from_cascade(cas)
 
 
 @pytest.mark.parametrize("name", [n for n in CASES if n != "M = 0.95"])

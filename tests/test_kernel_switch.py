@@ -23,17 +23,7 @@ from rowcouple import FlatPlateCascade, linsub_table
 from rowcouple.isolated import batched
 from rowcouple.isolated.linsub import table_from_cascade, tables_from_cascades
 
-
-def _err(T, ref):
-    assert np.array_equal(np.isfinite(T), np.isfinite(ref))
-    return float(np.nanmax(np.abs(T - ref)) / np.nanmax(np.abs(ref)))
-
-
-def _refined_reference(args, nodes=200):
-    cas = FlatPlateCascade(*args, kernel="reference", _defer_build=True)
-    cas._reference_nodes = nodes
-    cas._build()
-    return table_from_cascade(cas)
+from cascade_tables import refined_reference as _refined_reference, relative_error as _err
 
 
 def _fig2_stator(mach, stagger=30.0):
