@@ -18,7 +18,7 @@ elimination: :math:`(n-1)W` unknowns, each row's matrix class block by class blo
 more memory than a few.
 
 Which cut-off acoustic waves a position keeps depends on its narrowest gap
-(:data:`~rowcouple.coupling.system.NEGLIGIBLE_DECAY`): each position keeps exactly
+(:data:`NEGLIGIBLE_DECAY`): each position keeps exactly
 the slots a single solve of it keeps, and the isolated rows are asked once for the
 union, so the answer for one position does not depend on which others share its
 batch (``tests/test_sweep.py``).

@@ -304,15 +304,6 @@ def solve_wave_systems(scatter, motion, gust, moment_in, iso_C, iso_CG, extra=()
     if (~lower).any():
         x[~lower] = np.linalg.solve(A[~lower], src[~lower])
     inc = x.reshape(B, n, N, 2 * n)
-    return _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra, inc)
-
-
-def _moments_and_leaving(scatter, motion, gust, moment_in, iso_C, iso_CG, extra, inc):
-    """C, CG and the waves leaving the system from the solved incoming waves ``inc`` (B, n, 3W, 2n)."""
-    B, n, N = motion.shape
-    W = N // 3
-    down_slots = np.r_[0:W, 2 * W:3 * W]
-    up_slots = np.arange(W, 2 * W)
     moments = np.einsum("bls,blsc->blc", moment_in, inc)
     for a, b, _, _, m_row, m_src in extra:
         moments[:, b] += np.einsum("bs,bsc->bc", m_row, inc[:, a]) + m_src
