@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import time
 
 import numpy as np
 import pytest
@@ -27,17 +26,15 @@ from rowcouple.isolated.linsub import linsub_table
 from rowcouple.flow.rows import BladeRow, RowSystem
 from rowcouple.response.stability import ac_roots, coupled_sweep, dc_roots, nc_roots, stability_sweep
 
+from refusals import refused
+
 ROTOR_S = 1 / 1.4  # configuration I rotor: s/c, stagger 60, M 0.8
 
 
 # ----------------------------------------------------------------- bounded work
 def _fast(call, limit_s=2.0):
-    """Run ``call`` expecting a ValueError; return it, checking it came at once."""
-    t0 = time.perf_counter()
-    with pytest.raises(ValueError) as info:
-        call()
-    assert time.perf_counter() - t0 < limit_s
-    return info.value
+    """A ValueError from ``call`` within ``limit_s`` seconds (:func:`refusals.refused`)."""
+    return refused(call, limit_s)
 
 
 @pytest.mark.parametrize("call, parameter", [

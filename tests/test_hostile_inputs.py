@@ -15,7 +15,6 @@ import importlib
 import inspect
 import pickle
 import pkgutil
-import time
 import warnings
 
 import numpy as np
@@ -36,15 +35,14 @@ from rowcouple.isolated.linsub import linsub_table
 from rowcouple.response.forced import peak_ratio_vs_gap
 from rowcouple.response.stability import coupled_sweep, coupled_sweeps
 
+from refusals import refused
+
 ROTOR = (1 / 1.4, 60.0, 0.8, 1.0)  # configuration I rotor: s/c, stagger, M, lambda
 
 
 def _refused(call, limit_s=10.0):
-    t0 = time.perf_counter()
-    with pytest.raises(ValueError) as info:
-        call()
-    assert time.perf_counter() - t0 < limit_s
-    return info.value
+    """A ValueError from ``call`` within ``limit_s`` seconds (:func:`refusals.refused`)."""
+    return refused(call, limit_s)
 
 
 # ------------------------------------------------------------------ the budget
