@@ -32,7 +32,9 @@ import numpy as np
 
 from rowcouple.base import progress
 from rowcouple.isolated import interface as _isolated
-from .convected import remainder_couplings, remainder_terms
+from rowcouple.isolated.cascade import check_size
+from rowcouple.base.errors import DomainError
+from .convected import remainder_couplings, remainder_terms, summed_pairs
 from .mode_kernel import local_modes, mode_scattering, row_scattering, solve_mode_systems
 
 __all__ = ["CHUNK_BYTES", "kept_acoustic", "log_scales", "check_classes", "solve_positions"]
@@ -75,8 +77,6 @@ def check_classes(system, lattice, lam, model, n_points, allow_large):
     DomainError
         Naming the row and the limit.
     """
-    from rowcouple.base.errors import DomainError
-
     if model is not None and model is not _isolated.FLAT_PLATE:
         return
     for l, row in enumerate(system):
@@ -94,8 +94,6 @@ def check_classes(system, lattice, lam, model, n_points, allow_large):
 def _check_size(space_chord, mach, reduced_frequency, n_points, allow_large):
     """The cascade's domain and budget checks (:func:`rowcouple.isolated.cascade.check_size`),
     cached: a sweep asks again for the same rows and frequencies."""
-    from rowcouple.isolated.cascade import check_size
-
     check_size(space_chord, mach, reduced_frequency, n_points, allow_large=allow_large)
 
 
@@ -152,8 +150,6 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
         (G, W); ``log_scale`` (the two (G, n, 3, W) arrays); ``rows`` (a tuple per
         position, or None).
     """
-    from .convected import summed_pairs
-
     base = systems[0]
     n, G, W = len(base), len(systems), len(lattice)
     model = _isolated.FLAT_PLATE if model is None else model

@@ -79,7 +79,11 @@ import numpy as np
 from rowcouple.base import checks as _checks
 from rowcouple.base import progress
 from rowcouple.flow.configurations import PAIR_STATOR, kaji_okazaki_pair
-from rowcouple.coupling.system import couple, isolated_row_coefficients
+from rowcouple.base.domain import kernel_elements
+from rowcouple.base.errors import DomainError
+from rowcouple.coupling.mode_batch import check_classes
+from rowcouple.coupling.system import couple, isolated_row_coefficients, kept_waves
+from rowcouple.isolated.cascade import check_size
 
 from .noise_waves import (COUPLING_WAVENUMBER, REDUCED_FREQUENCY, _mach, _refuse_resonance, _user_mach,
                           is_resonant, resonant_machs)
@@ -233,10 +237,6 @@ def beyond_domain(machs, gap: float = DEFAULT_GAP, max_kernel_elements=None, **c
     lowers the kernel limit (:data:`~rowcouple.base.domain.MAX_KERNEL_ELEMENTS`, complex
     entries of one cascade's largest array): a caller's tighter memory bound.
     """
-    from rowcouple.base.errors import DomainError
-    from rowcouple.coupling.mode_batch import check_classes
-    from rowcouple.coupling.system import kept_waves
-
     out = []
     opts = dict(couple_options)
     for M in np.ravel(machs):
@@ -259,9 +259,6 @@ def beyond_domain(machs, gap: float = DEFAULT_GAP, max_kernel_elements=None, **c
 
 def _largest_kernel(pair, waves, opts):
     """Complex entries of the largest cascade kernel the kept waves ask of the pair's rows."""
-    from rowcouple.base.domain import kernel_elements
-    from rowcouple.isolated.cascade import check_size
-
     lattice, lam = waves[1], waves[3]
     largest = 0
     for l, row in enumerate(pair):
@@ -317,10 +314,10 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
     gaps = np.arange(0.0, 2.0001, 0.01) if gaps is None else _checks.finite_array("gaps", gaps)
     g0 = _checks.nonnegative("gap_for_mach_sweep", gap_for_mach_sweep)
     m0 = _mach(mach_for_gap_sweep)
-    outside = set(beyond_domain(np.append(np.ravel(machs), m0), g0, **couple_options)) \
+    # one pass over the Mach numbers, before any cascade (the kernel bound only when skipping)
+    outside = set(beyond_domain(np.append(np.ravel(machs), m0), g0,
+                                max_kernel_elements if skip_beyond_domain else None, **couple_options)) \
         if couple_options.get("modes") is not None else set()
-    if skip_beyond_domain and max_kernel_elements is not None and couple_options.get("modes") is not None:
-        outside |= set(beyond_domain(np.append(np.ravel(machs), m0), g0, max_kernel_elements, **couple_options))
     if outside and not skip_beyond_domain:
         M = min(outside)
         couple(kaji_okazaki_pair(M, g0), PAIR_STATOR, REDUCED_FREQUENCY, m=COUPLING_WAVENUMBER, **couple_options)
