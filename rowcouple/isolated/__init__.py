@@ -6,8 +6,11 @@
 * :mod:`~rowcouple.isolated.cascade`: the flat-plate cascade (Whitehead's LINSUB
   method), the first such model: one cascade at one IBPA, its conventions and its
   response; built from
-* :mod:`~rowcouple.isolated.kernel`: its integral equation's kernel and quadrature, and
-* :mod:`~rowcouple.isolated.batched`: the influence matrices of many IBPAs at once;
+* :mod:`~rowcouple.isolated.kernel`: its integral equation's kernel and quadrature,
+* :mod:`~rowcouple.isolated.batched`: the influence matrices of many IBPAs at once
+  (the product rule), and
+* :mod:`~rowcouple.isolated.reference`: the graded reference rule, its kernel sampled on
+  the Chebyshev panels of :mod:`~rowcouple.isolated.panels`;
 * :mod:`~rowcouple.isolated.linsub`: the LINSUB coefficient table of one row.
 
 A second isolated-row model plugs in here by implementing the interface; nothing

@@ -81,8 +81,9 @@ from rowcouple.flow.kinematics import reduce_ibpa, reduce_ibpa_deg, resonance
 from rowcouple.base.threads import one_blas_thread
 from rowcouple.flow.modes import branch_root
 
+from .reference import build as _reference_build
 from .batched import _build_many, _kernel_method
-from .kernel import _TAIL_ORDER, _asymptotic_series, _quadrature, _tail_mix, _tail_products, _tail_sums
+from .kernel import _TAIL_ORDER, _asymptotic_series, _tail_mix, _tail_products, _tail_sums
 
 __all__ = [
     "FlatPlateCascade",
@@ -465,57 +466,49 @@ class FlatPlateCascade:
     def _kernel_side(self, d, side):
         return self._kernel_sides({side: np.asarray(d, dtype=float)})[side]
 
-    def _kernel_sides(self, parts):
+    def _kernel_sides(self, parts, noise=False):
         """Kernel on each side; ``parts`` maps 'down'/'up' to arrays of d.
 
         The tail sums of all sides and both signs of m are evaluated in one
-        vectorised call.
+        vectorised call. With ``noise=True`` also, per value, the size of the terms it
+        sums (its rounding error is about 1e-16 of that; :mod:`rowcouple.isolated.panels`).
         """
         s, beta = self.space_chord, self.beta
-        vals, mus, pres, logs = {}, [], [], []
+        vals, size, mus, pres, logs = {}, {}, [], [], []
         for side, d in parts.items():
             K, A, closed = self._side_tables(side)
-            vals[side] = np.exp(1j * np.multiply.outer(d, K)) @ A
+            e = np.exp(1j * np.multiply.outer(d, K))
+            vals[side] = e @ A
+            if noise:
+                size[side] = np.abs(e) @ np.abs(A)
             dq = d[None, :] ** np.arange(_TAIL_ORDER + 1)[:, None]
             for sigma, C, kap in closed:
                 mus.append(sigma * 2j * np.pi * kap[0] * d / s)
                 pre, w = np.exp(1j * (kap[0] * beta / s + kap[1]) * d), C @ dq
                 pres.append((side, pre, w))
                 logs.append(np.log(np.abs(pre) * np.abs(w).sum(axis=0) + 1e-300))
-        T = _tail_sums(np.concatenate(mus), self.n_modes, _TAIL_ORDER, np.concatenate(logs))
+        T = _tail_sums(np.concatenate(mus), self.n_modes, _TAIL_ORDER, np.concatenate(logs), sizes=noise)
+        T, Tsize = T if noise else (T, None)
         start = 0
         for side, pre, w in pres:
             n = pre.size
             vals[side] = vals[side] + pre * np.sum(w * T[:, start:start + n], axis=0)
+            if noise:
+                size[side] = size[side] + np.abs(pre) * np.sum(np.abs(w) * Tsize[:, start:start + n], axis=0)
             start += n
         for side, d in parts.items():
             vals[side] = vals[side] / s
             if side == "down":
                 vals[side] = vals[side] + self._nu * np.exp(-1j * self.reduced_frequency * d)
-        return vals
+            if noise:
+                size[side] = size[side] / s + (abs(self._nu) if side == "down" else 0.0)
+        return (vals, size) if noise else vals
 
     # ------------------------------------------------------------------
-    def _build(self):
-        """Reference kernel: the graded Gauss-Legendre quadrature (:mod:`rowcouple.isolated.kernel`)."""
-        N = self.n_points
-        theta, t, wq, side_down = _quadrature(N, getattr(self, "_reference_nodes", None))
-        z_i = 0.5 * (1 - np.cos(theta))
-        # z_i - z0 = (cos t - cos theta)/2, formed without cancellation
-        delta = np.sin(0.5 * (theta[:, None] + t)) * np.sin(0.5 * (theta[:, None] - t))
-        kr = np.empty(delta.shape, complex)
-        up = ~side_down
-        k = self._kernel_sides({"down": delta[side_down], "up": delta[up]})
-        kr[side_down] = k["down"] - self._P / delta[side_down]
-        kr[up] = k["up"] - self._P / delta[up]
-        n = np.arange(N)
-        basis = np.cos(t[:, :, None] * n) * (0.5 * (1 + np.cos(t)))[:, :, None]
-        mat = np.einsum("iq,iqn->in", wq * kr, basis)
-        # exact Cauchy part: P * int (1+cos t) cos(nt) / (cos t - cos theta) dt
-        th = theta[:, None]
-        cau = np.sin(n * th) + 0.5 * np.sin((n + 1) * th) + 0.5 * np.sin(np.abs(n - 1) * th)
-        mat = mat + self._P * np.pi * cau / np.sin(th)
-        self._z = z_i
-        self._lu = scipy.linalg.lu_factor(mat)
+    def _build(self, panels=True):
+        """Reference kernel: the graded Gauss-Legendre quadrature (:mod:`rowcouple.isolated.reference`;
+        ``panels=False``: the kernel evaluated at every node instead of interpolated)."""
+        _reference_build(self, panels=panels)
 
     def _transform(self, K):
         """Matrix T with (T c)(K) = int_0^1 f e^{-iKz} dz for each K."""

@@ -164,15 +164,18 @@ def _polylogs_exp(mu, P):
     return out
 
 
-def _tail_sums(mu, R, P, log_weight=0.0):
+def _tail_sums(mu, R, P, log_weight=0.0, sizes=False):
     """T_p = sum_{n > R} exp(n mu) n^-p for p = 0..P, vectorised; Re(mu) < 0.
 
     Zero where the tail, times the weight exp(log_weight) it is multiplied by, is
     below rounding (z = exp(mu)); a direct sum where |z| < 1/2; otherwise the
-    polylogarithms minus their first R terms.
+    polylogarithms minus their first R terms. With ``sizes=True`` also the size of
+    what each value was formed from (|Li_p| + |first R terms| where they are
+    subtracted, else |T_p|): its rounding error is about 1e-16 of that.
     """
     mu = np.asarray(mu, dtype=complex)
     out = np.zeros((P + 1,) + mu.shape, complex)
+    size = np.zeros(out.shape) if sizes else None
     live = (R + 1) * mu.real + log_weight > -41.0  # weight |z|^(R+1) > 1.6e-18
     z = np.exp(mu)
     orders = np.arange(P + 1)[:, None]
@@ -183,13 +186,17 @@ def _tail_sums(mu, R, P, log_weight=0.0):
         J = int(np.ceil(-39.2 / np.log(np.abs(zf).max()))) + 1
         acc = _inverse_powers(R + 1, J, P) @ _powers(zf, J)
         out[:, far] = acc * np.exp((R + 1) * mu[far])
+        if sizes:
+            size[:, far] = np.abs(out[:, far])
     near = live & ~far
     if np.any(near):
         zn = z[near]
         li = _polylogs_exp(mu[near], P)
         part = (_inverse_powers(1, R, P) @ _powers(zn, R)) * zn if R > 0 else 0.0  # sum_{n=1}^R z^n n^-p
         out[:, near] = li - part
-    return out
+        if sizes:
+            size[:, near] = np.abs(li) + np.abs(part)
+    return (out, size) if sizes else out
 
 
 def _powers(x, n):

@@ -1,0 +1,109 @@
+r"""The reference rule: the graded Gauss-Legendre quadrature of one cascade's influence matrix.
+
+:class:`~rowcouple.isolated.cascade.FlatPlateCascade` with ``kernel="reference"`` (and
+every cascade whose product split is ill-conditioned, :mod:`rowcouple.isolated.batched`)
+is built here. With :math:`z_0 = (1-\cos t)/2`, :math:`b_n(t) = \cos nt\,(1+\cos t)/2` and
+:math:`\Delta_i(t) = (\cos t - \cos\theta_i)/2` (:mod:`rowcouple.isolated.kernel`), the
+influence matrix is
+
+.. math::
+    A_{in} = P\,\mathrm{PV}\!\!\int_0^\pi\frac{b_n\,dt}{\Delta_i(t)}
+      + \sum_q w_{iq}\,F_\pm(\Delta_i(t_{iq}))\,b_n(t_{iq}),
+    \qquad F_\pm(\Delta) = \mathcal K(\Delta) - P/\Delta,
+
+the Cauchy part exact (Glauert's integral) and the rest on Gauss-Legendre nodes
+:math:`t_{iq}` graded towards each collocation point on both sides
+(:func:`~rowcouple.isolated.kernel._quadrature`).
+
+Two things make it fast without changing the rule:
+
+* :math:`F_\pm` is sampled on adaptive Chebyshev panels of :math:`|\Delta|` and
+  interpolated at the N × 2Q nodes (:mod:`rowcouple.isolated.panels`), instead of summing
+  the 2R + 1 modes at each node: at N = 208, R = 85 about 2,900 samples instead of 53,248;
+* :math:`\cos n t` at the nodes comes from blocks of :data:`BASIS_BLOCK` orders by the
+  angle-addition formula, :math:`\cos(n_0+j)t = \cos n_0t\cos jt - \sin n_0t\sin jt`:
+  :math:`\cos n_0 t, \sin n_0 t` from the library, :math:`e^{ijt}` as j < 16 products of
+  :math:`e^{it}` (within 16 roundings of the library's values), and the sum over nodes as
+  a batched matrix product (1.6 times faster than one cos per node and order at N = 208).
+
+``build(cas, panels=False)`` evaluates :math:`F_\pm` at every node: the check of the
+panels (``tests/test_kernel_panels.py``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+from .kernel import _quadrature
+from .panels import sample_sides
+
+__all__ = ["build", "kernel_minus_cauchy", "influence_matrix", "BASIS_BLOCK"]
+
+#: Orders of cos(n t) formed from one exact cos(n0 t), sin(n0 t) by angle addition.
+BASIS_BLOCK = 16
+
+
+def kernel_minus_cauchy(cas, parts, noise=False):
+    """F on each side at distances |Delta| > 0: the kernel of ``cas`` at +|Delta| ('down')
+    or -|Delta| ('up') minus its Cauchy part P/Delta; with ``noise=True`` also the size
+    of the terms of each value (the Cauchy part included; its rounding error is about
+    1e-16 of that)."""
+    k = cas._kernel_sides({side: (d if side == "down" else -d) for side, d in parts.items()}, noise=noise)
+    k, size = k if noise else (k, None)
+    P = cas._P
+    vals = {side: k[side] - (P / d if side == "down" else -P / d) for side, d in parts.items()}
+    if not noise:
+        return vals
+    return vals, {side: size[side] + abs(P) / d for side, d in parts.items()}
+
+
+def influence_matrix(theta, t, weights):
+    r"""``A[i, n] = sum_q weights[i, q] cos(n t[i, q])`` for n < N = len(theta), (N, N) complex.
+
+    ``weights`` (N, 2Q) complex; the angle-addition blocks of the module docstring.
+    """
+    N = theta.size
+    B = min(BASIS_BLOCK, N)
+    e1 = np.exp(1j * t)
+    E = np.empty((N, B) + t.shape[1:], complex)          # e^{i j t}, j < B
+    E[:, 0] = 1.0
+    for j in range(1, B):
+        np.multiply(E[:, j - 1], e1, out=E[:, j])
+    cj = np.ascontiguousarray(np.swapaxes(E.real, 1, 2))  # (N, 2Q, B)
+    sj = np.ascontiguousarray(np.swapaxes(E.imag, 1, 2))
+    wr, wi = weights.real, weights.imag
+    out = np.empty((N, N), complex)
+    for n0 in range(0, N, B):
+        nb = min(B, N - n0)
+        c0, s0 = np.cos(n0 * t), np.sin(n0 * t)
+        # sum_q w (cos n0t cos jt - sin n0t sin jt): real and imaginary parts as batched products
+        m = np.stack([wr * c0, wi * c0], axis=1) @ cj[:, :, :nb] - np.stack([wr * s0, wi * s0], axis=1) @ sj[:, :, :nb]
+        out[:, n0:n0 + nb] = m[:, 0] + 1j * m[:, 1]
+    return out
+
+
+def build(cas, panels=True):
+    """The influence matrix of ``cas`` by the reference rule, LU-factorised into ``cas._lu``
+    (collocation points into ``cas._z``); ``panels=False``: F evaluated at every node."""
+    N = cas.n_points
+    theta, t, wq, side_down = _quadrature(N, getattr(cas, "_reference_nodes", None))
+    # z_i - z0 = (cos t - cos theta)/2, formed without cancellation
+    delta = np.sin(0.5 * (theta[:, None] + t)) * np.sin(0.5 * (theta[:, None] - t))
+    up = ~side_down
+    at = {"down": delta[side_down], "up": -delta[up]}
+    if panels:
+        k = sample_sides(lambda p: kernel_minus_cauchy(cas, p, noise=True), at)
+    else:
+        k = kernel_minus_cauchy(cas, at)
+    kr = np.empty(delta.shape, complex)
+    kr[side_down] = k["down"]
+    kr[up] = k["up"]
+    mat = influence_matrix(theta, t, wq * kr * (0.5 * (1 + np.cos(t))))
+    # exact Cauchy part: P * int (1+cos t) cos(nt) / (cos t - cos theta) dt
+    n = np.arange(N)
+    th = theta[:, None]
+    cau = np.sin(n * th) + 0.5 * np.sin((n + 1) * th) + 0.5 * np.sin(np.abs(n - 1) * th)
+    mat = mat + cas._P * np.pi * cau / np.sin(th)
+    cas._z = 0.5 * (1 - np.cos(theta))
+    cas._lu = scipy.linalg.lu_factor(mat)
