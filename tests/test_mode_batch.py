@@ -128,12 +128,14 @@ def test_fig2_of_a_coupled_mode_model_leaves_out_only_the_mach_numbers_beyond_th
     assert noise.beyond_domain(machs) == []
     with pytest.raises(DomainError):
         noise.fig2_data(machs=[0.93], gaps=[0.5], modes=4, include_decaying=True)
-    # a caller's tighter kernel bound (here 244 MiB; the figure run's is 183 MiB) leaves out more
+    # a caller's kernel bound (here 244 MiB; a figure run sets none) leaves out more
     assert noise.beyond_domain([0.5, 0.85], max_kernel_elements=1.6e7, modes=4, include_decaying=True) == [0.85]
     from rowcouple.paper import data as paper
 
+    # the figure run leaves out only what is beyond the domain (no kernel bound of its own)
     note = paper.fig2_note(paper.modes_variant(4), machs=[0.5, 0.85, 0.95])
-    assert note.startswith("the coupled-mode curve leaves out M >= 0.85 (2 Mach numbers)")
+    assert note.startswith("the coupled-mode curve leaves out M >= 0.95 (1 Mach number)")
+    assert "supported domain" in note
     assert paper.fig2_note("faithful") is None
 
 

@@ -74,7 +74,7 @@ def test_the_four_mode_gallery_records_its_data(name):
 
 def test_the_four_mode_gallery_is_the_codes():
     """Its numbers are the current code's: Fig. 9 at resonance and the least stable root of
-    Fig. 6 at delta/c = 0.8 computed again with K = 4 (the whole gallery takes 23 minutes)."""
+    Fig. 6 at delta/c = 0.8 computed again with K = 4 (the whole gallery takes 2.5 minutes)."""
     import csv
 
     from rowcouple.flow.configurations import configuration_II
@@ -93,3 +93,22 @@ def test_the_four_mode_gallery_is_the_codes():
     row = dc_all["0.8"]
     live = dc_roots(configuration_I(0.8), I_ROTOR, paper.LAMBDA, [float(row["beta_deg"])], **opts).root
     assert abs(float(np.max(live.real)) - float(row["re"])) < 1e-9
+
+
+def test_the_four_mode_gallerys_fig2_reaches_the_limit_of_the_domain():
+    """Fig. 2's coupled-mode curve leaves out only the Mach numbers beyond the supported
+    domain (M >= 0.92 at K = 4): the figure run no longer bounds its cascades' kernels, whose
+    modal sums the reference rule now samples on panels instead of forming as one array."""
+    import csv
+
+    from rowcouple.response import noise
+
+    with open(GALLERY4 / "fig2.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    gap = str(noise.DEFAULT_GAP)
+    coupled = {float(r["relative_mach"]) for r in rows if r["solution"] == "coupled" and r["gap_over_c"] == gap}
+    isolated = {float(r["relative_mach"]) for r in rows if r["solution"] == "isolated" and r["gap_over_c"] == gap}
+    outside = set(noise.beyond_domain(sorted(isolated), modes=4, include_decaying=True))
+    assert outside and min(outside) >= 0.92
+    assert coupled == isolated - outside
+    assert paper.fig2_note(paper.modes_variant(4)).startswith(f"the coupled-mode curve leaves out M >= {min(outside):.4g}")

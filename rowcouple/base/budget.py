@@ -193,8 +193,11 @@ def cascade_cost(n_points: int, n_modes: int):
     """Seconds and bytes of one isolated cascade with N points and R modes.
 
     The product kernel's tensors (cached per N) grow like N^2.35 in memory and N^3
-    in time, the reference kernel's array like N 2Q (2R+1); which one a cascade
-    uses is known only once it is built, so the larger of the two is taken.
+    in time, the reference kernel's work like N 2Q (2R+1); which one a cascade
+    uses is known only once it is built, so the larger of the two is taken. (The
+    reference rule's estimate is that of its direct evaluation: since it samples the
+    kernel on panels, :mod:`rowcouple.isolated.panels`, it takes 8-10 times less time and
+    memory at N >= 150, so the estimate errs on the safe side.)
     """
     n, work = float(n_points), float(kernel_elements(n_points, n_modes))
     seconds = max(_TENSOR_SECONDS_320 * (n / 320.0) ** 3, _KERNEL_SECONDS * work)

@@ -20,9 +20,11 @@ space/chord s/c        ``MIN_SPACE_CHORD`` ..     below, the kernel overflows (m
 collocation points N   4 .. ``MAX_POINTS``        the influence matrix is N x N and
                                                   its quadrature N x (N + 48)
 exact modes R          0 .. ``MAX_MODES``         the kernel sums 2R + 1 modes
-kernel work            N·2Q·(2R+1) <=             one complex array of that many
-                       ``MAX_KERNEL_ELEMENTS``    entries (16 bytes each) is formed;
-                                                  the budget is ~1 GB and ~10 s
+kernel work            N·2Q·(2R+1) <=             the modal sums of the kernel at
+                       ``MAX_KERNEL_ELEMENTS``    every quadrature point (set when the
+                                                  reference rule formed them as one
+                                                  array, ~1 GB; it now samples them on
+                                                  panels, and the limit is kept)
 =====================  =========================  =====================================
 
 Q = max(40, N/2 + 24) is the number of Gauss points on each side of a
@@ -88,7 +90,9 @@ MAX_SPACE_CHORD = 1000.0
 MAX_POINTS = 640
 #: Largest number of exactly summed modes R (``|r| <= R``).
 MAX_MODES = 2000
-#: Largest kernel array N * 2Q * (2R + 1) (complex entries; 6e7 is ~1 GB).
+#: Largest kernel work N * 2Q * (2R + 1): modal terms at every quadrature point (6e7; the
+#: reference rule once formed them as one complex array of ~1 GB, and now samples the kernel
+#: on panels, :mod:`rowcouple.isolated.panels`: the limit is kept, so the domain is unchanged).
 MAX_KERNEL_ELEMENTS = 6.0e7
 
 
@@ -159,7 +163,7 @@ def check_cascade(space_chord, mach, reduced_frequency, n_points, n_modes, *, al
     work = kernel_elements(n_points, n_modes)
     if work > MAX_KERNEL_ELEMENTS:
         raise DomainError(
-            f"the cascade kernel would need {work:.3g} complex entries ({16 * work / 2**30:.1f} GiB) "
+            f"the cascade kernel's work N 2Q (2R + 1) would be {work:.3g} modal terms "
             f"for n_points = {n_points} and n_modes = {n_modes} (mach = {mach:.6g}, "
             f"reduced_frequency = {reduced_frequency:.6g}, space_chord = {space_chord:.6g}), more "
             f"than the supported {MAX_KERNEL_ELEMENTS:.3g}: lower the reduced frequency, Mach "

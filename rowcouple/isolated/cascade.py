@@ -505,9 +505,10 @@ class FlatPlateCascade:
         return (vals, size) if noise else vals
 
     # ------------------------------------------------------------------
-    def _build(self, panels=True):
+    def _build(self, panels=None):
         """Reference kernel: the graded Gauss-Legendre quadrature (:mod:`rowcouple.isolated.reference`;
-        ``panels=False``: the kernel evaluated at every node instead of interpolated)."""
+        ``panels`` True / False: the kernel interpolated from panels / evaluated at every
+        node; default, panels from N = 32)."""
         _reference_build(self, panels=panels)
 
     def _transform(self, K):

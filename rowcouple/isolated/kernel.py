@@ -99,7 +99,8 @@ singular parts are integrated exactly against the basis.
 *The reference rule* (``kernel="reference"``): the Cauchy part is subtracted and
 integrated exactly as above; the rest, which holds the logarithmic singularity and
 the jump at Δ = 0, with Gauss-Legendre rules graded towards the collocation point
-on each side (:math:`\max(40, N/2 + 24)` nodes per side, at N × 2Q distinct points).
+on each side (:math:`\max(40, N/2 + 24)` nodes per side, at N × 2Q distinct points, where
+the kernel is interpolated from Chebyshev panels: :mod:`rowcouple.isolated.reference`).
 Its quadrature error at the default N, measured against 200 nodes per side
 (``benchmarks/bench_kernel_switch.py``: the LINSUB table and the mode ±1 waves,
 relative to their largest entries), is 1e-10 to 1.1e-7 on stators (stagger 0 and

@@ -26,7 +26,8 @@ Two things make it fast without changing the rule:
   :math:`e^{it}` (within 16 roundings of the library's values), and the sum over nodes as
   a batched matrix product (1.6 times faster than one cos per node and order at N = 208).
 
-``build(cas, panels=False)`` evaluates :math:`F_\pm` at every node: the check of the
+Below :data:`PANEL_MIN_NODES` nodes (N < 32) the panels gain nothing and :math:`F_\pm` is
+evaluated at every node; ``build(cas, panels=False)`` does so at any N: the check of the
 panels (``tests/test_kernel_panels.py``).
 """
 
@@ -38,10 +39,14 @@ import scipy.linalg
 from .kernel import _quadrature
 from .panels import sample_sides
 
-__all__ = ["build", "kernel_minus_cauchy", "influence_matrix", "BASIS_BLOCK"]
+__all__ = ["build", "kernel_minus_cauchy", "influence_matrix", "BASIS_BLOCK", "PANEL_MIN_NODES"]
 
 #: Orders of cos(n t) formed from one exact cos(n0 t), sin(n0 t) by angle addition.
 BASIS_BLOCK = 16
+#: Nodes N x 2Q from which the kernel is sampled on panels: below, at every node is as
+#: fast (measured, reference builds: N = 24, 1,920 nodes, 5.7 ms at the nodes against 11.0
+#: on panels; N = 32, 2,560 nodes, 11.5 both; N = 64, 36.8 against 12.7).
+PANEL_MIN_NODES = 2560
 
 
 def kernel_minus_cauchy(cas, parts, noise=False):
@@ -83,11 +88,14 @@ def influence_matrix(theta, t, weights):
     return out
 
 
-def build(cas, panels=True):
+def build(cas, panels=None):
     """The influence matrix of ``cas`` by the reference rule, LU-factorised into ``cas._lu``
-    (collocation points into ``cas._z``); ``panels=False``: F evaluated at every node."""
+    (collocation points into ``cas._z``). ``panels``: F sampled on panels (True) or
+    evaluated at every node (False); default, on panels from :data:`PANEL_MIN_NODES` nodes."""
     N = cas.n_points
     theta, t, wq, side_down = _quadrature(N, getattr(cas, "_reference_nodes", None))
+    if panels is None:
+        panels = t.size >= PANEL_MIN_NODES
     # z_i - z0 = (cos t - cos theta)/2, formed without cancellation
     delta = np.sin(0.5 * (theta[:, None] + t)) * np.sin(0.5 * (theta[:, None] - t))
     up = ~side_down

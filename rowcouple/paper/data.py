@@ -195,17 +195,10 @@ def fig2(variant=DEFAULT_VARIANT, **options):
 
     noise_options = dict(VARIANTS[_variant(variant)].get("noise", {}))
     if noise_options.get("modes") is not None:
-        # the coupled-mode curve stops where its cascades leave the supported domain or the
-        # figure run's kernel size (fig2_note)
-        noise_options.update(skip_beyond_domain=True, max_kernel_elements=FIG2_MODES_KERNEL_ELEMENTS)
+        # the coupled-mode curve stops where its cascades leave the supported domain (fig2_note)
+        noise_options.update(skip_beyond_domain=True)
     data = noise.fig2_data(**options, **noise_options)
     return _table(COLUMNS["fig2"], [tuple(row[c] for c in COLUMNS["fig2"]) for row in data])
-
-
-#: Largest cascade kernel (complex entries) of Fig. 2's coupled-mode curve in a figure run:
-#: 183 MiB, so that the run's workers stay within 1 GiB together (the package's own limit,
-#: :data:`rowcouple.base.domain.MAX_KERNEL_ELEMENTS`, is 0.9 GiB for one cascade).
-FIG2_MODES_KERNEL_ELEMENTS = 1.2e7
 
 
 def check_variant(variant=DEFAULT_VARIANT):
@@ -252,13 +245,12 @@ def fig2_note(variant=DEFAULT_VARIANT, **options):
         return None
     machs = options.get("machs")
     machs = noise.fig2_machs() if machs is None else machs
-    outside = noise.beyond_domain(machs, options.get("gap_for_mach_sweep", noise.DEFAULT_GAP),
-                                  FIG2_MODES_KERNEL_ELEMENTS, **noise_options)
+    outside = noise.beyond_domain(machs, options.get("gap_for_mach_sweep", noise.DEFAULT_GAP), **noise_options)
     if not outside:
         return None
-    return (f"the coupled-mode curve leaves out M >= {min(outside):.4g} ({len(outside)} Mach numbers): there "
-            f"the scattered waves' cascades need kernels beyond {FIG2_MODES_KERNEL_ELEMENTS * 16 / 2**20:.0f} MiB, "
-            "the figure run's limit per cascade (which keeps the run within 1 GiB)")
+    count = f"{len(outside)} Mach number" + ("s" if len(outside) != 1 else "")
+    return (f"the coupled-mode curve leaves out M >= {min(outside):.4g} ({count}): there "
+            "the scattered waves' cascades leave the supported domain (rowcouple.base.domain)")
 
 
 def fig3(variant=DEFAULT_VARIANT):

@@ -234,8 +234,8 @@ def beyond_domain(machs, gap: float = DEFAULT_GAP, max_kernel_elements=None, **c
     (``modes=K``) the scattered waves reach the rows at K + 1 times the blade-passing
     frequency, and near M = 1 their cascades exceed the kernel budget. Resonant Mach
     numbers are not listed (:func:`fig2_data` skips them anyway). ``max_kernel_elements``
-    lowers the kernel limit (:data:`~rowcouple.base.domain.MAX_KERNEL_ELEMENTS`, complex
-    entries of one cascade's largest array): a caller's tighter memory bound.
+    lowers the kernel-work limit (:data:`~rowcouple.base.domain.MAX_KERNEL_ELEMENTS`,
+    modal terms N 2Q (2R + 1) of one cascade): a caller's tighter bound on the work.
     """
     out = []
     opts = dict(couple_options)
@@ -258,7 +258,7 @@ def beyond_domain(machs, gap: float = DEFAULT_GAP, max_kernel_elements=None, **c
 
 
 def _largest_kernel(pair, waves, opts):
-    """Complex entries of the largest cascade kernel the kept waves ask of the pair's rows."""
+    """Kernel work N 2Q (2R + 1) of the largest cascade the kept waves ask of the pair's rows."""
     lattice, lam = waves[1], waves[3]
     largest = 0
     for l, row in enumerate(pair):
@@ -293,7 +293,7 @@ def fig2_data(machs=None, gap_for_mach_sweep: float = DEFAULT_GAP, gaps=None,
         number raises the :class:`~rowcouple.base.errors.DomainError`, before any work.
     max_kernel_elements : float, optional
         With ``skip_beyond_domain``, also leave out the Mach numbers whose cascades need
-        a kernel of more complex entries than this (:func:`beyond_domain`).
+        more kernel work than this (:func:`beyond_domain`).
     **couple_options
         Passed to :func:`rowcouple.coupling.system.couple` for the coupled rows.
 
