@@ -57,7 +57,7 @@ def test_unbounded_work_is_refused_at_once_naming_the_parameter(call, parameter)
 def test_the_kernel_budget_is_estimated_before_allocating():
     # inside every per-parameter limit but beyond the kernel budget together
     exc = _fast(lambda: FlatPlateCascade(1.0, 0.0, 0.9, 50.0, 10.0, n_points=640, n_modes=400))
-    assert "GiB" in str(exc) and "allow_large" in str(exc)
+    assert "kernel's work" in str(exc) and "6e+07" in str(exc) and "allow_large" in str(exc)
     assert domain.kernel_elements(640, 400) > domain.MAX_KERNEL_ELEMENTS
 
 

@@ -98,3 +98,21 @@ def test_where_the_kernels_terms_cancel_panels_and_nodes_agree_within_its_noise(
     1.6e-8 (measured), far below the rule's own quadrature error there (kernel module)."""
     a, b = _both(args)
     assert np.abs(a - b).max() <= bound * np.abs(b).max()
+
+
+def test_a_node_that_rounds_onto_its_collocation_point_is_left_out():
+    """From about 300 nodes per side the innermost graded node rounds onto the collocation
+    point (|Delta| = 0; two such nodes here), where the kernel's Cauchy part is infinite and
+    the node's weight below rounding: the build leaves it out instead of failing, and agrees
+    with 200 nodes per side (measured 2.1e-12)."""
+    args = (2.0 / 3.0, 0.0, 0.6, 30.0, 20.0)
+    theta, t, _, _ = _quadrature(FlatPlateCascade(*args).n_points, 300)
+    delta = np.sin(0.5 * (theta[:, None] + t)) * np.sin(0.5 * (theta[:, None] - t))
+    assert (delta == 0).sum() > 0
+    out = []
+    for nodes in (200, 300):
+        cas = FlatPlateCascade(*args, kernel="reference", _defer_build=True)
+        cas._reference_nodes = nodes
+        cas._build()
+        out.append(_answers(cas))
+    assert np.abs(out[1] - out[0]).max() <= 1e-10 * np.abs(out[0]).max()

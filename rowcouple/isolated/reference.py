@@ -98,14 +98,17 @@ def build(cas, panels=None):
         panels = t.size >= PANEL_MIN_NODES
     # z_i - z0 = (cos t - cos theta)/2, formed without cancellation
     delta = np.sin(0.5 * (theta[:, None] + t)) * np.sin(0.5 * (theta[:, None] - t))
-    up = ~side_down
-    at = {"down": delta[side_down], "up": -delta[up]}
+    # a node that rounds onto its collocation point (|Delta| = 0, possible from about 300
+    # nodes per side) carries a weight below rounding: it is left out
+    live = delta != 0
+    down, up = side_down & live, ~side_down & live
+    at = {"down": delta[down], "up": -delta[up]}
     if panels:
         k = sample_sides(lambda p: kernel_minus_cauchy(cas, p, noise=True), at)
     else:
         k = kernel_minus_cauchy(cas, at)
-    kr = np.empty(delta.shape, complex)
-    kr[side_down] = k["down"]
+    kr = np.zeros(delta.shape, complex)
+    kr[down] = k["down"]
     kr[up] = k["up"]
     mat = influence_matrix(theta, t, wq * kr * (0.5 * (1 + np.cos(t))))
     # exact Cauchy part: P * int (1+cos t) cos(nt) / (cos t - cos theta) dt
