@@ -116,3 +116,15 @@ def test_a_node_that_rounds_onto_its_collocation_point_is_left_out():
         cas._build()
         out.append(_answers(cas))
     assert np.abs(out[1] - out[0]).max() <= 1e-10 * np.abs(out[0]).max()
+
+
+def test_where_the_panels_run_out_the_function_itself_is_evaluated(monkeypatch):
+    """With the bisection bounded below what the oscillation needs, the unresolved panels'
+    distances are evaluated directly: the answer stays the function's."""
+    monkeypatch.setattr(panels, "MAX_PANELS", 22)  # 20 dyadic panels reach 1e-6; 30 are needed
+    d = np.random.default_rng(5).uniform(1e-6, 1.0, 3000)
+    coef = panels._fit(panels._Sides(["down"], _known), d.max(), d.min())["down"][2]
+    assert np.isnan(coef).any()
+    got = panels.sample_sides(lambda p: _known(p), {"down": d})["down"]
+    want = _known({"down": d})[0]["down"]
+    assert np.abs(got - want).max() <= 2e-14 * np.abs(want).max()

@@ -1,34 +1,36 @@
 r"""The cascade's kernel on one side, sampled once on adaptive Chebyshev panels.
 
-The reference rule (:mod:`rowcouple.isolated.kernel`, ``kernel="reference"``) needs the
+The reference rule (:mod:`rowcouple.isolated.reference`, ``kernel="reference"``) needs the
 kernel minus its Cauchy part, :math:`F_\pm(|\Delta|) = \mathcal K(\pm|\Delta|) - P/(\pm|\Delta|)`,
 at every graded Gauss node of every collocation point: N × 2Q distinct distances
 (53,248 at N = 208), each a sum over 2R + 1 exact modes (171 there) and the closed-form
-tail. Evaluated there directly, that sum is most of a reference build's time and its
-largest array (N × 2Q × (2R + 1) complex numbers, 146 MB at N = 208).
+tail. Evaluated there directly, that sum was most of a reference build's time (0.9 of
+1.4 s at N = 208) and its largest array (N × 2Q × (2R + 1) complex numbers, 146 MB).
 
 :math:`F_\pm` is a function of one variable, analytic on (0, 1] (its nearest
 singularities are the logarithm at Δ = 0 and the neighbouring blades' images off the
 real axis), so it is sampled instead on panels of :math:`|\Delta|`, interpolated
 on each by a Chebyshev polynomial of degree :data:`PANEL_ORDER` − 1, and the
-interpolants are evaluated at the nodes:
+interpolants are evaluated at the nodes (Clenshaw's recurrence):
 
 * the panels start dyadic, :math:`[2^{-j-1}, 2^{-j}]\,|\Delta|_{\max}` for j < :data:`DYADIC_LEVELS`
-  (fewer where the smallest distance asked for is reached sooner):
-  the logarithm at 0 then sits at the same relative distance −3 from each panel's
-  centre (Bernstein ellipse ρ = 3 + √8, so 24 points reach ρ^{-24} ≈ 4e-19);
-* a panel whose last two Chebyshev coefficients exceed :data:`PANEL_TOL` of the largest
-  sample of its side and :data:`NOISE_FACTOR` roundings of the terms its values sum is
-  halved, until all pass (the values' own rounding noise, which halving would not
-  lower, is the floor: at high λM/(1 − M²) the tail's cancelling terms put it at 1e-13
-  to 1e-10 of the largest value, for the direct evaluation alike) (the oscillation, up to λ/(1 − M) per
-  chord, and the decaying modes near Δ = 0 are resolved that way);
-* distances below the first panel (under :math:`2^{-40}|\Delta|_{\max}`) are evaluated
-  directly.
+  (fewer where the smallest distance asked for is reached sooner): the logarithm at 0
+  then sits at the same relative distance −3 from each panel's centre (Bernstein
+  ellipse ρ = 3 + √8, so 24 points reach ρ^{-24} ≈ 4e-19);
+* a panel is halved until its last two Chebyshev coefficients are below :data:`PANEL_TOL`
+  of the largest sample of its side, or below :data:`NOISE_FACTOR` roundings of the
+  terms its values sum: the values' own rounding noise, which halving would not lower,
+  is the floor (at high λM/(1 − M²) the tail's cancelling terms put it at 1e-13 to 1e-10
+  of the largest value, for the direct evaluation alike). The oscillation, up to
+  λ/(1 − M) per chord, and the decaying modes near Δ = 0 are resolved that way;
+* distances below the first panel, and on any panel still unresolved after
+  :data:`MAX_PANELS` panels, are evaluated directly.
 
-The interpolants agree with the direct sum to about 1e-15 of the largest kernel value
-(``tests/test_kernel_panels.py``); the quadrature, and so the reference rule's own
-error, is unchanged.
+The interpolants reproduce a function known in closed form to 2e-14 of its largest value,
+and the cascades built on them equal those built with the kernel at every node to 1e-13
+where the kernel's terms do not cancel, and within its rounding noise where they do
+(``tests/test_kernel_panels.py``); the quadrature, and so the rule's own error, is
+unchanged.
 """
 
 from __future__ import annotations
@@ -39,7 +41,7 @@ import numpy as np
 
 #: Chebyshev points per panel.
 PANEL_ORDER = 24
-#: Dyadic panels towards Delta = 0 before the direct evaluation takes over.
+#: Most dyadic panels towards Delta = 0 before the direct evaluation takes over.
 DYADIC_LEVELS = 40
 #: A panel is accepted when its last two Chebyshev coefficients are below this fraction
 #: of the largest sample of its side.
@@ -146,12 +148,12 @@ def sample_sides(function, parts):
     Parameters
     ----------
     function : callable
-        Maps {side: array of distances |Δ| > 0} to ({side: complex values}, {side: sizes}),
+        Maps {side: array of distances :math:`|\Delta| > 0`} to ({side: complex values}, {side: sizes}),
         each of the shape of its distances; the sizes are those of the terms each value
-        sums (its rounding error is about 1e-16 of that). Vectorised, and smooth in |Δ| on
+        sums (its rounding error is about 1e-16 of that). Vectorised, and smooth in :math:`|\Delta|` on
         (0, 1] up to a logarithm at 0 (the reference rule's :math:`F_\pm`).
     parts : dict
-        {side: array of distances |Δ| > 0} where the values are wanted.
+        {side: array of distances :math:`|\Delta| > 0`} where the values are wanted.
 
     Returns
     -------

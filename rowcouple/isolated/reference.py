@@ -50,8 +50,8 @@ PANEL_MIN_NODES = 2560
 
 
 def kernel_minus_cauchy(cas, parts, noise=False):
-    """F on each side at distances |Delta| > 0: the kernel of ``cas`` at +|Delta| ('down')
-    or -|Delta| ('up') minus its Cauchy part P/Delta; with ``noise=True`` also the size
+    r"""F on each side at distances :math:`|\Delta| > 0`: the kernel of ``cas`` at :math:`+|\Delta|` ('down')
+    or :math:`-|\Delta|` ('up') minus its Cauchy part P/Delta; with ``noise=True`` also the size
     of the terms of each value (the Cauchy part included; its rounding error is about
     1e-16 of that)."""
     k = cas._kernel_sides({side: (d if side == "down" else -d) for side, d in parts.items()}, noise=noise)
