@@ -21,10 +21,13 @@ Two things make it fast without changing the rule:
   interpolated at the N × 2Q nodes (:mod:`rowcouple.isolated.panels`), instead of summing
   the 2R + 1 modes at each node: at N = 208, R = 85 about 2,900 samples instead of 53,248;
 * :math:`\cos n t` at the nodes comes from blocks of :data:`BASIS_BLOCK` orders by the
-  angle-addition formula, :math:`\cos(n_0+j)t = \cos n_0t\cos jt - \sin n_0t\sin jt`:
-  :math:`\cos n_0 t, \sin n_0 t` from the library, :math:`e^{ijt}` as j < 16 products of
-  :math:`e^{it}` (within 16 roundings of the library's values), and the sum over nodes as
-  a batched matrix product (1.6 times faster than one cos per node and order at N = 208).
+  angle-addition formula, :math:`\cos(n_0+j)t = \cos n_0t\cos jt - \sin n_0t\sin jt`,
+  with :math:`e^{ijt}` (j < 16) and :math:`e^{in_0t}` (:math:`n_0` = 0, 16, 32, ...) as
+  products of :math:`e^{it}` and :math:`e^{i16t}` (at most 31 products: within 3e-14 of
+  the library's cos at N = 320, as close as one cos per node and order), and the sum over
+  nodes as a batched matrix product (measured at N = 208, on a quiet machine: 26 ms,
+  against about 220 ms for one cos per node and order summed by einsum, the build's way
+  before).
 
 Below :data:`PANEL_MIN_NODES` nodes (N < 32) the panels gain nothing and :math:`F_\pm` is
 evaluated at every node; ``build(cas, panels=False)`` does so at any N: the check of the
@@ -71,20 +74,22 @@ def influence_matrix(theta, t, weights):
     N = theta.size
     B = min(BASIS_BLOCK, N)
     e1 = np.exp(1j * t)
-    E = np.empty((N, B) + t.shape[1:], complex)          # e^{i j t}, j < B
-    E[:, 0] = 1.0
+    E = np.empty(t.shape + (B,), complex)                 # e^{i j t}, j < B
+    E[:, :, 0] = 1.0
     for j in range(1, B):
-        np.multiply(E[:, j - 1], e1, out=E[:, j])
-    cj = np.ascontiguousarray(np.swapaxes(E.real, 1, 2))  # (N, 2Q, B)
-    sj = np.ascontiguousarray(np.swapaxes(E.imag, 1, 2))
+        np.multiply(E[:, :, j - 1], e1, out=E[:, :, j])
+    cj, sj = E.real.copy(), E.imag.copy()                 # (N, 2Q, B)
+    step = E[:, :, B - 1] * e1                            # e^{i B t}
+    z0 = np.ones(t.shape, complex)                        # e^{i n0 t}
     wr, wi = weights.real, weights.imag
     out = np.empty((N, N), complex)
     for n0 in range(0, N, B):
         nb = min(B, N - n0)
-        c0, s0 = np.cos(n0 * t), np.sin(n0 * t)
+        c0, s0 = z0.real, z0.imag
         # sum_q w (cos n0t cos jt - sin n0t sin jt): real and imaginary parts as batched products
         m = np.stack([wr * c0, wi * c0], axis=1) @ cj[:, :, :nb] - np.stack([wr * s0, wi * s0], axis=1) @ sj[:, :, :nb]
         out[:, n0:n0 + nb] = m[:, 0] + 1j * m[:, 1]
+        z0 = z0 * step
     return out
 
 
