@@ -123,7 +123,7 @@ def test_where_the_panels_run_out_the_function_itself_is_evaluated(monkeypatch):
     distances are evaluated directly: the answer stays the function's."""
     monkeypatch.setattr(panels, "MAX_PANELS", 22)  # 20 dyadic panels reach 1e-6; 30 are needed
     d = np.random.default_rng(5).uniform(1e-6, 1.0, 3000)
-    coef = panels._fit(panels._Sides(["down"], _known), d.max(), d.min())["down"][2]
+    coef = panels._fit(_known, ("down",), d.max(), d.min())["down"][2]
     assert np.isnan(coef).any()
     got = panels.sample_sides(lambda p: _known(p), {"down": d})["down"]
     want = _known({"down": d})[0]["down"]

@@ -74,8 +74,8 @@ def _samples(lo, hi, x):
     return 0.5 * (hi + lo)[:, None] + 0.5 * (hi - lo)[:, None] * x[None, :]
 
 
-def _fit(evaluate, xmax, xmin=0.0):
-    """Panels (lo, hi) and their Chebyshev coefficients for every side of ``evaluate``.
+def _fit(evaluate, sides, xmax, xmin=0.0):
+    """Panels (lo, hi) and their Chebyshev coefficients for each of ``sides``.
 
     ``evaluate`` maps {side: distances > 0} to ({side: F values}, {side: sizes of the
     terms each value sums}); all sides are fitted together (one call per round of
@@ -86,8 +86,8 @@ def _fit(evaluate, xmax, xmin=0.0):
     levels = DYADIC_LEVELS if xmin <= 0 else int(min(DYADIC_LEVELS, max(1, np.ceil(np.log2(xmax / xmin)))))
     edges = xmax * 2.0 ** -np.arange(levels + 1, dtype=float)
     lo0, hi0 = edges[1:][::-1].copy(), edges[:-1][::-1].copy()
-    todo = {side: (lo0, hi0) for side in evaluate.sides}
-    done = {side: ([], [], []) for side in evaluate.sides}
+    todo = {side: (lo0, hi0) for side in sides}
+    done = {side: ([], [], []) for side in sides}
     scale = {}
     while todo:
         vals, sizes = evaluate({side: _samples(lo, hi, x).ravel() for side, (lo, hi) in todo.items()})
@@ -131,17 +131,6 @@ def _evaluate_interpolant(lo, hi, coef, d):
     return y * b1 - b2 + c[:, 0]
 
 
-class _Sides:
-    """The sides an evaluator answers, and the evaluator itself."""
-
-    def __init__(self, sides, function):
-        self.sides = tuple(sides)
-        self._function = function
-
-    def __call__(self, parts):
-        return self._function(parts)
-
-
 def sample_sides(function, parts):
     r"""The values of ``function`` at the distances of ``parts``, through panel interpolants.
 
@@ -166,7 +155,7 @@ def sample_sides(function, parts):
         return {}
     xmax = max(float(d.max()) for d in parts.values())
     xmin = min(float(d.min()) for d in parts.values())
-    panels = _fit(_Sides(parts, function), xmax, xmin)
+    panels = _fit(function, tuple(parts), xmax, xmin)
     out, direct = {}, {}
     for side, d in parts.items():
         lo, hi, coef = panels[side]
