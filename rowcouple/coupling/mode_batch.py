@@ -166,7 +166,8 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
                                    model, n_points, allow_large))
     ls_in, ls_out = log_scales(systems, k_down, k_up)
     pairs = summed_pairs(base) if vortical == "all" else []
-    # bytes per position: the class blocks, the recursion's (3W, (n+1)W) arrays, dense rows for the remainder
+    # bytes per position: the class blocks (dense rows with the remainder) and, as an upper bound
+    # of the recursion's two (3W, (n-1)W + 2n) arrays per row, two (3W, (n+1)W)
     blocks = sum(3 * len(c) for c in lattice.row_classes(base[0]))
     per_position = 16 * (n * 3 * W * (3 * W if pairs else blocks) + 2 * n * 3 * W * (n + 1) * W)
     chunk = max(1, int(CHUNK_BYTES // max(per_position, 1)))

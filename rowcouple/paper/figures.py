@@ -31,6 +31,7 @@ stderr as it finishes.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import importlib
 import io
@@ -200,10 +201,6 @@ def _progress_line(name, t0):
     return write
 
 
-def _quiet(line):
-    return None
-
-
 def _group_task(group, variant, out_dir, options, verbose, reuse):
     """Compute, write and draw every figure of one registry group (in a worker)."""
     data, timings, written = {}, {}, []
@@ -220,8 +217,8 @@ def _group_task(group, variant, out_dir, options, verbose, reuse):
                     note = paper.fig2_note(variant, **options.get("fig2", {}))
                     if note:
                         print(f"  fig2  note: {note}", file=sys.stderr, flush=True)
-                with progress.reporting(_progress_line(spec.name, t0) if verbose else _quiet,
-                                        PROGRESS_INTERVAL_S):
+                with (progress.reporting(_progress_line(spec.name, t0), PROGRESS_INTERVAL_S) if verbose
+                      else contextlib.nullcontext()):
                     table = spec.data(variant=variant, **options.get(spec.name, {}))
             data[spec.name] = table
             t1 = time.perf_counter()

@@ -92,7 +92,9 @@ __all__ = [
     "single_row_peak",
     "forced_response",
     "peak_ratio",
-    "peak_ratio_vs_gap", "coupling_wave"]
+    "peak_ratio_vs_gap",
+    "coupling_wave",
+]
 
 
 @dataclass(frozen=True)

@@ -74,6 +74,8 @@ Examples
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from rowcouple.base import checks as _checks
@@ -238,32 +240,34 @@ def beyond_domain(machs, gap: float = DEFAULT_GAP, max_kernel_elements=None, **c
     modal terms N 2Q (2R + 1) of one cascade): a caller's tighter bound on the work.
     """
     out = []
-    opts = dict(couple_options)
+    opts = (couple_options.get("modes"), bool(couple_options.get("allow_large", False)),
+            couple_options.get("model"), couple_options.get("n_points"))
     for M in np.ravel(machs):
         M = _mach(M)
         if is_resonant(M):
             continue
-        pair = kaji_okazaki_pair(M, gap)
-        try:
-            waves = kept_waves(pair, PAIR_STATOR, REDUCED_FREQUENCY, None, COUPLING_WAVENUMBER, opts.get("modes"),
-                               bool(opts.get("allow_large", False)))
-            check_classes(pair, waves[1], waves[3], opts.get("model"), opts.get("n_points"),
-                          bool(opts.get("allow_large", False)))
-        except DomainError:
-            out.append(float(M))
-            continue
-        if max_kernel_elements is not None and _largest_kernel(pair, waves, opts) > max_kernel_elements:
+        largest = _largest_kernel(M, float(gap), *opts)
+        if largest is None or (max_kernel_elements is not None and largest > max_kernel_elements):
             out.append(float(M))
     return out
 
 
-def _largest_kernel(pair, waves, opts):
-    """Kernel work N 2Q (2R + 1) of the largest cascade the kept waves ask of the pair's rows."""
+@functools.lru_cache(maxsize=1024)
+def _largest_kernel(M, gap, modes, allow_large, model, n_points):
+    """Kernel work N 2Q (2R + 1) of the largest cascade the kept waves ask of the pair's rows
+    at Mach number M, or None beyond the supported domain; cached (a figure run's note
+    and its data ask for the same Mach numbers)."""
+    pair = kaji_okazaki_pair(M, gap)
+    try:
+        waves = kept_waves(pair, PAIR_STATOR, REDUCED_FREQUENCY, None, COUPLING_WAVENUMBER, modes, allow_large)
+        check_classes(pair, waves[1], waves[3], model, n_points, allow_large)
+    except DomainError:
+        return None
     lattice, lam = waves[1], waves[3]
     largest = 0
     for l, row in enumerate(pair):
         for c in lattice.row_classes(row):
-            n, r = check_size(row.spacing / row.chord, row.mach, abs(float(lam[l, c[0]])), opts.get("n_points"),
+            n, r = check_size(row.spacing / row.chord, row.mach, abs(float(lam[l, c[0]])), n_points,
                               allow_large=True)
             largest = max(largest, kernel_elements(n, r))
     return largest
