@@ -117,7 +117,7 @@ def log_scales(systems, k_down, k_up):
 
 
 def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, include_decaying, refs, model,
-                    n_points, allow_large, vortical, keep_rows=False, checked=False):
+                    n_points, allow_large, vortical, keep_rows=False, checked=False, waves=True):
     r"""The coupled-mode system of every row system of ``systems`` (equal but for the rows'
     axial positions) for one excitation wave.
 
@@ -141,6 +141,9 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
     keep_rows : bool
         Also return each position's :class:`~rowcouple.coupling.scattering.RowScattering`
         (a single solve's ``rows``).
+    waves : bool
+        Also the waves (``inc``, ``up``, ``down``); else those are None and only the
+        coefficients are formed (a sweep's need: the same C and CG, bit for bit).
 
     Returns
     -------
@@ -192,12 +195,12 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
             extra = tuple((terms[0][i][0], terms[0][i][1])
                           + tuple(np.concatenate([tg[i][k] for tg in terms]) for k in range(2, 6))
                           for i in range(len(terms[0])))
-        C, CG, inc, up, down = solve_mode_systems(parts, iso_C, iso_CG, extra)
+        C, CG, inc, up, down = solve_mode_systems(parts, iso_C, iso_CG, extra, waves=waves)
         for k, v in zip(("C", "CG", "inc", "up", "down"), (C, CG, inc, up, down)):
             out[k].append(v)
         if keep_rows:
             rows_out += [tuple(row_scattering(locals_[l], parts[l], g) for l in range(n)) for g in range(B)]
-    res = {k: np.concatenate(v) for k, v in out.items()}
+    res = {k: (np.concatenate(v) if waves or k in ("C", "CG") else None) for k, v in out.items()}
     res["iso_C"] = np.array([lo.moment_motion for lo in locals_])
     res["iso_CG"] = np.array([lo.moment_gust for lo in locals_])
     res["acoustic"] = acoustic

@@ -17,6 +17,7 @@ The slots of a row are ordered (A+, A-, G) and, within a slot, by kept wave (ent
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -51,6 +52,21 @@ class LocalModes:
     moment_motion: complex
     moment_gust: complex
     classes: tuple
+
+    @functools.cached_property
+    def class_blocks(self):
+        """Each class's block of ``block``, (3p, 3p), its slots in the order of :func:`_class_slots`."""
+        W = self.motion.shape[1]
+        flat = self.block.reshape(3 * W, 3 * W)
+        return tuple(flat[np.ix_(_class_slots(idx, W), _class_slots(idx, W))] for idx in self.classes)
+
+
+def _class_slots(idx, W):
+    """The slots of the class of waves ``idx`` in the full slot-major order ``w W + i``: its
+    upstream-running ones (A-) first, then A+ and G, so that a class block's A- rows and
+    columns are its first p and its downstream-running ones (A+, G) the other 2p."""
+    idx = np.asarray(idx)
+    return np.concatenate([W + idx, idx, 2 * W + idx])
 
 
 def local_modes(row, lam, m, asked, classes, model, n_points, allow_large=False) -> LocalModes:
@@ -155,17 +171,14 @@ def mode_scattering(row, local: LocalModes, x_le, y0, m, k_down, k_up, k_vort, a
     diff = (ls_out - ls_in).reshape(G, 3 * W)
     through = kept * np.exp(np.where(kept > 0, diff, 0.0))
     out_flat, to_flat = out.reshape(G, 3 * W), to_local.reshape(G, 3 * W)
-    blocks, slots = [], []
-    for idx in local.classes:
-        idx = np.asarray(idx)
-        p = len(idx)
-        full = (np.arange(3)[:, None] * W + idx[None, :]).ravel()                       # (3p,)
-        Lc = local.block[:, idx][:, :, :, idx].reshape(3 * p, 3 * p)
+    blocks = []
+    for idx, Lc in zip(local.classes, local.class_blocks):
+        full = _class_slots(idx, W)
         blk = (out_flat[:, full, None] * Lc[None]) * to_flat[:, None, full]
-        blk[:, np.arange(3 * p), np.arange(3 * p)] += through[:, full]
+        blk[:, np.arange(full.size), np.arange(full.size)] += through[:, full]
         blocks.append(blk)
-        slots.append(full)
-    return ModeRows(tuple(blocks), tuple(slots), W, (out * local.motion[None]).reshape(G, -1),
+    slots = tuple(_class_slots(idx, W) for idx in local.classes)
+    return ModeRows(tuple(blocks), slots, W, (out * local.motion[None]).reshape(G, -1),
                     (out * local.gust[None]).reshape(G, -1), (local.moment[None] * to_local).reshape(G, -1),
                     (out[:, None] * local.class_gust[None]).reshape(G, len(local.classes), 3 * W), to_local, out)
 
@@ -194,12 +207,27 @@ class ModeRows:
             full[:, sl[:, None], sl[None, :]] = blk[pick]
         return full if g is None else full[0]
 
-    def apply(self, X, rows=None):
-        """The matrix times X (B, 3W, c) for the first B positions (or the positions ``rows``)."""
-        Y = np.zeros(X.shape, complex)
+    def from_down(self, XD, rows=None):
+        """The matrix's downstream-running columns (A+, G) times ``XD`` (B, 2W, k), class block by
+        class block: (B, 3W, k), or with ``rows="up"`` only its A- rows filled (the others zero).
+        The A- rows are one product whichever is asked, so both give them bit for bit alike."""
+        W = self.n_waves
+        Y = np.zeros((XD.shape[0], 3 * W, XD.shape[2]), complex)
         for blk, sl in zip(self.blocks, self.slots):
-            b = blk if rows is None else blk[rows]
-            Y[:, sl] = np.matmul(b, X[:, sl])
+            p = sl.size // 3
+            Xc = XD[:, np.concatenate([sl[p:2 * p], sl[2 * p:] - W])]           # A+ then G of the class
+            Y[:, sl[:p]] = np.matmul(blk[:, :p, p:], Xc)
+            if rows != "up":
+                Y[:, sl[p:]] = np.matmul(blk[:, p:, p:], Xc)
+        return Y
+
+    def up_columns(self):
+        """The matrix's upstream-running (A-) columns, (B, 3W, W): the matrix times the identity on them."""
+        W = self.n_waves
+        Y = np.zeros((self.motion.shape[0], 3 * W, W), complex)
+        for blk, sl in zip(self.blocks, self.slots):
+            p = sl.size // 3
+            Y[:, sl[:, None], sl[None, :p] - W] = blk[:, :, :p]
         return Y
 
 
@@ -209,9 +237,10 @@ def row_scattering(local: LocalModes, rows: "ModeRows", g=0) -> RowScattering:
                          local.moment_gust, local.classes, rows.class_gust[g], rows.to_local[g], rows.out[g])
 
 
-def solve_mode_systems(rows, iso_C, iso_CG, extra=()):
+def solve_mode_systems(rows, iso_C, iso_CG, extra=(), waves=True):
     r"""Eq. (22) generalised to W > 1 waves, for B positions: the downstream-running waves
-    eliminated first. Same returns as :func:`~rowcouple.coupling.scattering.solve_wave_systems`.
+    eliminated first. Same returns as :func:`~rowcouple.coupling.scattering.solve_wave_systems`
+    (with ``waves=False`` only C and CG, the rest None: what a sweep keeps).
 
     ``rows`` holds each row's :class:`ModeRows` (its class blocks at the B positions).
     Let :math:`u_l` be the upstream-running waves (A-) reaching row l from row l + 1
@@ -225,9 +254,17 @@ def solve_mode_systems(rows, iso_C, iso_CG, extra=()):
     so the :math:`X_l` follow by forward recursion, exactly (the downstream block of
     :math:`I - T` is unit lower triangular), and the upstream equations
     :math:`u_{l-1} = [S_l X_l]^U + e_l^U` are one :math:`(n-1)W` system per position
-    (LAPACK, partial pivoting) where the full system has 3nW unknowns. Each
-    :math:`S_l X_l` is taken class block by class block. The remainder terms
-    (``extra``, :mod:`rowcouple.coupling.convected`: dense) enter the same recursion.
+    (LAPACK, partial pivoting) where the full system has 3nW unknowns.
+
+    Only what is not zero is multiplied. The upstream part of :math:`X_l` is the identity
+    on :math:`u_l`, so :math:`S_l` times it is :math:`S_l`'s own A- columns, copied; the
+    downstream part :math:`d_l` depends on :math:`u_0 .. u_{l-1}` and the sources only,
+    so :math:`S_l` multiplies those columns, class block by class block; of the last
+    row only the upstream-running rows enter the system (its downstream-running ones
+    are formed for the leaving waves, ``waves=True``, the same way). The moment of
+    row l is :math:`\hat C_l X_l` contracted before the solve (one row, not the 3W slots
+    of :math:`x_l`). The remainder terms (``extra``, :mod:`rowcouple.coupling.convected`:
+    dense) enter the same recursion.
     """
     n = len(rows)
     W = rows[0].n_waves
@@ -240,30 +277,56 @@ def solve_mode_systems(rows, iso_C, iso_CG, extra=()):
     by_b = {}
     for a, b, P, p_src, _, _ in extra:
         by_b.setdefault(b, []).append((a, P, p_src))
-    X = []                                          # incoming waves of each row: X_l [u; 1]
-    Y = []                                          # outgoing waves of each row: Y_l [u; 1]
-    Xl = np.zeros((B, N, c), complex)
-    if n > 1:
-        Xl[:, U, 0:W] = np.eye(W)
+
+    def dense(l):
+        """Row l's incoming waves X_l, (B, 3W, c)."""
+        XD, k = downs[l]
+        X = np.zeros((B, N, c), complex)
+        for rows_, part in ((slice(0, W), XD[:, :W]), (slice(2 * W, N), XD[:, W:])):
+            X[:, rows_, :k] = part[:, :, :k]
+            X[:, rows_, nu:] = part[:, :, k:]
+        if l < n - 1:
+            X[:, U, l * W:(l + 1) * W] = np.eye(W)
+        return X
+
+    def contract(vec, l):
+        """vec (B, 3W) times X_l: (B, c)."""
+        XD, k = downs[l]
+        out = np.zeros((B, c), complex)
+        vX = np.matmul(np.concatenate([vec[:, None, :W], vec[:, None, 2 * W:]], axis=2), XD)[:, 0]
+        out[:, :k], out[:, nu:] = vX[:, :k], vX[:, k:]
+        if l < n - 1:
+            out[:, l * W:(l + 1) * W] += vec[:, U]
+        return out
+
+    # d_l of each row on its live columns: u_0 .. u_{l-1} (the first k = lW) and the sources
+    downs = [(np.zeros((B, 2 * W, 2 * n), complex), 0)]      # row 0: nothing from upstream
+    ups = []                                        # [S_l X_l]^U (+ sources) of rows 1 .. n-1: (B, W, c)
     for l in range(n):
-        hi = min(nu, (l + 1) * W)                   # u_0 .. u_l can reach row l
-        used = np.r_[0:hi, nu:c]
+        XD, k = downs[l]
+        final = l == n - 1
         Yl = np.zeros((B, N, c), complex)
-        Yl[:, :, used] = rows[l].apply(np.ascontiguousarray(Xl[:, :, used]))
+        if l > 0:                                   # row 0: d_0 = 0
+            Z = rows[l].from_down(XD, rows=None if (waves or not final) else "up")
+            Yl[:, :, :k], Yl[:, :, nu:] = Z[:, :, :k], Z[:, :, k:]
+        if not final:
+            Yl[:, :, l * W:(l + 1) * W] = rows[l].up_columns()
         Yl[:, :, nu + l] += rows[l].motion
         Yl[:, :, nu + n + l] += rows[l].gust
         for a, P, p_src in by_b.get(l, ()):
-            Yl += np.matmul(P, X[a])
+            Yl += np.matmul(P, dense(a))
             Yl[:, :, nu:] += p_src
-        X.append(Xl)
-        Y.append(Yl)
-        if l < n - 1:
-            Xl = np.zeros((B, N, c), complex)
-            Xl[:, D] = Yl[:, D]
-            if l + 1 < n - 1:
-                Xl[:, U, (l + 1) * W:(l + 2) * W] = np.eye(W)
+        if l > 0:
+            ups.append(Yl[:, U])
+        else:
+            first_up = Yl[:, U]
+        if not final:
+            k = (l + 1) * W
+            YD = np.concatenate([Yl[:, :W], Yl[:, 2 * W:]], axis=1)
+            downs.append((np.concatenate([YD[:, :, :k], YD[:, :, nu:]], axis=2), k))
+        last = Yl
     if nu:
-        M = np.concatenate([Y[l][:, U] for l in range(1, n)], axis=1)          # (B, nu, c)
+        M = np.concatenate(ups, axis=1)                                          # (B, nu, c)
         A = -M[:, :, :nu]
         A[:, np.arange(nu), np.arange(nu)] += 1.0
         u = np.linalg.solve(A, M[:, :, nu:])
@@ -273,14 +336,17 @@ def solve_mode_systems(rows, iso_C, iso_CG, extra=()):
     def value(Z):
         return np.matmul(Z[:, :, :nu], u) + Z[:, :, nu:]
 
-    inc = np.stack([value(Xl) for Xl in X], axis=1)                             # (B, n, 3W, 2n)
-    moment_in = np.stack([r.moment_in for r in rows], axis=1)
-    moments = np.matmul(moment_in[:, :, None, :], inc)[:, :, 0]
+    mX = np.stack([contract(rows[l].moment_in, l) for l in range(n)], axis=1)   # (B, n, c)
     for a, b, _, _, m_row, m_src in extra:
-        moments[:, b] += np.einsum("bs,bsc->bc", m_row, inc[:, a]) + m_src
+        mX[:, b] += contract(m_row, a)
+        mX[:, b, nu:] += m_src
+    moments = value(mX)
     eye = np.eye(n, dtype=bool)
     C = moments[:, :, :n] + np.where(eye, iso_C[:, :, None], 0.0)
     CG = moments[:, :, n:] + np.where(eye, iso_CG[:, :, None], 0.0)
-    up = value(Y[0][:, U])
-    down = value(Y[-1][:, D])
+    if not waves:
+        return C, CG, None, None, None
+    inc = np.stack([value(dense(l)) for l in range(n)], axis=1)                 # (B, n, 3W, 2n)
+    up = value(first_up)
+    down = value(last[:, D])
     return C, CG, inc, up, down.reshape(B, 2, W, 2 * n)

@@ -365,7 +365,8 @@ def _solve_mode_sweeps(systems, j, lam, given, waves, o):
         progress.step("coupled-mode waves", done, len(plans))
         res = solve_positions(group, lattice, lam_w, kd, ku, kv, cut, y0=o.tangential_offsets,
                               include_decaying=o.include_decaying, refs=o.reference_points, model=o.model,
-                              n_points=o.n_points, allow_large=o.allow_large, vortical=o.vortical, checked=True)
+                              n_points=o.n_points, allow_large=o.allow_large, vortical=o.vortical, checked=True,
+                              waves=False)
         C[members, k] = res["C"]
         CG[members, k] = res["CG"]
         iso_C[members, k] = res["iso_C"]
