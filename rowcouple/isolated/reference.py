@@ -25,9 +25,10 @@ Two things make it fast without changing the rule:
   with :math:`e^{ijt}` (j < 16) and :math:`e^{in_0t}` (:math:`n_0` = 0, 16, 32, ...) as
   products of :math:`e^{it}` and :math:`e^{i16t}` (at most 31 products: within 3e-14 of
   the library's cos at N = 320, as close as one cos per node and order), and the sum over
-  nodes as a batched matrix product (measured at N = 208, on a quiet machine: 26 ms,
-  against about 220 ms for one cos per node and order summed by einsum, the build's way
-  before).
+  nodes as a batched matrix product, all blocks of :data:`ROWS_PER_PRODUCT` collocation
+  points at a time (measured at N = 208: 16 ms; 37 ms with one small product per block,
+  and about 220 ms for one cos per node and order summed by einsum, the build's way
+  before the blocks).
 
 Below :data:`PANEL_MIN_NODES` nodes (N < 32) the panels gain nothing and :math:`F_\pm` is
 evaluated at every node; ``build(cas, panels=False)`` does so at any N: the check of the
@@ -42,10 +43,14 @@ import scipy.linalg
 from .kernel import _quadrature
 from .panels import sample_sides
 
-__all__ = ["build", "kernel_minus_cauchy", "influence_matrix", "BASIS_BLOCK", "PANEL_MIN_NODES"]
+__all__ = ["build", "kernel_minus_cauchy", "influence_matrix", "BASIS_BLOCK", "ROWS_PER_PRODUCT", "PANEL_MIN_NODES"]
 
 #: Orders of cos(n t) formed from one exact cos(n0 t), sin(n0 t) by angle addition.
 BASIS_BLOCK = 16
+#: Collocation points whose influence-matrix rows are formed in one batched product
+#: (a working set of about 2 MB at N = 208, which stays in cache: measured at N = 208, 16 ms
+#: against 37 ms for one small product per block and 30 ms with 64 points at a time).
+ROWS_PER_PRODUCT = 8
 #: Nodes N x 2Q from which the kernel is sampled on panels: below, at every node is as
 #: fast (measured, reference builds: N = 24, 1,920 nodes, 5.7 ms at the nodes against 11.0
 #: on panels; N = 32, 2,560 nodes, 11.5 both; N = 64, 36.8 against 12.7).
@@ -69,28 +74,41 @@ def kernel_minus_cauchy(cas, parts, noise=False):
 def influence_matrix(theta, t, weights):
     r"""``A[i, n] = sum_q weights[i, q] cos(n t[i, q])`` for n < N = len(theta), (N, N) complex.
 
-    ``weights`` (N, 2Q) complex; the angle-addition blocks of the module docstring.
+    ``weights`` (N, 2Q) complex; the angle-addition blocks of the module docstring. For
+    each collocation point i the blocks are one real matrix product: the rows
+    :math:`(\mathrm{Re}\,w\cos n_0t,\ -\mathrm{Re}\,w\sin n_0t)` and their imaginary
+    counterparts of every block :math:`n_0` (2 N/16 rows of 4Q) times
+    :math:`(\cos jt;\ \sin jt)` (4Q × 16), so a few large products replace one small one
+    per block; at most :data:`ROWS_PER_PRODUCT` collocation points at a time.
     """
     N = theta.size
     B = min(BASIS_BLOCK, N)
-    e1 = np.exp(1j * t)
-    E = np.empty(t.shape + (B,), complex)                 # e^{i j t}, j < B
-    E[:, :, 0] = 1.0
-    for j in range(1, B):
-        np.multiply(E[:, :, j - 1], e1, out=E[:, :, j])
-    cj, sj = E.real.copy(), E.imag.copy()                 # (N, 2Q, B)
-    step = E[:, :, B - 1] * e1                            # e^{i B t}
-    z0 = np.ones(t.shape, complex)                        # e^{i n0 t}
-    wr, wi = weights.real, weights.imag
-    out = np.empty((N, N), complex)
-    for n0 in range(0, N, B):
-        nb = min(B, N - n0)
-        c0, s0 = z0.real, z0.imag
-        # sum_q w (cos n0t cos jt - sin n0t sin jt): real and imaginary parts as batched products
-        m = np.stack([wr * c0, wi * c0], axis=1) @ cj[:, :, :nb] - np.stack([wr * s0, wi * s0], axis=1) @ sj[:, :, :nb]
-        out[:, n0:n0 + nb] = m[:, 0] + 1j * m[:, 1]
-        z0 = z0 * step
-    return out
+    n_blocks = -(-N // B)
+    Q2 = t.shape[1]
+    out = np.empty((N, n_blocks * B), complex)
+    for i0 in range(0, N, ROWS_PER_PRODUCT):
+        rows = slice(i0, min(N, i0 + ROWS_PER_PRODUCT))
+        n = rows.stop - rows.start
+        e1 = np.exp(1j * t[rows])
+        E = np.empty((n, B, Q2), complex)                 # e^{i j t}, j < B
+        E[:, 0] = 1.0
+        for j in range(1, B):
+            np.multiply(E[:, j - 1], e1, out=E[:, j])
+        basis = np.concatenate([E.real, E.imag], axis=2)  # (n, B, 4Q): cos jt, then sin jt
+        step = E[:, B - 1] * e1                           # e^{i B t}
+        Z = np.empty((n, n_blocks, Q2), complex)          # e^{i n0 t}, n0 = 0, B, 2B, ...
+        Z[:, 0] = 1.0
+        for b in range(1, n_blocks):
+            np.multiply(Z[:, b - 1], step, out=Z[:, b])
+        # sum_q w (cos n0t cos jt - sin n0t sin jt), for the real and the imaginary part of w
+        lhs = np.empty((n, n_blocks, 2, 2 * Q2))
+        for k, part in enumerate((weights.real[rows][:, None], weights.imag[rows][:, None])):
+            np.multiply(part, Z.real, out=lhs[:, :, k, :Q2])
+            np.multiply(-part, Z.imag, out=lhs[:, :, k, Q2:])
+        m = np.matmul(lhs.reshape(n, 2 * n_blocks, 2 * Q2), basis.transpose(0, 2, 1))
+        m = m.reshape(n, n_blocks, 2, B)
+        out[rows] = (m[:, :, 0] + 1j * m[:, :, 1]).reshape(n, n_blocks * B)
+    return out[:, :N]
 
 
 def build(cas, panels=None):

@@ -26,7 +26,9 @@ a run killed at any point leaves no partial file under a final name, and no mani
 The figures of one registry group share cached sweeps and are computed, written and
 drawn in one worker process (``jobs`` processes, longest group first; the workers die
 with the parent, :mod:`rowcouple.base.workers`); a line per figure reports progress on
-stderr as it finishes.
+stderr as it finishes. A coupled-mode run's Fig. 2, whose Mach numbers share no work,
+is computed in parts by whichever worker is free and joined in the parent
+(:func:`_fig2_parts`): the same file, sooner.
 """
 
 from __future__ import annotations
@@ -202,13 +204,14 @@ def _progress_line(name, t0):
 
 
 def _group_task(group, variant, out_dir, options, verbose, reuse):
-    """Compute, write and draw every figure of one registry group (in a worker)."""
+    """Compute, write and draw every figure of one registry group, or of a tuple of groups
+    one after the other (they then share the isolated rows' cache), in a worker."""
     data, timings, written = {}, {}, []
+    groups = group if isinstance(group, tuple) else (group,)
+    specs = [spec for g in groups for spec in paper.FIGURES.values() if spec.group == g]
     # the figures' work is fixed and announced (minutes for --modes): no work budget
     with single_threaded_blas(), budget.lifted():
-        for spec in paper.FIGURES.values():
-            if spec.group != group:
-                continue
+        for spec in specs:
             t0 = time.perf_counter()
             if spec.name in reuse:
                 table = reuse[spec.name]
@@ -233,24 +236,121 @@ def _group_task(group, variant, out_dir, options, verbose, reuse):
     return data, timings, written
 
 
+#: In a coupled-mode run with several jobs, Fig. 2's Mach sweep is cut into this many
+#: contiguous parts per job, and its gap sweep is one more (:func:`_fig2_parts`).
+FIG2_PARTS_PER_JOB = 4
+#: The tasks of a split run handed out first, longest first (measured, ``--modes 4``:
+#: Figs. 3-5 then Fig. 6 in one worker 65 s, Figs. 7-10 50 s); Fig. 2's parts follow, then
+#: the other groups, the gap sweep last. Figs. 3-5 and Fig. 6 share one worker: Fig. 6's
+#: cascades include all of Fig. 4's (its IBPAs are among Fig. 6's and no cascade depends on
+#: the gap), and Fig. 4, first, is still timed cold for its claim.
+_SPLIT_ORDER = (("I", "I-gap"), ("II",))
+
+
+def _fig2_parts(variant, jobs, fig2_options):
+    """The option sets of Fig. 2's parts, or None when it is computed whole.
+
+    A coupled-mode Fig. 2 (minutes of work: every Mach number has its own scattered
+    waves' cascades, shared with no other) is split when several jobs run: its Mach sweep
+    into :data:`FIG2_PARTS_PER_JOB` contiguous parts per job, the highest Mach numbers
+    (the largest cascades) first, and its gap sweep (one Mach number) as a last part,
+    each computed in whichever worker is free. Each part's rows are those of its Mach
+    numbers in the whole computation, so the parts joined in Mach order are Fig. 2 itself
+    (``tests/test_figures_parts.py``). The one-wave model's Fig. 2 takes seconds and is
+    not split.
+    """
+    if jobs < 2 or paper._couple_options(variant).get("modes") is None:
+        return None
+    from rowcouple.response import noise
+
+    machs = fig2_options.get("machs")
+    machs = np.ravel(noise.fig2_machs() if machs is None else np.asarray(machs, float))
+    n = max(1, min(FIG2_PARTS_PER_JOB * jobs, machs.size))
+    parts = [dict(fig2_options, machs=chunk, gaps=[]) for chunk in np.array_split(machs, n)]
+    return parts + [dict(fig2_options, machs=[])]
+
+
+def join_fig2(tables):
+    """Fig. 2's table from its parts' tables, in the order of :func:`_fig2_parts`."""
+    tables = [t for t in tables if len(t["solution"])]
+    return {c: np.concatenate([np.asarray(t[c], dtype=object if c == "solution" else float) for t in tables])
+            for c in paper.COLUMNS["fig2"]}
+
+
+def _part_task(name, variant, options, verbose, label):
+    """Compute one part of figure ``name`` (in a worker): (table, seconds)."""
+    with single_threaded_blas(), budget.lifted():
+        t0 = time.perf_counter()
+        with (progress.reporting(_progress_line(label, t0), PROGRESS_INTERVAL_S) if verbose
+              else contextlib.nullcontext()):
+            table = paper.FIGURES[name].data(variant=variant, **options)
+        return table, time.perf_counter() - t0
+
+
+def _task(kind, *args):
+    """One task of a run: a registry group (:func:`_group_task`) or a part of a figure (:func:`_part_task`)."""
+    return (_group_task if kind == "group" else _part_task)(*args)
+
+
 def _compute(jobs, variant, out_dir, options, verbose, reuse):
     groups = list(dict.fromkeys(spec.group for spec in paper.FIGURES.values()))
+    parts = None if "fig2" in reuse else _fig2_parts(variant, jobs, options.get("fig2", {}))
+
+    def group_task(g):
+        members = g if isinstance(g, tuple) else (g,)
+        return ("group", g, variant, out_dir, options, verbose,
+                {k: v for k, v in reuse.items() if paper.FIGURES[k].group in members})
+
+    if parts is None:
+        tasks = [group_task(g) for g in groups]
+    else:
+        noise = paper.FIGURES["fig2"].group
+        first = [tuple(g for g in task if g in groups) for task in _SPLIT_ORDER]
+        first = [t if len(t) > 1 else t[0] for t in first if t]
+        taken = {g for t in first for g in (t if isinstance(t, tuple) else (t,))}
+        rest = [g for g in groups if g not in taken and g != noise]
+        labels = [f"fig2 {k + 1}/{len(parts)}" for k in range(len(parts))]
+        mach_parts = [("part", "fig2", variant, o, verbose, lab) for o, lab in zip(parts[:-1], labels)]
+        tasks = ([group_task(g) for g in first] + mach_parts[::-1] + [group_task(g) for g in rest]
+                 + [("part", "fig2", variant, parts[-1], verbose, labels[-1])])
+        if verbose:
+            note = paper.fig2_note(variant, **options.get("fig2", {}))
+            if note:
+                print(f"  fig2  note: {note}", file=sys.stderr, flush=True)
+            print(f"  fig2  in {len(parts)} parts: the Mach sweep in {len(parts) - 1}, the gap sweep",
+                  file=sys.stderr, flush=True)
     results = []
     if jobs > 1:
-        tasks = [(g, variant, out_dir, options, verbose,
-                  {k: v for k, v in reuse.items() if paper.FIGURES[k].group == g}) for g in groups]
         try:
-            results = map_in_workers(min(jobs, len(groups)), _group_task, tasks)
+            results = map_in_workers(min(jobs, len(tasks)), _task, tasks)
         except NoWorkers as exc:  # no processes available (not an error of a figure)
             print(f"note: running serially ({exc})", file=sys.stderr)
             results = []
     if not results:
-        results = [_group_task(g, variant, out_dir, options, verbose, reuse) for g in groups]
+        results = [_task(*t) for t in tasks]
     data, timings, written = {}, {}, []
-    for d, t, w in results:
+    pieces = []
+    for t, res in zip(tasks, results):
+        if t[0] == "part":
+            pieces.append((t[5], res))
+            continue
+        d, tm, w = res
         data.update(d)
-        timings.update(t)
+        timings.update(tm)
         written += w
+    if pieces:
+        # the parts back in Mach order (they were handed out highest Mach first), the gap sweep last
+        order = {lab: k for k, lab in enumerate(f"fig2 {k + 1}/{len(parts)}" for k in range(len(parts)))}
+        pieces.sort(key=lambda item: order[item[0]])
+        table = join_fig2([res[0] for _, res in pieces])
+        seconds = sum(res[1] for _, res in pieces)
+        t1 = time.perf_counter()
+        data["fig2"] = table
+        written += _write_figure(paper.FIGURES["fig2"], table, out_dir)
+        timings["fig2"] = (seconds, time.perf_counter() - t1)
+        if verbose:
+            print(f"  fig2  done: {seconds:5.1f} s data (its {len(parts)} parts), {timings['fig2'][1]:4.1f} s "
+                  "drawing -> fig2.csv, fig2.png", file=sys.stderr, flush=True)
     order = {p: k for k, p in enumerate(planned_files(out_dir))}
     return data, timings, sorted(written, key=order.get)
 
