@@ -122,13 +122,13 @@ def _evaluate_interpolant(lo, hi, coef, d):
     """The panel interpolants at distances d (inside the panels); NaN where a panel gave up."""
     j = np.clip(np.searchsorted(lo, d, side="right") - 1, 0, lo.size - 1)
     y = (2.0 * d - lo[j] - hi[j]) / (hi[j] - lo[j])
-    c = coef[j]                                    # (n_d, n)
-    # Clenshaw's recurrence for sum_k c_k T_k(y)
+    c = np.ascontiguousarray(coef.T)               # (n, n_panels): coefficient k of every panel
+    # Clenshaw's recurrence for sum_k c_k T_k(y), coefficient k gathered for each distance as needed
     b1 = np.zeros(d.size, complex)
     b2 = np.zeros(d.size, complex)
     for k in range(coef.shape[1] - 1, 0, -1):
-        b1, b2 = 2.0 * y * b1 - b2 + c[:, k], b1
-    return y * b1 - b2 + c[:, 0]
+        b1, b2 = 2.0 * y * b1 - b2 + c[k][j], b1
+    return y * b1 - b2 + c[0][j]
 
 
 def sample_sides(function, parts):
