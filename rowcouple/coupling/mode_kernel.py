@@ -207,28 +207,29 @@ class ModeRows:
             full[:, sl[:, None], sl[None, :]] = blk[pick]
         return full if g is None else full[0]
 
-    def from_down(self, XD, rows=None):
-        """The matrix's downstream-running columns (A+, G) times ``XD`` (B, 2W, k), class block by
-        class block: (B, 3W, k), or with ``rows="up"`` only its A- rows filled (the others zero).
+    def from_down(self, XD, Y, k, nu, rows=None):
+        """Add the matrix's downstream-running columns (A+, G) times ``XD`` (B, 2W, k + m) into
+        ``Y`` (B, 3W, c), class block by class block: XD's first k columns go to Y's first k,
+        its other m to Y's last m (from column ``nu``); with ``rows="up"`` only the A- rows.
         The A- rows are one product whichever is asked, so both give them bit for bit alike."""
         W = self.n_waves
-        Y = np.zeros((XD.shape[0], 3 * W, XD.shape[2]), complex)
         for blk, sl in zip(self.blocks, self.slots):
             p = sl.size // 3
             Xc = XD[:, np.concatenate([sl[p:2 * p], sl[2 * p:] - W])]           # A+ then G of the class
-            Y[:, sl[:p]] = np.matmul(blk[:, :p, p:], Xc)
+            parts = [(sl[:p], np.matmul(blk[:, :p, p:], Xc))]
             if rows != "up":
-                Y[:, sl[p:]] = np.matmul(blk[:, p:, p:], Xc)
-        return Y
+                parts.append((sl[p:], np.matmul(blk[:, p:, p:], Xc)))
+            for out_rows, res in parts:
+                Y[:, out_rows, :k] = res[:, :, :k]
+                Y[:, out_rows, nu:] = res[:, :, k:]
 
-    def up_columns(self):
-        """The matrix's upstream-running (A-) columns, (B, 3W, W): the matrix times the identity on them."""
+    def put_up_columns(self, Y, col):
+        """Write the matrix's upstream-running (A-) columns into ``Y`` (B, 3W, c) from column ``col``:
+        the matrix times the identity on them."""
         W = self.n_waves
-        Y = np.zeros((self.motion.shape[0], 3 * W, W), complex)
         for blk, sl in zip(self.blocks, self.slots):
             p = sl.size // 3
-            Y[:, sl[:, None], sl[None, :p] - W] = blk[:, :, :p]
-        return Y
+            Y[:, sl[:, None], col + sl[None, :p] - W] = blk[:, :, :p]
 
 
 def row_scattering(local: LocalModes, rows: "ModeRows", g=0) -> RowScattering:
@@ -307,10 +308,9 @@ def solve_mode_systems(rows, iso_C, iso_CG, extra=(), waves=True):
         final = l == n - 1
         Yl = np.zeros((B, N, c), complex)
         if l > 0:                                   # row 0: d_0 = 0
-            Z = rows[l].from_down(XD, rows=None if (waves or not final) else "up")
-            Yl[:, :, :k], Yl[:, :, nu:] = Z[:, :, :k], Z[:, :, k:]
+            rows[l].from_down(XD, Yl, k, nu, rows=None if (waves or not final) else "up")
         if not final:
-            Yl[:, :, l * W:(l + 1) * W] = rows[l].up_columns()
+            rows[l].put_up_columns(Yl, l * W)
         Yl[:, :, nu + l] += rows[l].motion
         Yl[:, :, nu + n + l] += rows[l].gust
         for a, P, p_src in by_b.get(l, ()):
@@ -322,12 +322,15 @@ def solve_mode_systems(rows, iso_C, iso_CG, extra=(), waves=True):
             first_up = Yl[:, U]
         if not final:
             k = (l + 1) * W
-            YD = np.concatenate([Yl[:, :W], Yl[:, 2 * W:]], axis=1)
-            downs.append((np.concatenate([YD[:, :, :k], YD[:, :, nu:]], axis=2), k))
+            XD = np.empty((B, 2 * W, k + 2 * n), complex)
+            for half, rows_ in ((slice(0, W), slice(0, W)), (slice(W, 2 * W), slice(2 * W, N))):
+                XD[:, half, :k] = Yl[:, rows_, :k]
+                XD[:, half, k:] = Yl[:, rows_, nu:]
+            downs.append((XD, k))
         last = Yl
     if nu:
         M = np.concatenate(ups, axis=1)                                          # (B, nu, c)
-        A = -M[:, :, :nu]
+        A = np.negative(M[:, :, :nu])
         A[:, np.arange(nu), np.arange(nu)] += 1.0
         u = np.linalg.solve(A, M[:, :, nu:])
     else:
