@@ -85,6 +85,9 @@ from .reference import build as _reference_build
 from .batched import _build_many, _kernel_method
 from .kernel import _TAIL_ORDER, _asymptotic_series, _tail_mix, _tail_products, _tail_sums
 
+#: Distances whose exact modes are summed at a time by the kernel (the exponentials stay in cache).
+_MODE_CHUNK = 256
+
 __all__ = [
     "FlatPlateCascade",
     "CascadeResponse",
@@ -477,10 +480,16 @@ class FlatPlateCascade:
         vals, size, mus, pres, logs = {}, {}, [], [], []
         for side, d in parts.items():
             K, A, closed = self._side_tables(side)
-            e = np.exp(1j * np.multiply.outer(d, K))
-            vals[side] = e @ A
+            vals[side] = np.empty(d.size, complex)
             if noise:
-                size[side] = np.abs(e) @ np.abs(A)
+                size[side] = np.empty(d.size)
+            # the 2R + 1 exact modes, a few hundred distances at a time (the exponentials stay in cache)
+            for i0 in range(0, d.size, _MODE_CHUNK):
+                part = slice(i0, i0 + _MODE_CHUNK)
+                e = np.exp(1j * np.multiply.outer(d[part], K))
+                vals[side][part] = e @ A
+                if noise:
+                    size[side][part] = np.abs(e) @ np.abs(A)
             dq = d[None, :] ** np.arange(_TAIL_ORDER + 1)[:, None]
             for sigma, C, kap in closed:
                 mus.append(sigma * 2j * np.pi * kap[0] * d / s)
