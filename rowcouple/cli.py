@@ -319,7 +319,7 @@ def build_parser() -> argparse.ArgumentParser:
     model.add_argument("--modes", type=_modes, default=None, metavar="K",
                        help="beyond the paper's single mode: the coupled-mode model keeping every "
                             f"scattered wave up to order K (0..{MAX_MODES}) with its decaying waves; "
-                            "same files and columns (slower: about 40 s at K = 2, 2 minutes at K = 4, with 2 jobs)")
+                            "same files and columns (slower: about 30 s at K = 2, 1.5 minutes at K = 4, with 2 jobs)")
     return parser
 
 

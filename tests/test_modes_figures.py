@@ -74,7 +74,7 @@ def test_the_four_mode_gallery_records_its_data(name):
 
 def test_the_four_mode_gallery_is_the_codes():
     """Its numbers are the current code's: Fig. 9 at resonance and the least stable root of
-    Fig. 6 at delta/c = 0.8 computed again with K = 4 (the whole gallery takes about 2 minutes)."""
+    Fig. 6 at delta/c = 0.8 computed again with K = 4 (the whole gallery takes about 1.5 minutes)."""
     import csv
 
     from rowcouple.flow.configurations import configuration_II
