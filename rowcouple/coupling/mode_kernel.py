@@ -153,7 +153,7 @@ def mode_scattering(row, local: LocalModes, x_le, y0, m, k_down, k_up, k_vort, a
     -------
     ModeRows
         ``blocks`` (one (G, 3p, 3p) array per class of p waves, on the slots
-        ``slots[c]`` of the full slot-major order ``w W + i``), ``motion``, ``gust``,
+        ``slots[c]`` of the full slot-major order ``w W + i``, A- first: :func:`_class_slots`), ``motion``, ``gust``,
         ``moment_in`` (G, 3W), ``class_gust`` (G, n_classes, 3W), ``to_local`` and ``out``
         (G, 3, W); :meth:`ModeRows.dense` gives the full (G, 3W, 3W) matrix.
     """
@@ -208,7 +208,7 @@ class ModeRows:
         return full if g is None else full[0]
 
     def from_down(self, XD, Y, k, nu, rows=None):
-        """Add the matrix's downstream-running columns (A+, G) times ``XD`` (B, 2W, k + m) into
+        """Write the matrix's downstream-running columns (A+, G) times ``XD`` (B, 2W, k + m) into
         ``Y`` (B, 3W, c), class block by class block: XD's first k columns go to Y's first k,
         its other m to Y's last m (from column ``nu``); with ``rows="up"`` only the A- rows.
         The A- rows are one product whichever is asked, so both give them bit for bit alike."""
@@ -262,7 +262,10 @@ def solve_mode_systems(rows, iso_C, iso_CG, extra=(), waves=True):
     downstream part :math:`d_l` depends on :math:`u_0 .. u_{l-1}` and the sources only,
     so :math:`S_l` multiplies those columns, class block by class block; of the last
     row only the upstream-running rows enter the system (its downstream-running ones
-    are formed for the leaving waves, ``waves=True``, the same way). The moment of
+    are formed for the leaving waves, ``waves=True``, the same way). Each class block's
+    products are written straight into the row's outgoing waves, and :math:`d_{l+1}` is
+    cut from them without a temporary: the solve is bound by memory traffic more than by
+    arithmetic (``benchmarks/README.md``). The moment of
     row l is :math:`\hat C_l X_l` contracted before the solve (one row, not the 3W slots
     of :math:`x_l`). The remainder terms (``extra``, :mod:`rowcouple.coupling.convected`:
     dense) enter the same recursion.

@@ -240,7 +240,7 @@ def _group_task(group, variant, out_dir, options, verbose, reuse):
 #: contiguous parts per job, and its gap sweep is one more (:func:`_fig2_parts`).
 FIG2_PARTS_PER_JOB = 4
 #: The tasks of a split run handed out first, longest first (measured, ``--modes 4``:
-#: Figs. 3-5 then Fig. 6 in one worker 65 s, Figs. 7-10 50 s); Fig. 2's parts follow, then
+#: Figs. 3-5 then Fig. 6 in one worker about 56 s, Figs. 7-10 45 s); Fig. 2's parts follow, then
 #: the other groups, the gap sweep last. Figs. 3-5 and Fig. 6 share one worker: Fig. 6's
 #: cascades include all of Fig. 4's (its IBPAs are among Fig. 6's and no cascade depends on
 #: the gap), and Fig. 4, first, is still timed cold for its claim.
@@ -301,6 +301,7 @@ def _compute(jobs, variant, out_dir, options, verbose, reuse):
         return ("group", g, variant, out_dir, options, verbose,
                 {k: v for k, v in reuse.items() if paper.FIGURES[k].group in members})
 
+    labels = [] if parts is None else [f"fig2 {k + 1}/{len(parts)}" for k in range(len(parts))]
     if parts is None:
         tasks = [group_task(g) for g in groups]
     else:
@@ -309,7 +310,6 @@ def _compute(jobs, variant, out_dir, options, verbose, reuse):
         first = [t if len(t) > 1 else t[0] for t in first if t]
         taken = {g for t in first for g in (t if isinstance(t, tuple) else (t,))}
         rest = [g for g in groups if g not in taken and g != noise]
-        labels = [f"fig2 {k + 1}/{len(parts)}" for k in range(len(parts))]
         mach_parts = [("part", "fig2", variant, o, verbose, lab) for o, lab in zip(parts[:-1], labels)]
         tasks = ([group_task(g) for g in first] + mach_parts[::-1] + [group_task(g) for g in rest]
                  + [("part", "fig2", variant, parts[-1], verbose, labels[-1])])
@@ -340,8 +340,7 @@ def _compute(jobs, variant, out_dir, options, verbose, reuse):
         written += w
     if pieces:
         # the parts back in Mach order (they were handed out highest Mach first), the gap sweep last
-        order = {lab: k for k, lab in enumerate(f"fig2 {k + 1}/{len(parts)}" for k in range(len(parts)))}
-        pieces.sort(key=lambda item: order[item[0]])
+        pieces.sort(key=lambda item: labels.index(item[0]))
         table = join_fig2([res[0] for _, res in pieces])
         seconds = sum(res[1] for _, res in pieces)
         t1 = time.perf_counter()
