@@ -12,7 +12,9 @@ from rowcouple.response.noise_waves import resonant_machs
 #: first acoustic resonance, which Fig. 2 skips), three gaps.
 RESONANT = float(resonant_machs()[0])
 OPTIONS = {"machs": [0.3, 0.45, 0.5, RESONANT, 0.6, 0.65, 0.7], "gaps": [0.05, 0.3, 0.6]}
-VARIANT = paper.modes_variant(1)
+#: The coupled-mode variant of order 1, by name: ``paper.modes_variant(1)`` at import would add
+#: it to the registry while the other test modules are collected.
+VARIANT = "modes1"
 
 
 def test_the_one_wave_model_and_a_single_job_compute_fig2_whole():
