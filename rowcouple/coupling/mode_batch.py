@@ -174,7 +174,7 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
     blocks = sum(3 * len(c) for c in lattice.row_classes(base[0]))
     per_position = 16 * (n * 3 * W * (3 * W if pairs else blocks) + 2 * n * 3 * W * (n + 1) * W)
     chunk = max(1, int(CHUNK_BYTES // max(per_position, 1)))
-    out = {k: [] for k in ("C", "CG", "inc", "up", "down")}
+    out = {k: [] for k in (("C", "CG", "inc", "up", "down") if waves else ("C", "CG"))}
     rows_out = []
     for start in range(0, G, chunk):
         sl = slice(start, min(G, start + chunk))
@@ -195,12 +195,13 @@ def solve_positions(systems, lattice, lam, k_down, k_up, k_vort, cut, *, y0, inc
             extra = tuple((terms[0][i][0], terms[0][i][1])
                           + tuple(np.concatenate([tg[i][k] for tg in terms]) for k in range(2, 6))
                           for i in range(len(terms[0])))
-        C, CG, inc, up, down = solve_mode_systems(parts, iso_C, iso_CG, extra, waves=waves)
-        for k, v in zip(("C", "CG", "inc", "up", "down"), (C, CG, inc, up, down)):
-            out[k].append(v)
+        for k, v in zip(("C", "CG", "inc", "up", "down"), solve_mode_systems(parts, iso_C, iso_CG, extra,
+                                                                            waves=waves)):
+            if k in out:
+                out[k].append(v)
         if keep_rows:
             rows_out += [tuple(row_scattering(locals_[l], parts[l], g) for l in range(n)) for g in range(B)]
-    res = {k: (np.concatenate(v) if waves or k in ("C", "CG") else None) for k, v in out.items()}
+    res = {k: (np.concatenate(out[k]) if k in out else None) for k in ("C", "CG", "inc", "up", "down")}
     res["iso_C"] = np.array([lo.moment_motion for lo in locals_])
     res["iso_CG"] = np.array([lo.moment_gust for lo in locals_])
     res["acoustic"] = acoustic

@@ -203,11 +203,22 @@ def _progress_line(name, t0):
     return write
 
 
-def _group_task(group, variant, out_dir, options, verbose, reuse):
-    """Compute, write and draw every figure of one registry group, or of a tuple of groups
-    one after the other (they then share the isolated rows' cache), in a worker."""
+def _print_fig2_note(variant, options):
+    """Say on stderr what Fig. 2 of ``variant`` leaves out (:func:`rowcouple.paper.data.fig2_note`), if anything."""
+    note = paper.fig2_note(variant, **options.get("fig2", {}))
+    if note:
+        print(f"  fig2  note: {note}", file=sys.stderr, flush=True)
+
+
+def _print_done(name, compute_s, draw_s, what="data"):
+    print(f"  {name:5s} done: {compute_s:5.1f} s {what}, {draw_s:4.1f} s drawing -> {name}.csv, {name}.png",
+          file=sys.stderr, flush=True)
+
+
+def _group_task(groups, variant, out_dir, options, verbose, reuse):
+    """Compute, write and draw every figure of the registry groups ``groups`` (a tuple), one
+    after the other in one worker: they share the isolated rows' cache."""
     data, timings, written = {}, {}, []
-    groups = group if isinstance(group, tuple) else (group,)
     specs = [spec for g in groups for spec in paper.FIGURES.values() if spec.group == g]
     # the figures' work is fixed and announced (minutes for --modes): no work budget
     with single_threaded_blas(), budget.lifted():
@@ -217,9 +228,7 @@ def _group_task(group, variant, out_dir, options, verbose, reuse):
                 table = reuse[spec.name]
             else:
                 if verbose and spec.name == "fig2":
-                    note = paper.fig2_note(variant, **options.get("fig2", {}))
-                    if note:
-                        print(f"  fig2  note: {note}", file=sys.stderr, flush=True)
+                    _print_fig2_note(variant, options)
                 with (progress.reporting(_progress_line(spec.name, t0), PROGRESS_INTERVAL_S) if verbose
                       else contextlib.nullcontext()):
                     table = spec.data(variant=variant, **options.get(spec.name, {}))
@@ -231,8 +240,7 @@ def _group_task(group, variant, out_dir, options, verbose, reuse):
             t2 = time.perf_counter()
             timings[spec.name] = (t1 - t0, t2 - t1)
             if verbose:
-                print(f"  {spec.name:5s} done: {t1 - t0:5.1f} s data, {t2 - t1:4.1f} s drawing "
-                      f"-> {spec.name}.csv, {spec.name}.png", file=sys.stderr, flush=True)
+                _print_done(spec.name, t1 - t0, t2 - t1)
     return data, timings, written
 
 
@@ -296,27 +304,22 @@ def _compute(jobs, variant, out_dir, options, verbose, reuse):
     groups = list(dict.fromkeys(spec.group for spec in paper.FIGURES.values()))
     parts = None if "fig2" in reuse else _fig2_parts(variant, jobs, options.get("fig2", {}))
 
-    def group_task(g):
-        members = g if isinstance(g, tuple) else (g,)
-        return ("group", g, variant, out_dir, options, verbose,
+    def group_task(members):
+        return ("group", members, variant, out_dir, options, verbose,
                 {k: v for k, v in reuse.items() if paper.FIGURES[k].group in members})
 
     labels = [] if parts is None else [f"fig2 {k + 1}/{len(parts)}" for k in range(len(parts))]
     if parts is None:
-        tasks = [group_task(g) for g in groups]
+        tasks = [group_task((g,)) for g in groups]
     else:
-        noise = paper.FIGURES["fig2"].group
-        first = [tuple(g for g in task if g in groups) for task in _SPLIT_ORDER]
-        first = [t if len(t) > 1 else t[0] for t in first if t]
-        taken = {g for t in first for g in (t if isinstance(t, tuple) else (t,))}
-        rest = [g for g in groups if g not in taken and g != noise]
-        mach_parts = [("part", "fig2", variant, o, verbose, lab) for o, lab in zip(parts[:-1], labels)]
-        tasks = ([group_task(g) for g in first] + mach_parts[::-1] + [group_task(g) for g in rest]
-                 + [("part", "fig2", variant, parts[-1], verbose, labels[-1])])
+        first = [t for t in (tuple(g for g in task if g in groups) for task in _SPLIT_ORDER) if t]
+        taken = set().union(*first, {paper.FIGURES["fig2"].group})
+        part_tasks = [("part", "fig2", variant, o, verbose, lab) for o, lab in zip(parts, labels)]
+        # the Mach sweep's parts highest Mach first, the gap sweep last
+        tasks = ([group_task(t) for t in first] + part_tasks[-2::-1]
+                 + [group_task((g,)) for g in groups if g not in taken] + part_tasks[-1:])
         if verbose:
-            note = paper.fig2_note(variant, **options.get("fig2", {}))
-            if note:
-                print(f"  fig2  note: {note}", file=sys.stderr, flush=True)
+            _print_fig2_note(variant, options)
             print(f"  fig2  in {len(parts)} parts: the Mach sweep in {len(parts) - 1}, the gap sweep",
                   file=sys.stderr, flush=True)
     results = []
@@ -329,27 +332,25 @@ def _compute(jobs, variant, out_dir, options, verbose, reuse):
     if not results:
         results = [_task(*t) for t in tasks]
     data, timings, written = {}, {}, []
-    pieces = []
+    pieces = {}                                     # Fig. 2's parts by label
     for t, res in zip(tasks, results):
         if t[0] == "part":
-            pieces.append((t[5], res))
+            pieces[t[5]] = res
             continue
         d, tm, w = res
         data.update(d)
         timings.update(tm)
         written += w
     if pieces:
-        # the parts back in Mach order (they were handed out highest Mach first), the gap sweep last
-        pieces.sort(key=lambda item: labels.index(item[0]))
-        table = join_fig2([res[0] for _, res in pieces])
-        seconds = sum(res[1] for _, res in pieces)
+        # the parts back in Mach order, the gap sweep last
+        table = join_fig2([pieces[lab][0] for lab in labels])
+        seconds = sum(res[1] for res in pieces.values())
         t1 = time.perf_counter()
         data["fig2"] = table
         written += _write_figure(paper.FIGURES["fig2"], table, out_dir)
         timings["fig2"] = (seconds, time.perf_counter() - t1)
         if verbose:
-            print(f"  fig2  done: {seconds:5.1f} s data (its {len(parts)} parts), {timings['fig2'][1]:4.1f} s "
-                  "drawing -> fig2.csv, fig2.png", file=sys.stderr, flush=True)
+            _print_done("fig2", seconds, timings["fig2"][1], f"data (its {len(parts)} parts)")
     order = {p: k for k, p in enumerate(planned_files(out_dir))}
     return data, timings, sorted(written, key=order.get)
 
